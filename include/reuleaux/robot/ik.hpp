@@ -1,0 +1,79 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#pragma once
+
+/// @file
+/// The inverse-kinematics interface. A solver is built once for a KinematicChain and is then
+/// immutable: `solve` is const and thread-safe; per-thread scratch lives in an IkWorkspace made by
+/// the solver. A solver returns *all* distinct joint solutions within the joint limits that it
+/// finds (for revolute joints whose range exceeds 2 pi, the equivalents q +- 2 pi k inside the
+/// limits are distinct solutions). Unreachable is a normal result, never an exception.
+
+#include "reuleaux/core/types.hpp"
+#include "reuleaux/robot/kinematic_chain.hpp"
+
+#include <cstddef>
+#include <cstdint>
+#include <memory>
+#include <string>
+#include <string_view>
+
+namespace reuleaux {
+
+enum class IkStatus {
+  Solved,        ///< at least one solution within limits
+  NoSolution,    ///< an exact solver proved there is none within the limits
+  OutOfReach,    ///< the target is plainly beyond the chain's reach (fast rejection)
+  NotConverged,  ///< a numeric solver found none; the pose may still be reachable
+};
+
+[[nodiscard]] std::string_view to_string(IkStatus status) noexcept;
+
+/// Solutions of one IK query. Storage is kept between calls, so a reused IkResult does not
+/// allocate once it has grown to the largest solution count seen.
+struct IkResult {
+  IkStatus status = IkStatus::NoSolution;
+  /// dof x capacity; columns [0, count) are the solutions.
+  Eigen::MatrixXd solutions;
+  std::size_t count = 0;
+
+  /// Empties the result for a chain of `dof` joints (keeps the storage).
+  void reset(std::size_t dof) noexcept;
+  /// Appends one solution (grows the storage when full).
+  void push(const Eigen::Ref<const JointVector>& q);
+  [[nodiscard]] auto solution(std::size_t k) const {
+    return solutions.col(static_cast<Eigen::Index>(k));
+  }
+};
+
+/// Per-thread scratch of a solver; each solver defines its own.
+class IkWorkspace {
+ public:
+  IkWorkspace() = default;
+  IkWorkspace(const IkWorkspace&) = delete;
+  IkWorkspace& operator=(const IkWorkspace&) = delete;
+  IkWorkspace(IkWorkspace&&) = delete;
+  IkWorkspace& operator=(IkWorkspace&&) = delete;
+  virtual ~IkWorkspace() = default;
+};
+
+class IkSolver {
+ public:
+  IkSolver() = default;
+  IkSolver(const IkSolver&) = delete;
+  IkSolver& operator=(const IkSolver&) = delete;
+  IkSolver(IkSolver&&) = delete;
+  IkSolver& operator=(IkSolver&&) = delete;
+  virtual ~IkSolver() = default;
+
+  /// Short name of the solver family: "ur", "opw", "numeric", "ikfast".
+  [[nodiscard]] virtual std::string_view name() const noexcept = 0;
+  [[nodiscard]] virtual std::size_t dof() const noexcept = 0;
+  /// True when the solver returns every solution (closed form), false for a numeric search.
+  [[nodiscard]] virtual bool exhaustive() const noexcept = 0;
+  [[nodiscard]] virtual std::unique_ptr<IkWorkspace> make_workspace() const = 0;
+  /// All solutions within the limits for the tool pose `T_base_tool` (chain base frame).
+  /// `ws` must come from this solver's make_workspace(). Deterministic.
+  virtual void solve(const Pose& T_base_tool, IkWorkspace& ws, IkResult& result) const = 0;
+};
+
+}  // namespace reuleaux

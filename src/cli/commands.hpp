@@ -1,0 +1,17 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#pragma once
+
+// Each subcommand registers itself on the application and sets `run` to the work it does once the
+// command line has been parsed. The work returns the process exit code.
+
+#include <CLI/CLI.hpp>
+
+#include <functional>
+
+namespace reuleaux::cli {
+
+using Action = std::function<int()>;
+
+void add_info_command(CLI::App& app, Action& run);
+
+}  // namespace reuleaux::cli

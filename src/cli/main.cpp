@@ -1,0 +1,31 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// The reuleaux command: parse, dispatch, report errors, exit code. Nothing else.
+
+#include "reuleaux/core/error.hpp"
+
+#include "commands.hpp"
+#include <CLI/CLI.hpp>
+
+#include <exception>
+#include <iostream>
+
+int main(int argc, char** argv) {
+  CLI::App app{"reuleaux: reachability maps and robot base placement from a URDF"};
+  app.require_subcommand(1);
+  app.set_version_flag("--version", "reuleaux 0.1.0");
+  reuleaux::cli::Action run;
+  reuleaux::cli::add_info_command(app, run);
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    return app.exit(e);
+  }
+  try {
+    return run ? run() : 0;
+  } catch (const reuleaux::Error& e) {
+    std::cerr << "error: " << e.what() << '\n';
+  } catch (const std::exception& e) {
+    std::cerr << "error: " << e.what() << '\n';
+  }
+  return 1;
+}

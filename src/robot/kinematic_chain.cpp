@@ -1,0 +1,205 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#include "reuleaux/robot/kinematic_chain.hpp"
+
+#include "reuleaux/core/error.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+
+namespace reuleaux {
+namespace {
+
+/// Joints from `link` up to the root, nearest first.
+std::vector<std::size_t> joints_to_root(const RobotModel& model, std::size_t link) {
+  std::vector<std::size_t> path;
+  while (const auto& parent = model.links()[link].parent_joint) {
+    path.push_back(*parent);
+    link = model.joints()[*parent].parent_link;
+  }
+  return path;
+}
+
+struct Step {
+  std::size_t joint;
+  bool downward;  ///< parent -> child
+};
+
+/// The joints crossed going from link `from` to link `to`: up to their common ancestor, then down.
+std::vector<Step> path_between(const RobotModel& model, std::size_t from, std::size_t to) {
+  std::vector<std::size_t> up = joints_to_root(model, from);
+  std::vector<std::size_t> down = joints_to_root(model, to);
+  // Strip the shared part above the common ancestor.
+  while (!up.empty() && !down.empty() && up.back() == down.back()) {
+    up.pop_back();
+    down.pop_back();
+  }
+  std::vector<Step> steps;
+  steps.reserve(up.size() + down.size());
+  for (std::size_t j : up) {
+    steps.push_back({j, false});
+  }
+  for (auto it = down.rbegin(); it != down.rend(); ++it) {
+    steps.push_back({*it, true});
+  }
+  return steps;
+}
+
+}  // namespace
+
+KinematicChain::KinematicChain(const RobotModel& model, const ChainOptions& options)
+    : base_link_(options.base_link),
+      tip_link_(options.tip_link),
+      T_tip_tool_(options.T_tip_tool),
+      robot_name_(model.name()),
+      source_(model.source()) {
+  const std::size_t base = model.link_index(options.base_link);
+  const std::size_t tip = model.link_index(options.tip_link);
+  const std::vector<Step> steps = path_between(model, base, tip);
+
+  std::vector<double> positions = model.default_positions();
+  for (const auto& [name, value] : options.fixed_joint_positions) {
+    const auto j = model.find_joint(name);
+    if (!j) {
+      throw Error(source_ + ": no joint named '" + name + "' (given a fixed position of " +
+                  std::to_string(value) + ")");
+    }
+    positions[*j] = value;
+  }
+
+  Pose pending = Pose::Identity();
+  for (const Step& step : steps) {
+    const Joint& joint = model.joints()[step.joint];
+    if (joint.type == JointType::Floating || joint.type == JointType::Planar) {
+      throw Error(source_ + ": no kinematic chain from '" + base_link_ + "' to '" + tip_link_ +
+                  "': the path crosses " + std::string(to_string(joint.type)) + " joint '" +
+                  joint.name + "'");
+    }
+    if (is_single_dof(joint.type) && joint.mimic) {
+      throw Error(source_ + ": joint '" + joint.name + "' on the chain from '" + base_link_ +
+                  "' to '" + tip_link_ + "' mimics joint '" + joint.mimic->joint +
+                  "'; mimic joints inside a chain are not supported");
+    }
+    if (options.fixed_joint_positions.contains(joint.name) && is_single_dof(joint.type)) {
+      throw Error(source_ + ": joint '" + joint.name +
+                  "' is part of the chain and cannot also be given a fixed position");
+    }
+    if (step.downward) {
+      pending = pending * joint.T_parent_joint;
+    }
+    if (is_single_dof(joint.type)) {
+      ChainJoint cj;
+      cj.model_joint = step.joint;
+      cj.type = joint.type;
+      cj.axis = step.downward ? joint.axis : Vector3(-joint.axis);
+      if (joint.limits.has_position_limits && joint.type != JointType::Continuous) {
+        cj.lower = joint.limits.lower;
+        cj.upper = joint.limits.upper;
+      } else {
+        cj.lower = -std::numbers::pi;
+        cj.upper = std::numbers::pi;
+      }
+      fixed_.push_back(pending);
+      joints_.push_back(cj);
+      joint_names_.push_back(joint.name);
+      pending = Pose::Identity();
+      positions[step.joint] = 0.0;
+    }
+    if (!step.downward) {
+      pending = pending * joint.T_parent_joint.inverse();
+    }
+  }
+  fixed_.push_back(pending * T_tip_tool_);
+  if (joints_.empty()) {
+    throw Error(source_ + ": the chain from '" + base_link_ + "' to '" + tip_link_ +
+                "' has no moving joints");
+  }
+
+  lower_.resize(static_cast<Eigen::Index>(joints_.size()));
+  upper_.resize(static_cast<Eigen::Index>(joints_.size()));
+  for (std::size_t i = 0; i < joints_.size(); ++i) {
+    lower_[static_cast<Eigen::Index>(i)] = joints_[i].lower;
+    upper_[static_cast<Eigen::Index>(i)] = joints_[i].upper;
+  }
+
+  reach_radius_ = 0.0;
+  for (const Pose& F : fixed_) {
+    reach_radius_ += F.translation().norm();
+  }
+  for (const ChainJoint& cj : joints_) {
+    if (cj.type == JointType::Prismatic) {
+      reach_radius_ += std::max(std::abs(cj.lower), std::abs(cj.upper));
+    }
+  }
+
+  // Locate every link relative to the chain, with the chain at q = 0 (M_i = identity).
+  const std::vector<Pose> T_root_link = model.link_poses(positions);
+  T_root_base_ = T_root_link[base];
+  const Pose T_base_root = T_root_base_.inverse();
+  std::vector<Pose> T_base_frame0(joints_.size());  // joint frames at q = 0
+  Pose acc = Pose::Identity();
+  for (std::size_t i = 0; i < joints_.size(); ++i) {
+    acc = acc * fixed_[i];
+    T_base_frame0[i] = acc;
+  }
+  const std::vector<std::size_t> base_ancestors = joints_to_root(model, base);
+  anchors_.resize(model.links().size());
+  for (std::size_t l = 0; l < model.links().size(); ++l) {
+    const std::vector<std::size_t> link_ancestors = joints_to_root(model, l);
+    auto contains = [](const std::vector<std::size_t>& v, std::size_t j) {
+      return std::find(v.begin(), v.end(), j) != v.end();
+    };
+    int anchor = -1;
+    for (std::size_t i = 0; i < joints_.size(); ++i) {
+      const std::size_t j = joints_[i].model_joint;
+      if (contains(base_ancestors, j) != contains(link_ancestors, j)) {
+        anchor = static_cast<int>(i);
+      }
+    }
+    const Pose T_base_link = T_base_root * T_root_link[l];
+    anchors_[l].anchor = anchor;
+    anchors_[l].T_anchor_link =
+        anchor < 0 ? T_base_link
+                   : Pose(T_base_frame0[static_cast<std::size_t>(anchor)].inverse() * T_base_link);
+  }
+}
+
+bool KinematicChain::within_limits(const Eigen::Ref<const JointVector>& q,
+                                   double tol) const noexcept {
+  if (q.size() != lower_.size()) {
+    return false;
+  }
+  for (Eigen::Index i = 0; i < q.size(); ++i) {
+    if (!(q[i] >= lower_[i] - tol && q[i] <= upper_[i] + tol)) {
+      return false;
+    }
+  }
+  return true;
+}
+
+std::string default_tip_link(const RobotModel& model, std::size_t base_link) {
+  // Depth-first: (moving joints, all joints) from base_link to every descendant.
+  struct Best {
+    std::size_t link;
+    std::size_t moving;
+    std::size_t depth;
+  };
+  Best best{base_link, 0, 0};
+  std::vector<Best> stack{{base_link, 0, 0}};
+  while (!stack.empty()) {
+    const Best node = stack.back();
+    stack.pop_back();
+    if (node.moving > best.moving || (node.moving == best.moving && node.depth > best.depth)) {
+      best = node;
+    }
+    const auto& children = model.links()[node.link].child_joints;
+    for (auto it = children.rbegin(); it != children.rend(); ++it) {
+      const Joint& j = model.joints()[*it];
+      stack.push_back(
+          {j.child_link, node.moving + (is_single_dof(j.type) ? 1U : 0U), node.depth + 1});
+    }
+  }
+  return model.links()[best.link].name;
+}
+
+}  // namespace reuleaux

@@ -1,0 +1,55 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#include "support/test_support.hpp"
+
+#include <cmath>
+#include <cstdlib>
+
+namespace reuleaux::test {
+
+std::filesystem::path test_data(const std::string& relative) {
+  return std::filesystem::path(REULEAUX_TEST_DATA_DIR) / relative;
+}
+
+std::filesystem::path bundled(const std::string& relative) {
+  return std::filesystem::path(REULEAUX_DATA_DIR) / relative;
+}
+
+std::filesystem::path shared_robot(const std::string& relative) {
+  const std::filesystem::path robots = std::filesystem::path(REULEAUX_SHARED_DIR) / "robots";
+  std::error_code ec;
+  if (!std::filesystem::is_directory(robots, ec)) {
+    return {};
+  }
+  return robots / relative;
+}
+
+::testing::AssertionResult pose_near(const Pose& a, const Pose& b, double tol_m, double tol_rad) {
+  const double dp = (a.translation() - b.translation()).norm();
+  const double dr = Eigen::AngleAxisd(a.linear().transpose() * b.linear()).angle();
+  if (dp <= tol_m && std::abs(dr) <= tol_rad) {
+    return ::testing::AssertionSuccess();
+  }
+  return ::testing::AssertionFailure()
+         << "poses differ by " << dp << " m and " << dr << " rad (tolerance " << tol_m << " m, "
+         << tol_rad << " rad)\n  a: " << a.translation().transpose() << " | "
+         << Eigen::Quaterniond(a.linear()).coeffs().transpose()
+         << "\n  b: " << b.translation().transpose() << " | "
+         << Eigen::Quaterniond(b.linear()).coeffs().transpose();
+}
+
+JointVector random_configuration(const KinematicChain& chain, std::mt19937_64& rng) {
+  JointVector q(static_cast<Eigen::Index>(chain.dof()));
+  for (Eigen::Index i = 0; i < q.size(); ++i) {
+    std::uniform_real_distribution<double> d(chain.lower_limits()[i], chain.upper_limits()[i]);
+    q[i] = d(rng);
+  }
+  return q;
+}
+
+int scaled(int base) {
+  const char* env = std::getenv("REULEAUX_TEST_SCALE");
+  const double scale = env ? std::strtod(env, nullptr) : 1.0;
+  return std::max(1, static_cast<int>(std::lround(base * (scale > 0 ? scale : 1.0))));
+}
+
+}  // namespace reuleaux::test
