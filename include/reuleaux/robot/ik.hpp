@@ -76,4 +76,11 @@ class IkSolver {
   virtual void solve(const Pose& T_base_tool, IkWorkspace& ws, IkResult& result) const = 0;
 };
 
+/// Adds q and every equivalent q_i + 2 pi k of its revolute joints that lies within the chain's
+/// limits (to `tol`) to `result`, skipping any already present (max-norm distance <= tol).
+/// Values within `tol` outside a limit are clamped onto it. Sets status Solved when the result
+/// holds a solution. Returns how many solutions were added (0 when q is outside the limits).
+std::size_t append_solution(const KinematicChain& chain, const Eigen::Ref<const JointVector>& q,
+                            IkResult& result, double tol = 1e-9);
+
 }  // namespace reuleaux

@@ -1,0 +1,34 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#pragma once
+
+/// @file
+/// Choosing an IK solver for a chain from a user's specification.
+
+#include "reuleaux/robot/ik.hpp"
+#include "reuleaux/robot/kinematic_chain.hpp"
+
+#include <memory>
+#include <string>
+#include <string_view>
+#include <vector>
+
+namespace reuleaux {
+
+/// Whether an analytic solver family fits a chain, and if not, why.
+struct AnalyticFit {
+  bool fits = false;
+  std::string reason;  ///< why the chain does not fit (empty when it fits)
+};
+
+/// A solver for `chain` from a specification: "auto" (the analytic family that fits, else
+/// numeric), "ur", "opw", "numeric" or "ikfast:PATH" (a shared library with the IKFast C API).
+/// Throws reuleaux::Error when the named family does not fit the chain (with the reason) or the
+/// specification is unknown.
+[[nodiscard]] std::unique_ptr<IkSolver> make_ik_solver(const KinematicChain& chain,
+                                                       std::string_view spec);
+
+/// The analytic families and whether each fits `chain`, for reports such as `reuleaux info`.
+[[nodiscard]] std::vector<std::pair<std::string, AnalyticFit>> analytic_fits(
+    const KinematicChain& chain);
+
+}  // namespace reuleaux

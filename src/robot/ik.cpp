@@ -1,0 +1,119 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#include "reuleaux/robot/ik.hpp"
+
+#include <algorithm>
+#include <cassert>
+#include <cmath>
+#include <numbers>
+
+namespace reuleaux {
+
+std::string_view to_string(IkStatus status) noexcept {
+  switch (status) {
+    case IkStatus::Solved:
+      return "solved";
+    case IkStatus::NoSolution:
+      return "no solution";
+    case IkStatus::OutOfReach:
+      return "out of reach";
+    case IkStatus::NotConverged:
+      return "not converged";
+  }
+  return "unknown";
+}
+
+void IkResult::reset(std::size_t dof) noexcept {
+  status = IkStatus::NoSolution;
+  count = 0;
+  if (static_cast<std::size_t>(solutions.rows()) != dof) {
+    solutions.resize(static_cast<Eigen::Index>(dof), 0);
+  }
+}
+
+void IkResult::push(const Eigen::Ref<const JointVector>& q) {
+  assert(q.size() == solutions.rows() || count == 0);
+  if (q.size() != solutions.rows()) {
+    solutions.resize(q.size(), 0);
+  }
+  if (static_cast<Eigen::Index>(count) == solutions.cols()) {
+    solutions.conservativeResize(Eigen::NoChange, std::max<Eigen::Index>(8, 2 * solutions.cols()));
+  }
+  solutions.col(static_cast<Eigen::Index>(count)) = q;
+  ++count;
+}
+
+namespace {
+
+bool same_solution(const Eigen::Ref<const JointVector>& a, const Eigen::Ref<const JointVector>& b,
+                   double tol) {
+  return (a - b).cwiseAbs().maxCoeff() <= tol;
+}
+
+}  // namespace
+
+std::size_t append_solution(const KinematicChain& chain, const Eigen::Ref<const JointVector>& q,
+                            IkResult& result, double tol) {
+  const auto n = static_cast<Eigen::Index>(chain.dof());
+  assert(q.size() == n);
+  const JointVector& lower = chain.lower_limits();
+  const JointVector& upper = chain.upper_limits();
+  constexpr double kTwoPi = 2.0 * std::numbers::pi;
+  // Per joint: the first equivalent angle at or above the lower limit, and how many equivalents
+  // fit below the upper limit. Prismatic joints have exactly one candidate.
+  Eigen::Matrix<double, Eigen::Dynamic, 1, 0, 16, 1> first(n);
+  Eigen::Matrix<int, Eigen::Dynamic, 1, 0, 16, 1> variants(n);
+  Eigen::Matrix<int, Eigen::Dynamic, 1, 0, 16, 1> digit(n);
+  for (Eigen::Index i = 0; i < n; ++i) {
+    const bool revolute = chain.joints()[static_cast<std::size_t>(i)].type != JointType::Prismatic;
+    if (!revolute) {
+      if (q[i] < lower[i] - tol || q[i] > upper[i] + tol) {
+        return 0;
+      }
+      first[i] = std::clamp(q[i], lower[i], upper[i]);
+      variants[i] = 1;
+    } else {
+      double v = q[i] + kTwoPi * std::ceil((lower[i] - tol - q[i]) / kTwoPi);
+      if (v > upper[i] + tol) {
+        return 0;
+      }
+      first[i] = v;
+      int count = 1;
+      while (v + kTwoPi <= upper[i] + tol) {
+        v += kTwoPi;
+        ++count;
+      }
+      variants[i] = count;
+    }
+    digit[i] = 0;
+  }
+  std::size_t added = 0;
+  JointVector candidate(n);
+  while (true) {
+    for (Eigen::Index i = 0; i < n; ++i) {
+      candidate[i] = std::clamp(first[i] + kTwoPi * digit[i], lower[i], upper[i]);
+    }
+    bool duplicate = false;
+    for (std::size_t k = 0; k < result.count && !duplicate; ++k) {
+      duplicate = same_solution(result.solution(k), candidate, tol);
+    }
+    if (!duplicate) {
+      result.push(candidate);
+      ++added;
+    }
+    // Next combination (odometer over the joints' equivalents).
+    Eigen::Index i = 0;
+    while (i < n && ++digit[i] == variants[i]) {
+      digit[i] = 0;
+      ++i;
+    }
+    if (i == n) {
+      break;
+    }
+  }
+  if (result.count > 0) {
+    result.status = IkStatus::Solved;
+  }
+  return added;
+}
+
+}  // namespace reuleaux
