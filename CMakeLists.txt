@@ -14,6 +14,8 @@ if(CMAKE_SOURCE_DIR STREQUAL PROJECT_SOURCE_DIR)
 endif()
 
 option(REULEAUX_BUILD_TESTS "Build the test suite" ${REULEAUX_TOP_LEVEL})
+option(BUILD_SHARED_LIBS "Build the reuleaux library as a shared library" ON)
+option(REULEAUX_BUILD_EXAMPLES "Build the examples in examples/" ${REULEAUX_TOP_LEVEL})
 option(REULEAUX_BUILD_BENCHMARKS "Build the benchmarks in bench/" OFF)
 option(REULEAUX_WARNINGS_AS_ERRORS "Treat compiler warnings as errors" OFF)
 set(REULEAUX_SANITIZERS "" CACHE STRING "Sanitizers to build with, e.g. address;undefined")
@@ -23,6 +25,8 @@ set(REULEAUX_SHARED_DIR "${PROJECT_SOURCE_DIR}/../shared" CACHE PATH
 
 include(cmake/ReuleauxWarnings.cmake)
 include(GNUInstallDirs)
+# Installed programs find the installed library next to them.
+set(CMAKE_INSTALL_RPATH "$ORIGIN/../${CMAKE_INSTALL_LIBDIR}")
 
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(urdfdom REQUIRED)
@@ -63,7 +67,8 @@ reuleaux_target_sanitizers(reuleaux_cli)
 
 install(TARGETS reuleaux EXPORT reuleauxTargets
         ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
-        LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
+        LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
+        RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 install(TARGETS reuleaux_cli RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 install(DIRECTORY include/reuleaux DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
 install(EXPORT reuleauxTargets NAMESPACE reuleaux::
@@ -81,6 +86,9 @@ install(FILES ${PROJECT_BINARY_DIR}/reuleauxConfig.cmake
 if(REULEAUX_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)
+endif()
+if(REULEAUX_BUILD_EXAMPLES)
+  add_subdirectory(examples)
 endif()
 if(REULEAUX_BUILD_BENCHMARKS)
   add_subdirectory(bench)

@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: BSD-3-Clause
 // reuleaux info: the robot's chain, joints, limits and reach.
 
+#include "reuleaux/robot/ik_factory.hpp"
 #include "reuleaux/robot/kinematic_chain.hpp"
 
 #include "commands.hpp"
@@ -72,6 +73,16 @@ int run_info(const RobotArgs& args) {
     }
     std::cout << '\n';
   }
+  std::cout << "IK solvers:\n";
+  std::string chosen = "numeric";
+  for (const auto& [family, fit] : analytic_fits(chain)) {
+    std::cout << "  " << family << ": " << (fit.fits ? "fits (closed form)" : fit.reason) << '\n';
+    if (fit.fits && chosen == "numeric") {
+      chosen = family;
+    }
+  }
+  std::cout << "  numeric: fits any chain (damped least squares with restarts)\n"
+            << "  --ik auto uses: " << chosen << '\n';
   if (robot.srdf) {
     std::cout << "srdf:         " << robot.srdf->groups.size() << " groups, "
               << robot.srdf->disabled_collisions.size() << " disabled collision pairs, "

@@ -31,3 +31,23 @@ reuleaux_cli_test(info_missing_mesh ARGS info ${CLI_TEST_DATA}/bad/missing_mesh.
                   FAIL "missing_mesh.urdf: link '[^']+' collision: mesh file '[^']*nothing.stl' does not exist")
 reuleaux_cli_test(info_bad_option ARGS info ${CLI_TEST_DATA}/planar_2r.urdf --tool 1 2
                   FAIL "tool")
+reuleaux_cli_test(info_negative_box ARGS info ${CLI_TEST_DATA}/bad/negative_box.urdf
+                  FAIL "negative_box.urdf: link 'link1' collision \\(line [0-9]+\\): box size '-0.1 0.2 0.2' has a negative edge length")
+reuleaux_cli_test(info_mimic_on_chain ARGS info ${CLI_TEST_DATA}/bad/mimic_chain.urdf
+                  FAIL "joint 'joint2' on the chain from 'base_link' to 'tip' mimics joint 'joint1'")
+reuleaux_cli_test(info_up_and_down_chain
+                  ARGS info ${CLI_TEST_DATA}/bad/two_branches.urdf --base left_tip --tip right_tip
+                  PASS "left_tip -> right_tip \\(4 DOF")
+reuleaux_cli_test(info_srdf_group
+                  ARGS info ${PROJECT_SOURCE_DIR}/data/robots/mobile_manipulator/mobile_manipulator.urdf
+                       --srdf ${PROJECT_SOURCE_DIR}/data/robots/mobile_manipulator/mobile_manipulator.srdf
+                       --group arm_with_torso
+                  PASS "chain: +base_link -> arm_tool0 \\(7 DOF; SRDF group 'arm_with_torso'")
+reuleaux_cli_test(info_unknown_group
+                  ARGS info ${PROJECT_SOURCE_DIR}/data/robots/ur5_like/ur5_like.urdf
+                       --srdf ${PROJECT_SOURCE_DIR}/data/robots/ur5_like/ur5_like.srdf --group legs
+                  FAIL "ur5_like.srdf: no planning group named 'legs'")
+reuleaux_cli_test(info_bad_joint_value
+                  ARGS info ${PROJECT_SOURCE_DIR}/data/robots/mobile_manipulator/mobile_manipulator.urdf
+                       --base arm_base_link --tip arm_tool0 --joint torso_lift_joint=high
+                  FAIL "--joint 'torso_lift_joint=high': value 'high' is not a number")

@@ -1,0 +1,16 @@
+# SPDX-License-Identifier: BSD-3-Clause
+# Benchmarks: one executable per bench_<topic>.cpp (Google Benchmark). Built with
+# -DREULEAUX_BUILD_BENCHMARKS=ON; run them from the build folder, e.g. bench/bench_kinematics.
+find_package(benchmark REQUIRED)
+find_package(orocos_kdl QUIET)
+
+file(GLOB REULEAUX_BENCH_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/bench_*.cpp)
+foreach(source ${REULEAUX_BENCH_SOURCES})
+  get_filename_component(name ${source} NAME_WE)
+  add_executable(${name} ${source})
+  target_link_libraries(${name} PRIVATE reuleaux::reuleaux benchmark::benchmark)
+  target_compile_definitions(${name} PRIVATE
+    REULEAUX_SHARED_DIR="${REULEAUX_SHARED_DIR}"
+    REULEAUX_DATA_DIR="${PROJECT_SOURCE_DIR}/data")
+  reuleaux_target_warnings(${name})
+endforeach()
