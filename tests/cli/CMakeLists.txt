@@ -51,3 +51,13 @@ reuleaux_cli_test(info_bad_joint_value
                   ARGS info ${PROJECT_SOURCE_DIR}/data/robots/mobile_manipulator/mobile_manipulator.urdf
                        --base arm_base_link --tip arm_tool0 --joint torso_lift_joint=high
                   FAIL "--joint 'torso_lift_joint=high': value 'high' is not a number")
+reuleaux_cli_test(info_package_path
+                  ARGS info ${CLI_TEST_DATA}/package_mesh.urdf --package-path ${CLI_TEST_DATA}/packages
+                  PASS "1 collision shapes")
+reuleaux_cli_test(info_package_unresolved ARGS info ${CLI_TEST_DATA}/package_mesh.urdf
+                  FAIL "package_mesh.urdf: link 'tetra_link' collision: mesh 'package://tetra_robot/meshes/tetra.stl' not found")
+add_test(NAME cli.info_ros_package_path
+         COMMAND $<TARGET_FILE:reuleaux_cli> info ${CLI_TEST_DATA}/package_mesh.urdf)
+set_tests_properties(cli.info_ros_package_path PROPERTIES
+                     ENVIRONMENT "ROS_PACKAGE_PATH=/nonexistent:${CLI_TEST_DATA}/packages"
+                     PASS_REGULAR_EXPRESSION "1 collision shapes")
