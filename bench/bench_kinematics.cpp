@@ -1,15 +1,15 @@
 // SPDX-License-Identifier: BSD-3-Clause
 // Forward kinematics and Jacobian time per call on real robot descriptions.
 
+#include "reuleaux/io/urdf_loader.hpp"
+#include "reuleaux/robot/kinematics.hpp"
+
 #include <benchmark/benchmark.h>
 
 #include <filesystem>
 #include <random>
 #include <string>
 #include <vector>
-
-#include "reuleaux/io/urdf_loader.hpp"
-#include "reuleaux/robot/kinematics.hpp"
 
 namespace {
 
@@ -28,9 +28,9 @@ const Robot kPanda{"panda/panda.urdf", "panda_link0", "panda_hand_tcp"};
 /// Loads the robot once per benchmark run; random in-limit configurations, seeded.
 struct Fixture {
   explicit Fixture(const Robot& r)
-      : model(reuleaux::io::load_urdf(std::filesystem::path(REULEAUX_SHARED_DIR) / "robots" /
-                                      r.file)
-                  .model),
+      : model(
+            reuleaux::io::load_urdf(std::filesystem::path(REULEAUX_SHARED_DIR) / "robots" / r.file)
+                .model),
         chain(model, {r.base, r.tip, reuleaux::Pose::Identity(), {}}),
         ws(chain) {
     std::mt19937_64 rng(1);
