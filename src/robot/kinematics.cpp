@@ -5,6 +5,30 @@
 #include <cmath>
 
 namespace reuleaux {
+namespace {
+
+/// T.linear() *= R(axis, angle). Axes along a coordinate axis (most URDF joints) only mix two
+/// columns; any other axis takes Rodrigues' formula.
+inline void rotate_about_axis(Pose& T, const Vector3& axis, double angle) noexcept {
+  for (int k = 0; k < 3; ++k) {
+    const int a = (k + 1) % 3;
+    const int b = (k + 2) % 3;
+    if (axis[a] == 0.0 && axis[b] == 0.0) {
+      const double theta = axis[k] > 0.0 ? angle : -angle;
+      const double c = std::cos(theta);
+      const double s = std::sin(theta);
+      auto R = T.linear();
+      const Vector3 col_a = R.col(a);
+      const Vector3 col_b = R.col(b);
+      R.col(a) = c * col_a + s * col_b;
+      R.col(b) = c * col_b - s * col_a;
+      return;
+    }
+  }
+  T.linear() = T.linear() * Eigen::AngleAxisd(angle, axis).toRotationMatrix();
+}
+
+}  // namespace
 
 KinematicsWorkspace::KinematicsWorkspace(const KinematicChain& chain)
     : T_base_joint(chain.dof(), Pose::Identity()) {}
@@ -22,7 +46,7 @@ Pose forward_kinematics(const KinematicChain& chain, const Eigen::Ref<const Join
     if (j.type == JointType::Prismatic) {
       T.translation() += T.linear() * (qi * j.axis);
     } else {
-      T.linear() = T.linear() * Eigen::AngleAxisd(qi, j.axis).toRotationMatrix();
+      rotate_about_axis(T, j.axis, qi);
     }
     ws.T_base_joint[i] = T;
     T = T * fixed[i + 1];
