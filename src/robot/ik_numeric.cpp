@@ -10,6 +10,7 @@
 #include <cmath>
 #include <limits>
 #include <numbers>
+#include <sstream>
 #include <string>
 #include <utility>
 #include <vector>
@@ -50,8 +51,9 @@ Vector3 log_so3(const Eigen::Matrix3d& R) noexcept {
 }
 
 std::string option_error(const char* name, double value, const char* requirement) {
-  return std::string("numeric IK option ") + name + " must be " + requirement + ", got " +
-         std::to_string(value);
+  std::ostringstream out;
+  out << "numeric IK option " << name << " must be " << requirement << ", got " << value;
+  return out.str();
 }
 
 void validate(const NumericIkOptions& o) {
