@@ -48,7 +48,7 @@ target_include_directories(reuleaux PUBLIC
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_link_libraries(reuleaux
   PUBLIC Eigen3::Eigen
-  PRIVATE urdfdom::urdfdom_model tinyxml2::tinyxml2 Threads::Threads)
+  PRIVATE urdfdom::urdfdom_model tinyxml2::tinyxml2 Threads::Threads ${CMAKE_DL_LIBS})
 set_target_properties(reuleaux PROPERTIES POSITION_INDEPENDENT_CODE ON)
 reuleaux_target_warnings(reuleaux)
 reuleaux_target_sanitizers(reuleaux)

@@ -6,6 +6,8 @@ file(GLOB_RECURSE REULEAUX_TEST_SOURCES CONFIGURE_DEPENDS
      ${CMAKE_CURRENT_SOURCE_DIR}/core/*.cpp
      ${CMAKE_CURRENT_SOURCE_DIR}/robot/*.cpp
      ${CMAKE_CURRENT_SOURCE_DIR}/io/*.cpp)
+# Stand-in IKFast solver libraries for the IKFast plugin tests (built below, not into the tests).
+list(FILTER REULEAUX_TEST_SOURCES EXCLUDE REGEX "ikfast_test_solver\\.cpp$")
 add_executable(reuleaux_tests ${REULEAUX_TEST_SOURCES} ${CMAKE_CURRENT_SOURCE_DIR}/support/test_support.cpp ${CMAKE_CURRENT_SOURCE_DIR}/support/planar.cpp)
 target_include_directories(reuleaux_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(reuleaux_tests PRIVATE reuleaux::reuleaux GTest::gtest GTest::gmock GTest::gtest_main)
@@ -14,6 +16,31 @@ target_compile_definitions(reuleaux_tests PRIVATE
   REULEAUX_DATA_DIR="${PROJECT_SOURCE_DIR}/data"
   REULEAUX_SHARED_DIR="${REULEAUX_SHARED_DIR}")
 reuleaux_target_warnings(reuleaux_tests)
+
+# IKFast C API stand-ins: the IKFast 61 interface, the 0x1000004c interface (also with a wrong
+# version string), and a library without ComputeIk.
+foreach(variant v61 v4c mislabelled broken)
+  set(target ikfast_test_solver_${variant})
+  add_library(${target} MODULE ${CMAKE_CURRENT_SOURCE_DIR}/robot/ikfast_test_solver.cpp)
+  target_link_libraries(${target} PRIVATE Eigen3::Eigen)
+  target_compile_features(${target} PRIVATE cxx_std_20)
+  reuleaux_target_warnings(${target})
+  reuleaux_target_sanitizers(${target})
+  if(REULEAUX_SANITIZERS)
+    # The library calls our solution list through its own declaration of the ikfast classes,
+    # a type of another name with the same layout, as every IKFast library does: UBSan's
+    # dynamic-type check would flag that by design.
+    target_compile_options(${target} PRIVATE -fno-sanitize=vptr)
+  endif()
+  add_dependencies(reuleaux_tests ${target})
+  string(TOUPPER ${variant} upper)
+  target_compile_definitions(reuleaux_tests PRIVATE
+    REULEAUX_IKFAST_TEST_SOLVER_${upper}="$<TARGET_FILE:${target}>")
+endforeach()
+target_compile_definitions(ikfast_test_solver_v4c PRIVATE REULEAUX_TEST_IKFAST_NEW_LAYOUT)
+target_compile_definitions(ikfast_test_solver_mislabelled PRIVATE
+  REULEAUX_TEST_IKFAST_NEW_LAYOUT REULEAUX_TEST_IKFAST_MISLABELLED)
+target_compile_definitions(ikfast_test_solver_broken PRIVATE REULEAUX_TEST_IKFAST_NO_COMPUTE_IK)
 reuleaux_target_sanitizers(reuleaux_tests)
 gtest_discover_tests(reuleaux_tests DISCOVERY_TIMEOUT 60)
 
