@@ -14,3 +14,11 @@ foreach(source ${REULEAUX_BENCH_SOURCES})
     REULEAUX_DATA_DIR="${PROJECT_SOURCE_DIR}/data")
   reuleaux_target_warnings(${name})
 endforeach()
+
+# The numeric IK benchmark runs Orocos KDL's position solvers as a baseline (KDL is used only
+# here, never by the library).
+if(TARGET bench_ik_numeric)
+  find_package(orocos_kdl REQUIRED)
+  target_include_directories(bench_ik_numeric SYSTEM PRIVATE ${orocos_kdl_INCLUDE_DIRS})
+  target_link_libraries(bench_ik_numeric PRIVATE ${orocos_kdl_LIBRARIES})
+endif()
