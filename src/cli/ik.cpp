@@ -20,6 +20,7 @@ struct IkArgs {
   RobotArgs robot;
   std::vector<double> pose;  ///< x y z qx qy qz qw
   std::string solver = "auto";
+  std::size_t max_solutions = 16;
 };
 
 Pose pose_from_args(const std::vector<double>& v) {
@@ -45,7 +46,9 @@ int run_ik(const IkArgs& args) {
   const LoadedRobot robot = load_robot(args.robot);
   const KinematicChain chain(robot.model, robot.chain_options);
   const Pose target = pose_from_args(args.pose);
-  const std::unique_ptr<IkSolver> solver = make_ik_solver(chain, args.solver);
+  IkSolverOptions options;
+  options.numeric.max_solutions = args.max_solutions;  // a numeric search stops after this many
+  const std::unique_ptr<IkSolver> solver = make_ik_solver(chain, args.solver, options);
   const std::unique_ptr<IkWorkspace> ws = solver->make_workspace();
   IkResult result;
   solver->solve(target, *ws, result);
@@ -89,6 +92,9 @@ void add_ik_command(CLI::App& app, Action& run) {
       ->expected(7)
       ->required();
   sub->add_option("--ik", args->solver, "IK solver: auto, ur, opw, numeric or ikfast:LIBRARY");
+  sub->add_option("--max-solutions", args->max_solutions,
+                  "Distinct solutions a numeric search looks for before it stops")
+      ->check(CLI::PositiveNumber);
   sub->callback([&run, args] { run = [args] { return run_ik(*args); }; });
 }
 

@@ -60,9 +60,10 @@ std::size_t append_solution(const KinematicChain& chain, const Eigen::Ref<const 
   constexpr double kTwoPi = 2.0 * std::numbers::pi;
   // Per joint: the first equivalent angle at or above the lower limit, and how many equivalents
   // fit below the upper limit. Prismatic joints have exactly one candidate.
-  Eigen::Matrix<double, Eigen::Dynamic, 1, 0, 16, 1> first(n);
-  Eigen::Matrix<int, Eigen::Dynamic, 1, 0, 16, 1> variants(n);
-  Eigen::Matrix<int, Eigen::Dynamic, 1, 0, 16, 1> digit(n);
+  // Fixed-capacity storage: no allocation (chains are limited to kMaxChainDof joints).
+  Eigen::Matrix<double, Eigen::Dynamic, 1, 0, kMaxChainDof, 1> first(n);
+  Eigen::Matrix<int, Eigen::Dynamic, 1, 0, kMaxChainDof, 1> variants(n);
+  Eigen::Matrix<int, Eigen::Dynamic, 1, 0, kMaxChainDof, 1> digit(n);
   for (Eigen::Index i = 0; i < n; ++i) {
     const bool revolute = chain.joints()[static_cast<std::size_t>(i)].type != JointType::Prismatic;
     if (!revolute) {
@@ -87,7 +88,7 @@ std::size_t append_solution(const KinematicChain& chain, const Eigen::Ref<const 
     digit[i] = 0;
   }
   std::size_t added = 0;
-  JointVector candidate(n);
+  Eigen::Matrix<double, Eigen::Dynamic, 1, 0, kMaxChainDof, 1> candidate(n);
   while (true) {
     for (Eigen::Index i = 0; i < n; ++i) {
       candidate[i] = std::clamp(first[i] + kTwoPi * digit[i], lower[i], upper[i]);

@@ -15,7 +15,8 @@ std::vector<std::pair<std::string, AnalyticFit>> analytic_fits(const KinematicCh
   return {{"ur", check_ur_fit(chain)}, {"opw", check_opw_fit(chain)}};
 }
 
-std::unique_ptr<IkSolver> make_ik_solver(const KinematicChain& chain, std::string_view spec) {
+std::unique_ptr<IkSolver> make_ik_solver(const KinematicChain& chain, std::string_view spec,
+                                         const IkSolverOptions& options) {
   constexpr std::string_view kIkfast = "ikfast:";
   if (spec == "auto") {
     if (check_ur_fit(chain).fits) {
@@ -24,7 +25,7 @@ std::unique_ptr<IkSolver> make_ik_solver(const KinematicChain& chain, std::strin
     if (check_opw_fit(chain).fits) {
       return make_opw_solver(chain);
     }
-    return make_numeric_solver(chain);
+    return make_numeric_solver(chain, options.numeric);
   }
   if (spec == "ur") {
     return make_ur_solver(chain);
@@ -33,10 +34,10 @@ std::unique_ptr<IkSolver> make_ik_solver(const KinematicChain& chain, std::strin
     return make_opw_solver(chain);
   }
   if (spec == "numeric") {
-    return make_numeric_solver(chain);
+    return make_numeric_solver(chain, options.numeric);
   }
   if (spec.starts_with(kIkfast) && spec.size() > kIkfast.size()) {
-    return make_ikfast_solver(chain, std::string(spec.substr(kIkfast.size())));
+    return make_ikfast_solver(chain, std::string(spec.substr(kIkfast.size())), options.ikfast);
   }
   throw Error("unknown IK solver '" + std::string(spec) +
               "' (expected auto, ur, opw, numeric or ikfast:LIBRARY)");

@@ -110,6 +110,11 @@ KinematicChain::KinematicChain(const RobotModel& model, const ChainOptions& opti
     }
   }
   fixed_.push_back(pending * T_tip_tool_);
+  if (joints_.size() > static_cast<std::size_t>(kMaxChainDof)) {
+    throw Error(source_ + ": the chain from '" + base_link_ + "' to '" + tip_link_ + "' has " +
+                std::to_string(joints_.size()) + " moving joints; at most " +
+                std::to_string(kMaxChainDof) + " are supported");
+  }
   if (joints_.empty()) {
     throw Error(source_ + ": the chain from '" + base_link_ + "' to '" + tip_link_ +
                 "' has no moving joints");

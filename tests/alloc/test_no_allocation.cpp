@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: BSD-3-Clause
 // Hot paths must not allocate: this test binary counts every operator new call.
 
+#include "reuleaux/io/urdf_loader.hpp"
+#include "reuleaux/robot/ik_factory.hpp"
 #include "reuleaux/robot/kinematics.hpp"
 
 #include "support/planar.hpp"
@@ -54,6 +56,39 @@ TEST(NoAllocation, ForwardKinematicsJacobianAndLinkPoses) {
   auto* p = new std::vector<double>(4);
   EXPECT_GT(g_allocations.load(), probe);
   delete p;
+}
+
+/// Solves FK poses of random configurations with the given solver; after one warm-up round,
+/// the solves must not allocate.
+void expect_solves_do_not_allocate(const std::string& urdf, const std::string& base,
+                                   const std::string& tip, const std::string& spec) {
+  const RobotModel model = io::load_urdf(urdf).model;
+  const KinematicChain chain(model, {base, tip, Pose::Identity(), {}});
+  const auto solver = make_ik_solver(chain, spec);
+  const auto ws = solver->make_workspace();
+  KinematicsWorkspace fk(chain);
+  std::mt19937_64 rng(4);
+  std::vector<Pose> targets;
+  for (int k = 0; k < 50; ++k) {
+    targets.push_back(forward_kinematics(chain, test::random_configuration(chain, rng), fk));
+  }
+  IkResult result;
+  for (const Pose& T : targets) {
+    solver->solve(T, *ws, result);
+  }
+  const long before = g_allocations.load();
+  std::size_t solved = 0;
+  for (const Pose& T : targets) {
+    solver->solve(T, *ws, result);
+    solved += result.count > 0 ? 1U : 0U;
+  }
+  EXPECT_EQ(g_allocations.load() - before, 0) << spec << " on " << urdf;
+  EXPECT_GT(solved, 45U);
+}
+
+TEST(NoAllocation, NumericSolve) {
+  expect_solves_do_not_allocate(test::bundled("robots/arm7/arm7.urdf"), "arm7_link_0",
+                                "arm7_link_ee", "numeric");
 }
 
 }  // namespace

@@ -5,6 +5,8 @@
 /// Choosing an IK solver for a chain from a user's specification.
 
 #include "reuleaux/robot/ik.hpp"
+#include "reuleaux/robot/ik_ikfast.hpp"
+#include "reuleaux/robot/ik_numeric.hpp"
 #include "reuleaux/robot/kinematic_chain.hpp"
 
 #include <memory>
@@ -20,12 +22,19 @@ struct AnalyticFit {
   std::string reason;  ///< why the chain does not fit (empty when it fits)
 };
 
+/// Options passed to the solver families that take them.
+struct IkSolverOptions {
+  NumericIkOptions numeric;
+  IkfastOptions ikfast;
+};
+
 /// A solver for `chain` from a specification: "auto" (the analytic family that fits, else
 /// numeric), "ur", "opw", "numeric" or "ikfast:PATH" (a shared library with the IKFast C API).
 /// Throws reuleaux::Error when the named family does not fit the chain (with the reason) or the
 /// specification is unknown.
 [[nodiscard]] std::unique_ptr<IkSolver> make_ik_solver(const KinematicChain& chain,
-                                                       std::string_view spec);
+                                                       std::string_view spec,
+                                                       const IkSolverOptions& options = {});
 
 /// The analytic families and whether each fits `chain`, for reports such as `reuleaux info`.
 [[nodiscard]] std::vector<std::pair<std::string, AnalyticFit>> analytic_fits(

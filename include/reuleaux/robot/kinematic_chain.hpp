@@ -22,6 +22,9 @@
 
 namespace reuleaux {
 
+/// The most moving joints a chain may have.
+inline constexpr int kMaxChainDof = 64;
+
 struct ChainOptions {
   std::string base_link;  ///< the frame the tool pose is expressed in
   std::string tip_link;   ///< the last link of the chain
