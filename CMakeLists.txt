@@ -29,6 +29,7 @@ find_package(urdfdom REQUIRED)
 find_package(tinyxml2 REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(Threads REQUIRED)
+find_package(yaml-cpp REQUIRED)
 
 if(REULEAUX_ENABLE_CLANG_TIDY)
   find_program(CLANG_TIDY_EXE NAMES clang-tidy REQUIRED)
@@ -39,7 +40,8 @@ endif()
 file(GLOB_RECURSE REULEAUX_LIB_SOURCES CONFIGURE_DEPENDS
      ${PROJECT_SOURCE_DIR}/src/core/*.cpp
      ${PROJECT_SOURCE_DIR}/src/robot/*.cpp
-     ${PROJECT_SOURCE_DIR}/src/io/*.cpp)
+     ${PROJECT_SOURCE_DIR}/src/io/*.cpp
+     ${PROJECT_SOURCE_DIR}/src/analysis/*.cpp)
 add_library(reuleaux ${REULEAUX_LIB_SOURCES})
 add_library(reuleaux::reuleaux ALIAS reuleaux)
 target_compile_features(reuleaux PUBLIC cxx_std_20)
@@ -48,7 +50,7 @@ target_include_directories(reuleaux PUBLIC
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_link_libraries(reuleaux
   PUBLIC Eigen3::Eigen
-  PRIVATE urdfdom::urdfdom_model tinyxml2::tinyxml2 Threads::Threads)
+  PRIVATE urdfdom::urdfdom_model tinyxml2::tinyxml2 yaml-cpp Threads::Threads)
 set_target_properties(reuleaux PROPERTIES POSITION_INDEPENDENT_CODE ON)
 reuleaux_target_warnings(reuleaux)
 reuleaux_target_sanitizers(reuleaux)

@@ -1,0 +1,100 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#pragma once
+
+/// @file
+/// Exact evaluation of one base pose against every task: inverse kinematics, joint limits, a
+/// forward-kinematics check of each solution and every PlacementValidator (self-collision,
+/// scene). This is what every placement method reports: the scores of returned bases come from
+/// here, not from the union map.
+
+#include "reuleaux/analysis/placement_validator.hpp"
+#include "reuleaux/core/base_placement.hpp"
+#include "reuleaux/core/types.hpp"
+#include "reuleaux/robot/ik.hpp"
+#include "reuleaux/robot/kinematic_chain.hpp"
+#include "reuleaux/robot/kinematics.hpp"
+
+#include <cstddef>
+#include <memory>
+#include <vector>
+
+namespace reuleaux {
+
+/// What is placed and what it must reach. Pointers are non-owning and must outlive every call.
+struct PlacementProblem {
+  const KinematicChain* chain = nullptr;  ///< the arm (required)
+  const IkSolver* ik = nullptr;           ///< a solver of `chain` (required)
+  /// The chain's base in the placed frame: identity to place the arm base itself, the arm mount
+  /// transform (KinematicChain::T_root_base()) to place a whole robot by its root link.
+  Pose T_base_chainbase = Pose::Identity();
+  std::vector<Pose> T_world_tasks;  ///< tool poses to reach, world frame
+  std::vector<const PlacementValidator*> validators;  ///< all must accept a solution
+};
+
+/// Throws reuleaux::Error when a required pointer is missing, the solver's DOF differs from the
+/// chain's, there is no task, or a task or the mount transform is not finite.
+void validate_problem(const PlacementProblem& problem);
+
+/// How a task contributes to a base's score.
+enum class TaskScoreKind {
+  Reach,        ///< 1 per reached task (times the best solution's quality)
+  IkSolutions,  ///< distinct valid IK branches / max_branches (times the best quality)
+};
+
+struct EvaluationOptions {
+  ScoreOptions quality;  ///< quality of a solution; no term = 1
+  TaskScoreKind kind = TaskScoreKind::Reach;
+  /// Branch count that scores 1 for TaskScoreKind::IkSolutions (8 for a 6R arm). Solutions
+  /// differing only by 2 pi in revolute joints are one branch.
+  std::size_t max_branches = 8;
+  double fk_tolerance_m = 1e-5;    ///< a solution must reproduce the task within this, m
+  double fk_tolerance_rad = 1e-4;  ///< ... and this, rad
+};
+
+/// Outcome for one task from one base.
+struct TaskReach {
+  bool reached = false;
+  std::size_t solution_count = 0;  ///< valid solutions (within limits, FK-checked, validated)
+  std::size_t branch_count = 0;    ///< distinct modulo 2 pi
+  double quality = 0.0;            ///< best valid solution's quality (0 when not reached)
+  /// The valid solutions (dof x solution_count), best quality first; empty unless requested.
+  Eigen::MatrixXd solutions;
+};
+
+struct BaseEvaluation {
+  Pose T_world_base = Pose::Identity();  ///< the placed frame, world frame
+  std::vector<TaskReach> tasks;          ///< one per task
+  std::size_t reached = 0;               ///< tasks reached
+  std::size_t total_solutions = 0;       ///< valid solutions over all tasks
+  /// 100 * mean over tasks of the task score (0 for unreached tasks), in [0, 100].
+  double score = 0.0;
+  /// Where the base came from: the place-base index of its union-map voxel (-1 for none).
+  double place_base_index = -1.0;
+};
+
+/// Per-thread scratch of evaluate_base().
+struct EvaluationWorkspace {
+  explicit EvaluationWorkspace(const PlacementProblem& problem);
+
+  std::unique_ptr<IkWorkspace> ik;
+  std::vector<std::unique_ptr<ValidityWorkspace>> validators;
+  KinematicsWorkspace kinematics;
+  IkResult result;
+  Jacobian J;
+  std::vector<JointVector> branches;
+  std::vector<double> term_values;
+  std::vector<std::pair<double, Eigen::Index>> ranked;
+};
+
+/// Evaluates the placed frame at `T_world_base` against every task of `problem` (assumed
+/// valid: see validate_problem). Keeps the joint solutions when `keep_solutions`.
+[[nodiscard]] BaseEvaluation evaluate_base(const PlacementProblem& problem, const Pose& T_world_base,
+                                           const EvaluationOptions& options,
+                                           EvaluationWorkspace& ws, bool keep_solutions = false);
+
+/// True when `a` ranks strictly before `b`: more tasks reached, then a higher score; for
+/// TaskScoreKind::IkSolutions the score comes first.
+[[nodiscard]] bool better_base(const BaseEvaluation& a, const BaseEvaluation& b,
+                               TaskScoreKind kind) noexcept;
+
+}  // namespace reuleaux

@@ -1,0 +1,93 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#pragma once
+
+/// @file
+/// Base placement (paper section V): from task poses and an inverse reachability map, the n
+/// best poses for the robot's base. Five methods:
+///  - Pca: floating base; per kept union-map voxel, the voxel centre (or the candidates' mean)
+///    with the average orientation of its candidates (average_orientation()).
+///  - GraspReachability: per kept voxel, the candidate base that reaches the most tasks.
+///  - IkSolution: per kept voxel, the candidate with the most valid IK branches over all tasks
+///    (normalised by EvaluationOptions::max_branches); ranked by that score.
+///  - Vertical: a ground robot; the union map is sliced at the floor (candidates upright within
+///    a tolerance), and each kept voxel is tried with uniformly sampled yaws.
+///  - User: scores the base poses the user gives.
+/// Every returned base is evaluated exactly (evaluate_base()); optionally refined by a local
+/// search; and, with `cover`, a small set of bases that together reach every task is found by
+/// greedy set cover when no single base does.
+
+#include "reuleaux/analysis/base_evaluation.hpp"
+#include "reuleaux/core/reachability_map.hpp"
+#include "reuleaux/core/union_map.hpp"
+
+#include <cstddef>
+#include <optional>
+#include <string_view>
+#include <vector>
+
+namespace reuleaux {
+
+enum class PlacementMethod { Pca, GraspReachability, IkSolution, Vertical, User };
+
+/// "pca", "grasp-reachability", "ik-solution", "vertical", "user".
+[[nodiscard]] std::string_view to_string(PlacementMethod method) noexcept;
+/// The method named `name` (as to_string spells it), or nullopt.
+[[nodiscard]] std::optional<PlacementMethod> parse_placement_method(std::string_view name) noexcept;
+
+struct PlacementOptions {
+  PlacementMethod method = PlacementMethod::Pca;
+  std::size_t n_bases = 5;      ///< n: bases returned
+  std::size_t keep_voxels = 50;  ///< m: union-map voxels searched
+  double resolution_m = 0.0;     ///< union map voxel edge, m; 0 = the inverse map's
+  BaseRegion region;             ///< allowed base positions and yaw
+  /// Vertical: the floor height (m, world frame) and how upright candidates must be.
+  double floor_z_m = 0.0;
+  double floor_tolerance_m = 0.0;  ///< 0 = half the union map resolution
+  double tilt_tolerance_rad = 0.1;
+  std::size_t yaw_samples = 36;  ///< Vertical: yaws tried per voxel, uniform over the yaw range
+  /// Pca: use the mean of the voxel's candidate positions instead of the voxel centre.
+  bool pca_candidate_mean = false;
+  /// GraspReachability / IkSolution: candidates tried per voxel (evenly spread over the voxel's
+  /// candidates, which are ordered by task).
+  std::size_t candidates_per_voxel = 16;
+  std::vector<Pose> user_bases;  ///< User: the bases to score, world frame
+  /// Improve each returned base by a local pattern search over x, y, (z unless Vertical) and
+  /// yaw, within the region (not for User).
+  bool refine = true;
+  /// Also find a small set of bases that together reach every task (greedy set cover).
+  bool cover = false;
+  std::size_t max_cover_bases = 8;
+  EvaluationOptions evaluation;  ///< kind is set to IkSolutions by the IkSolution method
+  std::size_t threads = 0;       ///< 0 = hardware concurrency; results do not depend on it
+};
+
+/// What the union map looked like (empty for the User method).
+struct UnionMapSummary {
+  double resolution_m = 0.0;
+  std::size_t candidates = 0;
+  std::size_t occupied_voxels = 0;
+  std::size_t kept_voxels = 0;
+  std::size_t best_voxel_tasks = 0;  ///< tasks contributing to the best voxel
+};
+
+struct PlacementResult {
+  PlacementMethod method = PlacementMethod::Pca;
+  /// The best bases, best first (at most n), each evaluated with its joint solutions.
+  std::vector<BaseEvaluation> bases;
+  /// With `cover`: bases that together reach every reachable task (first = bases.front() when
+  /// it already reaches all), each evaluated against every task with its solutions.
+  std::vector<BaseEvaluation> cover;
+  /// With `cover`: tasks that no base of the cover reaches.
+  std::vector<std::size_t> uncovered_tasks;
+  UnionMapSummary union_map;
+  std::size_t bases_evaluated = 0;  ///< exact evaluations made (search included)
+};
+
+/// Runs `options.method`. The inverse map `irm` is not used by the User method (pass any
+/// map). Throws reuleaux::Error on an invalid problem (validate_problem), an invalid map, or
+/// invalid options (n or m of 0, no user bases for User, no yaw sample, max_branches of 0).
+[[nodiscard]] PlacementResult place_base(const PlacementProblem& problem,
+                                         const ReachabilityMap& irm,
+                                         const PlacementOptions& options);
+
+}  // namespace reuleaux

@@ -1,0 +1,134 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#pragma once
+
+/// @file
+/// The union map (paper section V, eq. 4-5): every task pose composed with every pose of an
+/// inverse reachability map gives a candidate base pose,
+///   T_world_base = T_world_task * T_tool_armbase * T_armbase_base,
+/// where T_tool_armbase is an inverse-map pose (the chain base in the tool frame) and
+/// T_armbase_base places the frame being positioned (identity for the arm base itself, the inverse
+/// of the arm mount transform for a whole robot). Candidates are binned into the voxels of a grid
+/// laid around the tasks (their bounding box grown by the inverse map's extent), not around the
+/// world origin, so tasks anywhere in the world keep all their candidates.
+///
+/// Voxels are ranked by how many distinct tasks contributed candidates to them (a voxel reached
+/// from every task is a base from which every task is likely reachable), then by the number of
+/// candidates. The place-base index of a voxel is 100 (n - n_min) / (n_max - n_min) over the
+/// candidate counts n of all occupied voxels (paper eq. 3, as the original tool computes it).
+
+#include "reuleaux/core/reachability_map.hpp"
+#include "reuleaux/core/types.hpp"
+
+#include <cstddef>
+#include <cstdint>
+#include <limits>
+#include <numbers>
+#include <vector>
+
+namespace reuleaux {
+
+/// Where candidate bases may lie. Every bound is inclusive; the default allows everything.
+struct BaseRegion {
+  /// Lower corner of the allowed base positions, m, world frame.
+  Vector3 lower = Vector3::Constant(-std::numeric_limits<double>::infinity());
+  /// Upper corner of the allowed base positions, m, world frame.
+  Vector3 upper = Vector3::Constant(std::numeric_limits<double>::infinity());
+  /// Allowed yaw of the base (heading of its x axis projected on the world xy plane), rad.
+  /// The range wraps: min > max means [min, pi] u [-pi, max].
+  double yaw_min_rad = -std::numbers::pi;
+  double yaw_max_rad = std::numbers::pi;
+
+  /// True when the yaw range is the whole circle.
+  [[nodiscard]] bool full_yaw() const noexcept {
+    return yaw_max_rad - yaw_min_rad >= 2.0 * std::numbers::pi - 1e-12;
+  }
+  /// True when `yaw_rad` (any value; wrapped to (-pi, pi]) lies in the yaw range.
+  [[nodiscard]] bool contains_yaw(double yaw_rad) const noexcept;
+  /// True when `p` lies inside the position bounds.
+  [[nodiscard]] bool contains(const Vector3& p) const noexcept {
+    return (p.array() >= lower.array()).all() && (p.array() <= upper.array()).all();
+  }
+};
+
+/// Keeps only candidates that stand upright on a floor plane (a ground robot, paper's
+/// VerticalRobotModel): the union map becomes a 2-D slice at the floor height.
+struct FloorConstraint {
+  bool enabled = false;
+  double z_m = 0.0;  ///< floor height in the world frame, m
+  /// How far a candidate base may lie from the floor, m; 0 means half the union map resolution.
+  double tolerance_m = 0.0;
+  /// How far the candidate's z axis may tilt from the world z axis, rad.
+  double tilt_tolerance_rad = 0.1;
+};
+
+struct UnionMapOptions {
+  /// Voxel edge of the union map, m; 0 means the inverse map's resolution.
+  double resolution_m = 0.0;
+  /// How many of the best voxels to keep (the paper's m).
+  std::size_t keep_voxels = 50;
+  /// The placed frame in the chain's base frame (eq. 5's T_armbase_robotbase); identity to
+  /// place the arm base itself.
+  Pose T_armbase_base = Pose::Identity();
+  BaseRegion region;
+  FloorConstraint floor;
+  /// Worker threads; 0 means std::thread::hardware_concurrency(). Results do not depend on it.
+  std::size_t threads = 0;
+  /// Refuse grids larger than this many voxels (the grid is dense); split far-apart tasks or
+  /// choose a coarser resolution instead.
+  std::size_t max_grid_voxels = std::size_t{1} << 25;
+};
+
+/// One candidate base in a kept voxel.
+struct UnionCandidate {
+  std::uint32_t task = 0;      ///< index into the task poses
+  std::uint32_t irm_pose = 0;  ///< index into the inverse map's poses
+  Vector3 position = Vector3::Zero();                               ///< m, world frame
+  Eigen::Quaterniond orientation = Eigen::Quaterniond::Identity();  ///< world frame
+
+  [[nodiscard]] Pose pose() const {
+    Pose T = Pose::Identity();
+    T.linear() = orientation.toRotationMatrix();
+    T.translation() = position;
+    return T;
+  }
+};
+
+struct UnionVoxel {
+  Eigen::Vector3i index = Eigen::Vector3i::Zero();  ///< cell in the union map's grid
+  Vector3 centre = Vector3::Zero();                 ///< m, world frame
+  std::size_t candidate_count = 0;                  ///< n: candidates in the voxel
+  double place_base_index = 0.0;                    ///< 100 (n - n_min) / (n_max - n_min)
+  std::vector<std::uint32_t> tasks;                 ///< tasks with candidates here, ascending
+  std::vector<UnionCandidate> candidates;           ///< ordered by task, then inverse-map pose
+};
+
+struct UnionMap {
+  Vector3 origin = Vector3::Zero();  ///< m: corner of cell (0, 0, 0)
+  double resolution_m = 0.0;
+  Eigen::Vector3i dims = Eigen::Vector3i::Zero();  ///< cells per axis
+  std::size_t task_count = 0;
+  std::size_t candidate_count = 0;  ///< candidates that passed the region and floor filters
+  std::size_t occupied_voxels = 0;
+  std::size_t min_count = 0;  ///< n_min over the occupied voxels
+  std::size_t max_count = 0;  ///< n_max over the occupied voxels
+  /// The kept voxels, best first: most tasks, then most candidates, then lowest cell.
+  std::vector<UnionVoxel> voxels;
+
+  /// Centre of cell `index`, m, world frame.
+  [[nodiscard]] Vector3 centre(const Eigen::Vector3i& index) const noexcept {
+    return origin + (index.cast<double>().array() + 0.5).matrix() * resolution_m;
+  }
+};
+
+/// Builds the union map of the task poses `T_world_tasks` and the inverse map `irm`.
+/// Throws reuleaux::Error when the map is not an inverse reachability map, has no poses, when
+/// there are no tasks, when a resolution is not positive, when the constraints leave no room for
+/// a grid, or when the grid would exceed `max_grid_voxels`. A task set that produces no
+/// candidate is a valid result with no voxels.
+[[nodiscard]] UnionMap build_union_map(const std::vector<Pose>& T_world_tasks,
+                                       const ReachabilityMap& irm, const UnionMapOptions& options);
+
+/// Yaw of a pose: heading of its x axis projected on the world xy plane, rad in (-pi, pi].
+[[nodiscard]] double yaw_of(const Eigen::Matrix3d& R_world_frame) noexcept;
+
+}  // namespace reuleaux

@@ -1,0 +1,189 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#include "reuleaux/analysis/base_evaluation.hpp"
+
+#include "reuleaux/core/error.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+#include <string>
+
+namespace reuleaux {
+
+namespace {
+
+bool finite(const Pose& T) { return T.matrix().allFinite(); }
+
+// Yoshikawa's measure for any chain: the product of the Jacobian's singular values, i.e.
+// sqrt(det(J J^T)) with 6 or more joints and sqrt(det(J^T J)) with fewer.
+double manipulability_any(const Jacobian& J) {
+  if (J.cols() >= 6) {
+    return manipulability(J);
+  }
+  const double det = (J.transpose() * J).determinant();
+  return det > 0.0 ? std::sqrt(det) : 0.0;
+}
+
+double wrap(double a) {
+  const double two_pi = 2.0 * std::numbers::pi;
+  a = std::fmod(a + std::numbers::pi, two_pi);
+  if (a < 0.0) {
+    a += two_pi;
+  }
+  return a - std::numbers::pi;
+}
+
+}  // namespace
+
+void validate_problem(const PlacementProblem& problem) {
+  if (problem.chain == nullptr) {
+    throw Error("base placement: no kinematic chain given");
+  }
+  if (problem.ik == nullptr) {
+    throw Error("base placement: no IK solver given");
+  }
+  if (problem.ik->dof() != problem.chain->dof()) {
+    throw Error("base placement: the IK solver has " + std::to_string(problem.ik->dof()) +
+                " joints but the chain has " + std::to_string(problem.chain->dof()));
+  }
+  if (problem.T_world_tasks.empty()) {
+    throw Error("base placement: no task poses");
+  }
+  for (std::size_t i = 0; i < problem.T_world_tasks.size(); ++i) {
+    if (!finite(problem.T_world_tasks[i])) {
+      throw Error("base placement: task " + std::to_string(i) + " has a non-finite pose");
+    }
+  }
+  if (!finite(problem.T_base_chainbase)) {
+    throw Error("base placement: the mount transform is not finite");
+  }
+  for (const PlacementValidator* v : problem.validators) {
+    if (v == nullptr) {
+      throw Error("base placement: a validator is missing (null)");
+    }
+  }
+}
+
+EvaluationWorkspace::EvaluationWorkspace(const PlacementProblem& problem)
+    : ik(problem.ik->make_workspace()),
+      kinematics(*problem.chain),
+      J(6, static_cast<Eigen::Index>(problem.chain->dof())) {
+  for (const PlacementValidator* v : problem.validators) {
+    validators.push_back(v->make_workspace());
+  }
+}
+
+BaseEvaluation evaluate_base(const PlacementProblem& problem, const Pose& T_world_base,
+                             const EvaluationOptions& options, EvaluationWorkspace& ws,
+                             bool keep_solutions) {
+  const KinematicChain& chain = *problem.chain;
+  const auto dof = static_cast<Eigen::Index>(chain.dof());
+  BaseEvaluation out;
+  out.T_world_base = T_world_base;
+  out.tasks.resize(problem.T_world_tasks.size());
+  const Pose T_chainbase_world = (T_world_base * problem.T_base_chainbase).inverse();
+  const double reach = chain.reach_radius() + 1e-9;
+  double total = 0.0;
+
+  for (std::size_t i = 0; i < problem.T_world_tasks.size(); ++i) {
+    TaskReach& task = out.tasks[i];
+    const Pose T_base_tool = T_chainbase_world * problem.T_world_tasks[i];
+    if (T_base_tool.translation().norm() > reach) {
+      continue;  // beyond any configuration: no need to ask the solver
+    }
+    problem.ik->solve(T_base_tool, *ws.ik, ws.result);
+    ws.branches.clear();
+    ws.ranked.clear();
+    for (std::size_t k = 0; k < ws.result.count; ++k) {
+      const auto q = ws.result.solution(k);
+      if (!chain.within_limits(q, 1e-9)) {
+        continue;
+      }
+      // Trust no solver blindly: the solution must reproduce the task pose.
+      const Pose T_fk = forward_kinematics(chain, q, ws.kinematics);
+      const double dp = (T_fk.translation() - T_base_tool.translation()).norm();
+      const double dr =
+          Eigen::AngleAxisd(T_fk.linear().transpose() * T_base_tool.linear()).angle();
+      if (!(dp <= options.fk_tolerance_m) || !(std::abs(dr) <= options.fk_tolerance_rad)) {
+        continue;
+      }
+      bool valid = true;
+      for (std::size_t v = 0; v < problem.validators.size() && valid; ++v) {
+        valid = problem.validators[v]->is_valid(T_world_base, q, *ws.validators[v]);
+      }
+      if (!valid) {
+        continue;
+      }
+      ws.term_values.clear();
+      for (const ScoreTerm& term : options.quality.terms) {
+        if (term.metric == SolutionMetric::Manipulability) {
+          jacobian(chain, ws.kinematics, ws.J);
+          ws.term_values.push_back(manipulability_any(ws.J));
+        } else {
+          ws.term_values.push_back(
+              joint_limit_distance(q, chain.lower_limits(), chain.upper_limits()));
+        }
+      }
+      ws.ranked.emplace_back(combine_scores(ws.term_values, options.quality),
+                             static_cast<Eigen::Index>(k));
+      JointVector w = q;
+      for (Eigen::Index j = 0; j < dof; ++j) {
+        if (chain.joints()[static_cast<std::size_t>(j)].type != JointType::Prismatic) {
+          w[j] = wrap(w[j]);
+        }
+      }
+      const bool is_new = std::none_of(ws.branches.begin(), ws.branches.end(), [&](const auto& b) {
+        JointVector d = (b - w).cwiseAbs();
+        for (Eigen::Index j = 0; j < dof; ++j) {
+          d[j] = std::min(d[j], 2.0 * std::numbers::pi - d[j]);
+        }
+        return d.maxCoeff() <= 1e-6;
+      });
+      if (is_new) {
+        ws.branches.push_back(std::move(w));
+      }
+    }
+    if (ws.ranked.empty()) {
+      continue;
+    }
+    std::stable_sort(ws.ranked.begin(), ws.ranked.end(),
+                     [](const auto& a, const auto& b) { return a.first > b.first; });
+    task.reached = true;
+    task.solution_count = ws.ranked.size();
+    task.branch_count = ws.branches.size();
+    task.quality = ws.ranked.front().first;
+    if (keep_solutions) {
+      task.solutions.resize(dof, static_cast<Eigen::Index>(ws.ranked.size()));
+      for (std::size_t r = 0; r < ws.ranked.size(); ++r) {
+        task.solutions.col(static_cast<Eigen::Index>(r)) =
+            ws.result.solutions.col(ws.ranked[r].second);
+      }
+    }
+    ++out.reached;
+    out.total_solutions += task.solution_count;
+    const double base_score =
+        options.kind == TaskScoreKind::IkSolutions
+            ? static_cast<double>(std::min(task.branch_count, options.max_branches)) /
+                  static_cast<double>(std::max<std::size_t>(1, options.max_branches))
+            : 1.0;
+    total += base_score * task.quality;
+  }
+  out.score = 100.0 * total / static_cast<double>(std::max<std::size_t>(1, out.tasks.size()));
+  return out;
+}
+
+bool better_base(const BaseEvaluation& a, const BaseEvaluation& b, TaskScoreKind kind) noexcept {
+  constexpr double kEps = 1e-9;
+  if (kind == TaskScoreKind::IkSolutions) {
+    if (std::abs(a.score - b.score) > kEps) {
+      return a.score > b.score;
+    }
+    return a.reached > b.reached;
+  }
+  if (a.reached != b.reached) {
+    return a.reached > b.reached;
+  }
+  return a.score > b.score + kEps;
+}
+
+}  // namespace reuleaux

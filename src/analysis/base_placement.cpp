@@ -1,0 +1,373 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#include "reuleaux/analysis/base_placement.hpp"
+
+#include "reuleaux/core/error.hpp"
+
+#include "../core/parallel_for.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <memory>
+#include <numbers>
+#include <string>
+
+namespace reuleaux {
+
+std::string_view to_string(PlacementMethod method) noexcept {
+  switch (method) {
+    case PlacementMethod::Pca:
+      return "pca";
+    case PlacementMethod::GraspReachability:
+      return "grasp-reachability";
+    case PlacementMethod::IkSolution:
+      return "ik-solution";
+    case PlacementMethod::Vertical:
+      return "vertical";
+    case PlacementMethod::User:
+      return "user";
+  }
+  return "?";
+}
+
+std::optional<PlacementMethod> parse_placement_method(std::string_view name) noexcept {
+  for (const PlacementMethod m :
+       {PlacementMethod::Pca, PlacementMethod::GraspReachability, PlacementMethod::IkSolution,
+        PlacementMethod::Vertical, PlacementMethod::User}) {
+    if (to_string(m) == name) {
+      return m;
+    }
+  }
+  return std::nullopt;
+}
+
+namespace {
+
+// One evaluation workspace per worker thread, shared by every stage of a placement run (a
+// workspace depends on the chain, solver and validators, not on the tasks).
+struct Workers {
+  std::size_t count = 1;
+  std::vector<std::unique_ptr<EvaluationWorkspace>> ws;
+};
+
+struct Search {
+  const PlacementOptions* options = nullptr;
+  EvaluationOptions evaluation;
+  Workers* workers = nullptr;
+  std::size_t evaluated = 0;
+  double resolution = 0.0;  // of the union map (for the refinement step)
+};
+
+std::vector<BaseEvaluation> evaluate_all(const PlacementProblem& problem,
+                                         const std::vector<Pose>& bases, Search& s,
+                                         bool keep_solutions = false) {
+  std::vector<BaseEvaluation> out(bases.size());
+  detail::parallel_for(bases.size(), s.workers->count, 4, [&](std::size_t w, std::size_t i) {
+    out[i] = evaluate_base(problem, bases[i], s.evaluation, *s.workers->ws[w], keep_solutions);
+  });
+  s.evaluated += bases.size();
+  return out;
+}
+
+double circular_mean_yaw(const UnionVoxel& voxel) {
+  double c = 0.0;
+  double sn = 0.0;
+  for (const UnionCandidate& cand : voxel.candidates) {
+    const double yaw = yaw_of(cand.orientation.toRotationMatrix());
+    c += std::cos(yaw);
+    sn += std::sin(yaw);
+  }
+  return std::atan2(sn, c);
+}
+
+// The method's pool of evaluated bases, best first, one per union-map voxel (or per user base).
+std::vector<BaseEvaluation> search(const PlacementProblem& problem, const ReachabilityMap& irm,
+                                   Search& s, UnionMapSummary* summary) {
+  const PlacementOptions& opt = *s.options;
+  std::vector<BaseEvaluation> pool;
+  if (opt.method == PlacementMethod::User) {
+    pool = evaluate_all(problem, opt.user_bases, s);
+  } else {
+    UnionMapOptions umo;
+    umo.resolution_m = opt.resolution_m;
+    umo.keep_voxels = opt.keep_voxels;
+    umo.T_armbase_base = problem.T_base_chainbase.inverse();
+    umo.region = opt.region;
+    umo.threads = opt.threads;
+    if (opt.method == PlacementMethod::Vertical) {
+      umo.floor.enabled = true;
+      umo.floor.z_m = opt.floor_z_m;
+      umo.floor.tolerance_m = opt.floor_tolerance_m;
+      umo.floor.tilt_tolerance_rad = opt.tilt_tolerance_rad;
+    }
+    const UnionMap um = build_union_map(problem.T_world_tasks, irm, umo);
+    s.resolution = um.resolution_m;
+    if (summary != nullptr) {
+      summary->resolution_m = um.resolution_m;
+      summary->candidates = um.candidate_count;
+      summary->occupied_voxels = um.occupied_voxels;
+      summary->kept_voxels = um.voxels.size();
+      summary->best_voxel_tasks = um.voxels.empty() ? 0 : um.voxels.front().tasks.size();
+    }
+
+    std::vector<Pose> bases;
+    std::vector<std::size_t> group;  // voxel of each base
+    for (std::size_t v = 0; v < um.voxels.size(); ++v) {
+      const UnionVoxel& vox = um.voxels[v];
+      switch (opt.method) {
+        case PlacementMethod::Pca: {
+          std::vector<Eigen::Quaterniond> q;
+          q.reserve(vox.candidates.size());
+          Vector3 mean = Vector3::Zero();
+          for (const UnionCandidate& c : vox.candidates) {
+            q.push_back(c.orientation);
+            mean += c.position;
+          }
+          mean /= static_cast<double>(std::max<std::size_t>(1, vox.candidates.size()));
+          Pose T = Pose::Identity();
+          T.linear() = average_orientation(q).toRotationMatrix();
+          T.translation() = opt.pca_candidate_mean ? mean : vox.centre;
+          bases.push_back(T);
+          group.push_back(v);
+          break;
+        }
+        case PlacementMethod::GraspReachability:
+        case PlacementMethod::IkSolution: {
+          const std::size_t n = vox.candidates.size();
+          const std::size_t take = std::min(n, std::max<std::size_t>(1, opt.candidates_per_voxel));
+          for (std::size_t k = 0; k < take; ++k) {
+            bases.push_back(vox.candidates[k * n / take].pose());
+            group.push_back(v);
+          }
+          break;
+        }
+        case PlacementMethod::Vertical: {
+          const double two_pi = 2.0 * std::numbers::pi;
+          const bool full = opt.region.full_yaw();
+          double lo = opt.region.yaw_min_rad;
+          double width = full ? two_pi : opt.region.yaw_max_rad - opt.region.yaw_min_rad;
+          if (!full && width < 0.0) {
+            width += two_pi;
+          }
+          const std::size_t n = opt.yaw_samples;
+          for (std::size_t k = 0; k < n; ++k) {
+            const double yaw =
+                full ? lo + width * static_cast<double>(k) / static_cast<double>(n)
+                     : lo + width * (n == 1 ? 0.5
+                                            : static_cast<double>(k) / static_cast<double>(n - 1));
+            bases.push_back(upright_pose(vox.centre.x(), vox.centre.y(), opt.floor_z_m, yaw));
+            group.push_back(v);
+          }
+          // Also the candidates' own mean heading, which the map says works for many tasks.
+          const double mean_yaw = circular_mean_yaw(vox);
+          if (opt.region.contains_yaw(mean_yaw)) {
+            bases.push_back(upright_pose(vox.centre.x(), vox.centre.y(), opt.floor_z_m, mean_yaw));
+            group.push_back(v);
+          }
+          break;
+        }
+        case PlacementMethod::User:
+          break;
+      }
+    }
+    std::vector<BaseEvaluation> all = evaluate_all(problem, bases, s);
+    pool.resize(um.voxels.size());
+    std::vector<bool> filled(um.voxels.size(), false);
+    for (std::size_t i = 0; i < all.size(); ++i) {
+      const std::size_t v = group[i];
+      if (!filled[v] || better_base(all[i], pool[v], s.evaluation.kind)) {
+        pool[v] = std::move(all[i]);
+        pool[v].place_base_index = um.voxels[v].place_base_index;
+        filled[v] = true;
+      }
+    }
+  }
+  std::stable_sort(pool.begin(), pool.end(), [&](const BaseEvaluation& a, const BaseEvaluation& b) {
+    return better_base(a, b, s.evaluation.kind);
+  });
+  return pool;
+}
+
+bool allowed(const Pose& T, const PlacementOptions& opt) {
+  return opt.region.contains(T.translation()) && opt.region.contains_yaw(yaw_of(T.linear()));
+}
+
+// Local pattern search around one base: x, y, z (not on the floor) and yaw about the world z
+// axis, steps halving from half a voxel; a move is taken only when it ranks better.
+BaseEvaluation refine(const PlacementProblem& problem, BaseEvaluation best, const Search& s,
+                      EvaluationWorkspace& ws, std::size_t& evaluated) {
+  const PlacementOptions& opt = *s.options;
+  const bool floor = opt.method == PlacementMethod::Vertical;
+  double step_p = 0.5 * s.resolution;
+  double step_yaw = std::numbers::pi / static_cast<double>(std::max<std::size_t>(4, opt.yaw_samples));
+  const int dims = floor ? 3 : 4;  // x, y, [z,] yaw
+  for (int level = 0; level < 3; ++level) {
+    for (int iter = 0; iter < 8; ++iter) {
+      bool improved = false;
+      for (int d = 0; d < dims; ++d) {
+        for (const double sign : {1.0, -1.0}) {
+          Pose T = best.T_world_base;
+          const bool yaw = d == dims - 1;
+          if (yaw) {
+            T.linear() = Eigen::AngleAxisd(sign * step_yaw, Vector3::UnitZ()).toRotationMatrix() *
+                         T.linear();
+          } else {
+            T.translation()[d] += sign * step_p;
+          }
+          if (!allowed(T, opt)) {
+            continue;
+          }
+          BaseEvaluation e = evaluate_base(problem, T, s.evaluation, ws);
+          ++evaluated;
+          if (better_base(e, best, s.evaluation.kind)) {
+            e.place_base_index = best.place_base_index;
+            best = std::move(e);
+            improved = true;
+          }
+        }
+      }
+      if (!improved) {
+        break;
+      }
+    }
+    step_p *= 0.5;
+    step_yaw *= 0.5;
+  }
+  return best;
+}
+
+// The n best of the method's pool, refined and evaluated with their joint solutions.
+std::vector<BaseEvaluation> best_bases(const PlacementProblem& problem, const ReachabilityMap& irm,
+                                       Search& s, std::size_t n, UnionMapSummary* summary) {
+  std::vector<BaseEvaluation> pool = search(problem, irm, s, summary);
+  pool.resize(std::min(n, pool.size()));
+  const PlacementOptions& opt = *s.options;
+  if (opt.refine && opt.method != PlacementMethod::User && s.resolution > 0.0) {
+    std::vector<std::size_t> counts(pool.size(), 0);
+    detail::parallel_for(pool.size(), s.workers->count, 1, [&](std::size_t w, std::size_t i) {
+      pool[i] = refine(problem, std::move(pool[i]), s, *s.workers->ws[w], counts[i]);
+    });
+    for (const std::size_t c : counts) {
+      s.evaluated += c;
+    }
+  }
+  std::vector<Pose> poses;
+  std::vector<double> pbi;
+  for (const BaseEvaluation& b : pool) {
+    poses.push_back(b.T_world_base);
+    pbi.push_back(b.place_base_index);
+  }
+  std::vector<BaseEvaluation> out = evaluate_all(problem, poses, s, true);
+  for (std::size_t i = 0; i < out.size(); ++i) {
+    out[i].place_base_index = pbi[i];
+  }
+  std::stable_sort(out.begin(), out.end(), [&](const BaseEvaluation& a, const BaseEvaluation& b) {
+    return better_base(a, b, s.evaluation.kind);
+  });
+  return out;
+}
+
+void validate_options(const PlacementOptions& opt) {
+  if (opt.n_bases == 0) {
+    throw Error("base placement: the number of bases n must be >= 1");
+  }
+  if (opt.keep_voxels == 0) {
+    throw Error("base placement: the number of voxels searched m must be >= 1");
+  }
+  if (opt.method == PlacementMethod::Vertical && opt.yaw_samples == 0) {
+    throw Error("base placement: the vertical method needs at least one yaw sample");
+  }
+  if (opt.method == PlacementMethod::User && opt.user_bases.empty()) {
+    throw Error("base placement: the user method needs base poses to score");
+  }
+  if (opt.evaluation.max_branches == 0) {
+    throw Error("base placement: max_branches must be >= 1");
+  }
+  if ((opt.region.lower.array() > opt.region.upper.array()).any()) {
+    throw Error("base placement: the base region's lower corner exceeds its upper corner");
+  }
+  for (std::size_t i = 0; i < opt.user_bases.size(); ++i) {
+    if (!opt.user_bases[i].matrix().allFinite()) {
+      throw Error("base placement: user base " + std::to_string(i) + " is not finite");
+    }
+  }
+}
+
+}  // namespace
+
+PlacementResult place_base(const PlacementProblem& problem, const ReachabilityMap& irm,
+                           const PlacementOptions& options) {
+  validate_problem(problem);
+  validate_options(options);
+  Workers workers;
+  workers.count = detail::worker_count(options.threads, std::size_t{1} << 20);
+  for (std::size_t w = 0; w < workers.count; ++w) {
+    workers.ws.push_back(std::make_unique<EvaluationWorkspace>(problem));
+  }
+  Search s;
+  s.options = &options;
+  s.evaluation = options.evaluation;
+  if (options.method == PlacementMethod::IkSolution) {
+    s.evaluation.kind = TaskScoreKind::IkSolutions;
+  }
+  s.workers = &workers;
+
+  PlacementResult result;
+  result.method = options.method;
+  result.bases = best_bases(problem, irm, s, options.n_bases, &result.union_map);
+
+  const std::size_t task_count = problem.T_world_tasks.size();
+  if (options.cover) {
+    if (!result.bases.empty() && result.bases.front().reached == task_count) {
+      result.cover.push_back(result.bases.front());
+    } else {
+      // Greedy set cover with the method as the oracle: each round places a base for the tasks
+      // still uncovered, and keeps the best one found.
+      std::vector<std::size_t> uncovered(task_count);
+      for (std::size_t i = 0; i < task_count; ++i) {
+        uncovered[i] = i;
+      }
+      std::vector<Pose> chosen;
+      while (!uncovered.empty() && chosen.size() < options.max_cover_bases) {
+        PlacementProblem sub = problem;
+        sub.T_world_tasks.clear();
+        for (const std::size_t i : uncovered) {
+          sub.T_world_tasks.push_back(problem.T_world_tasks[i]);
+        }
+        const std::vector<BaseEvaluation> round = best_bases(sub, irm, s, 1, nullptr);
+        if (round.empty() || round.front().reached == 0) {
+          break;
+        }
+        chosen.push_back(round.front().T_world_base);
+        std::vector<std::size_t> left;
+        for (std::size_t k = 0; k < uncovered.size(); ++k) {
+          if (!round.front().tasks[k].reached) {
+            left.push_back(uncovered[k]);
+          }
+        }
+        uncovered = std::move(left);
+      }
+      // Evaluate the chosen bases against every task and drop any that the others make
+      // redundant.
+      std::vector<BaseEvaluation> full = evaluate_all(problem, chosen, s, true);
+      std::vector<std::vector<std::size_t>> sets(full.size());
+      std::vector<double> priority(full.size());
+      for (std::size_t b = 0; b < full.size(); ++b) {
+        for (std::size_t i = 0; i < task_count; ++i) {
+          if (full[b].tasks[i].reached) {
+            sets[b].push_back(i);
+          }
+        }
+        priority[b] = full[b].score;
+      }
+      const SetCover sc = greedy_set_cover(sets, task_count, priority);
+      for (const std::size_t b : sc.chosen) {
+        result.cover.push_back(std::move(full[b]));
+      }
+      result.uncovered_tasks = sc.uncovered;
+    }
+  }
+  result.bases_evaluated = s.evaluated;
+  return result;
+}
+
+}  // namespace reuleaux

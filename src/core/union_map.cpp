@@ -1,0 +1,341 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#include "reuleaux/core/union_map.hpp"
+
+#include "reuleaux/core/error.hpp"
+
+#include "parallel_for.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <numeric>
+#include <string>
+
+namespace reuleaux {
+
+bool BaseRegion::contains_yaw(double yaw_rad) const noexcept {
+  if (full_yaw()) {
+    return true;
+  }
+  const double two_pi = 2.0 * std::numbers::pi;
+  // Measure the yaw from yaw_min going counter-clockwise and compare with the range's width.
+  const double width = yaw_max_rad >= yaw_min_rad ? yaw_max_rad - yaw_min_rad
+                                                  : yaw_max_rad - yaw_min_rad + two_pi;
+  double d = std::fmod(yaw_rad - yaw_min_rad, two_pi);
+  if (d < 0.0) {
+    d += two_pi;
+  }
+  return d <= width + 1e-12 || d >= two_pi - 1e-12;
+}
+
+double yaw_of(const Eigen::Matrix3d& R_world_frame) noexcept {
+  return std::atan2(R_world_frame(1, 0), R_world_frame(0, 0));
+}
+
+namespace {
+
+constexpr std::uint32_t kNoVoxel = 0xFFFFFFFFU;
+// Upper bound on the keys held at once (4 bytes each): larger problems run in task batches.
+constexpr std::size_t kMaxKeys = std::size_t{1} << 26;
+
+struct InversePoses {
+  std::vector<Vector3> position;  // the placed base in the tool frame
+  std::vector<Vector3> x_axis;
+  std::vector<Vector3> z_axis;
+  std::vector<Eigen::Quaterniond> orientation;
+  double extent = 0.0;  // max |position|
+};
+
+InversePoses compose_inverse_poses(const ReachabilityMap& irm, const Pose& T_armbase_base) {
+  InversePoses out;
+  const std::size_t n = irm.poses.size();
+  out.position.resize(n);
+  out.x_axis.resize(n);
+  out.z_axis.resize(n);
+  out.orientation.resize(n);
+  for (std::size_t j = 0; j < n; ++j) {
+    const Pose T_tool_base = irm.poses[j].pose() * T_armbase_base;
+    out.position[j] = T_tool_base.translation();
+    out.x_axis[j] = T_tool_base.linear().col(0);
+    out.z_axis[j] = T_tool_base.linear().col(2);
+    out.orientation[j] = Eigen::Quaterniond(T_tool_base.linear()).normalized();
+    out.extent = std::max(out.extent, out.position[j].norm());
+  }
+  return out;
+}
+
+struct Grid {
+  Vector3 origin = Vector3::Zero();
+  Eigen::Vector3i dims = Eigen::Vector3i::Zero();
+  double resolution = 0.0;
+  bool floor = false;
+
+  [[nodiscard]] std::size_t size() const noexcept {
+    return static_cast<std::size_t>(dims.x()) * static_cast<std::size_t>(dims.y()) *
+           static_cast<std::size_t>(dims.z());
+  }
+  [[nodiscard]] Eigen::Vector3i cell(std::uint32_t key) const noexcept {
+    const auto nx = static_cast<std::uint32_t>(dims.x());
+    const auto ny = static_cast<std::uint32_t>(dims.y());
+    return {static_cast<int>(key % nx), static_cast<int>((key / nx) % ny),
+            static_cast<int>(key / (nx * ny))};
+  }
+};
+
+// Everything one candidate-key pass needs, shared read-only by the workers.
+struct KeyContext {
+  const std::vector<Pose>* tasks = nullptr;
+  const InversePoses* irm = nullptr;
+  const UnionMapOptions* options = nullptr;
+  Grid grid;
+  double floor_tolerance = 0.0;
+  double min_up = 0.0;  // cos(tilt tolerance)
+  bool check_region = false;
+  bool check_yaw = false;
+};
+
+// Voxel key of every candidate of task t, written to keys[0, P).
+void task_keys(const KeyContext& c, std::size_t t, std::uint32_t* keys) noexcept {
+  const Pose& T = (*c.tasks)[t];
+  const Eigen::Matrix3d R = T.linear();
+  const Vector3 p0 = T.translation();
+  const InversePoses& inv = *c.irm;
+  const BaseRegion& region = c.options->region;
+  const Grid& g = c.grid;
+  const double inv_res = 1.0 / g.resolution;
+  const std::size_t n = inv.position.size();
+  for (std::size_t j = 0; j < n; ++j) {
+    const Vector3 p = R * inv.position[j] + p0;
+    keys[j] = kNoVoxel;
+    if (c.check_region && !region.contains(p)) {
+      continue;
+    }
+    if (g.floor) {
+      if (std::abs(p.z() - c.options->floor.z_m) > c.floor_tolerance ||
+          (R * inv.z_axis[j]).z() < c.min_up) {
+        continue;
+      }
+    }
+    if (c.check_yaw) {
+      const Vector3 x = R * inv.x_axis[j];
+      if (!region.contains_yaw(std::atan2(x.y(), x.x()))) {
+        continue;
+      }
+    }
+    const Vector3 f = (p - g.origin) * inv_res;
+    const double fx = std::floor(f.x());
+    const double fy = std::floor(f.y());
+    const double fz = g.floor ? 0.0 : std::floor(f.z());
+    if (fx < 0.0 || fy < 0.0 || fz < 0.0 || fx >= g.dims.x() || fy >= g.dims.y() ||
+        fz >= g.dims.z()) {
+      continue;
+    }
+    const auto ix = static_cast<std::uint32_t>(fx);
+    const auto iy = static_cast<std::uint32_t>(fy);
+    const auto iz = static_cast<std::uint32_t>(fz);
+    keys[j] = ix + static_cast<std::uint32_t>(g.dims.x()) *
+                       (iy + static_cast<std::uint32_t>(g.dims.y()) * iz);
+  }
+}
+
+}  // namespace
+
+UnionMap build_union_map(const std::vector<Pose>& T_world_tasks, const ReachabilityMap& irm,
+                         const UnionMapOptions& options) {
+  if (irm.kind != MapKind::InverseReachability) {
+    throw Error("union map: the map is a forward reachability map; an inverse reachability map "
+                "is needed");
+  }
+  if (irm.poses.empty()) {
+    throw Error("union map: the inverse reachability map has no poses");
+  }
+  if (T_world_tasks.empty()) {
+    throw Error("union map: no task poses");
+  }
+  if (T_world_tasks.size() >= kNoVoxel || irm.poses.size() >= kNoVoxel) {
+    throw Error("union map: too many tasks or map poses (" + std::to_string(T_world_tasks.size()) +
+                " x " + std::to_string(irm.poses.size()) + ")");
+  }
+  const double res = options.resolution_m > 0.0 ? options.resolution_m : irm.resolution_m;
+  if (!(res > 0.0) || !std::isfinite(res)) {
+    throw Error("union map: resolution must be > 0, got " + std::to_string(res) + " m");
+  }
+  if (options.floor.enabled && !(options.floor.tilt_tolerance_rad >= 0.0)) {
+    throw Error("union map: floor tilt tolerance must be >= 0, got " +
+                std::to_string(options.floor.tilt_tolerance_rad) + " rad");
+  }
+
+  const InversePoses inv = compose_inverse_poses(irm, options.T_armbase_base);
+  UnionMap out;
+  out.resolution_m = res;
+  out.task_count = T_world_tasks.size();
+
+  // The grid spans the tasks' bounding box grown by the map's extent (no candidate can lie
+  // outside it), clipped to the region; cells are aligned to multiples of the resolution.
+  Vector3 lo = T_world_tasks.front().translation();
+  Vector3 hi = lo;
+  for (const Pose& T : T_world_tasks) {
+    lo = lo.cwiseMin(T.translation());
+    hi = hi.cwiseMax(T.translation());
+  }
+  lo = (lo.array() - inv.extent - res).matrix().cwiseMax(options.region.lower);
+  hi = (hi.array() + inv.extent + res).matrix().cwiseMin(options.region.upper);
+  KeyContext ctx;
+  ctx.tasks = &T_world_tasks;
+  ctx.irm = &inv;
+  ctx.options = &options;
+  ctx.check_region = (options.region.lower.array() > -std::numeric_limits<double>::max()).any() ||
+                     (options.region.upper.array() < std::numeric_limits<double>::max()).any();
+  ctx.check_yaw = !options.region.full_yaw();
+  Grid& g = ctx.grid;
+  g.resolution = res;
+  g.floor = options.floor.enabled;
+  if (g.floor) {
+    ctx.floor_tolerance = options.floor.tolerance_m > 0.0 ? options.floor.tolerance_m : 0.5 * res;
+    ctx.min_up = std::cos(options.floor.tilt_tolerance_rad);
+    lo.z() = std::max(lo.z(), options.floor.z_m - ctx.floor_tolerance);
+    hi.z() = std::min(hi.z(), options.floor.z_m + ctx.floor_tolerance);
+  }
+  if ((lo.array() > hi.array()).any()) {
+    return out;  // the region leaves no place within reach of the tasks
+  }
+  for (int a = 0; a < 3; ++a) {
+    g.origin[a] = std::floor(lo[a] / res) * res;
+    const double cells = std::floor((hi[a] - g.origin[a]) / res) + 1.0;
+    if (cells > 1e9) {
+      throw Error("union map: grid too large along axis " + std::to_string(a));
+    }
+    g.dims[a] = static_cast<int>(cells);
+  }
+  if (g.floor) {
+    g.origin.z() = options.floor.z_m - 0.5 * res;
+    g.dims.z() = 1;
+  }
+  out.origin = g.origin;
+  out.dims = g.dims;
+  const std::size_t cells = g.size();
+  if (cells > options.max_grid_voxels || cells >= kNoVoxel) {
+    throw Error("union map: the grid around the tasks would have " + std::to_string(cells) +
+                " voxels (limit " + std::to_string(options.max_grid_voxels) +
+                "); choose a coarser resolution, a base region, or place far-apart task groups "
+                "separately");
+  }
+
+  const std::size_t P = inv.position.size();
+  const std::size_t T = T_world_tasks.size();
+  const std::size_t batch = std::max<std::size_t>(1, kMaxKeys / P);
+  const std::size_t workers = detail::worker_count(options.threads, T);
+  std::vector<std::uint32_t> keys(std::min(batch, T) * P);
+
+  auto compute_batch = [&](std::size_t first, std::size_t count) {
+    detail::parallel_for(count, workers, 1, [&](std::size_t /*worker*/, std::size_t k) {
+      task_keys(ctx, first + k, keys.data() + k * P);
+    });
+  };
+
+  // Pass 1: candidate count and distinct contributing tasks per cell. Tasks are visited in
+  // order, so a per-cell stamp of the last task seen counts each task once.
+  std::vector<std::uint32_t> count(cells, 0);
+  std::vector<std::uint32_t> task_count(cells, 0);
+  std::vector<std::uint32_t> stamp(cells, kNoVoxel);
+  for (std::size_t first = 0; first < T; first += batch) {
+    const std::size_t n = std::min(batch, T - first);
+    compute_batch(first, n);
+    for (std::size_t k = 0; k < n; ++k) {
+      const auto t = static_cast<std::uint32_t>(first + k);
+      const std::uint32_t* row = keys.data() + k * P;
+      for (std::size_t j = 0; j < P; ++j) {
+        const std::uint32_t v = row[j];
+        if (v == kNoVoxel) {
+          continue;
+        }
+        ++count[v];
+        if (stamp[v] != t) {
+          stamp[v] = t;
+          ++task_count[v];
+        }
+      }
+    }
+  }
+  stamp = {};
+
+  std::vector<std::uint32_t> occupied;
+  for (std::size_t v = 0; v < cells; ++v) {
+    if (count[v] > 0) {
+      occupied.push_back(static_cast<std::uint32_t>(v));
+      out.candidate_count += count[v];
+    }
+  }
+  out.occupied_voxels = occupied.size();
+  if (occupied.empty()) {
+    return out;
+  }
+  const auto [min_it, max_it] = std::minmax_element(
+      occupied.begin(), occupied.end(),
+      [&](std::uint32_t a, std::uint32_t b) { return count[a] < count[b]; });
+  out.min_count = count[*min_it];
+  out.max_count = count[*max_it];
+
+  const std::size_t keep = std::min(options.keep_voxels, occupied.size());
+  auto better = [&](std::uint32_t a, std::uint32_t b) {
+    if (task_count[a] != task_count[b]) {
+      return task_count[a] > task_count[b];
+    }
+    if (count[a] != count[b]) {
+      return count[a] > count[b];
+    }
+    return a < b;
+  };
+  std::partial_sort(occupied.begin(),
+                    occupied.begin() + static_cast<std::ptrdiff_t>(keep), occupied.end(), better);
+  occupied.resize(keep);
+
+  std::vector<std::uint32_t> slot(cells, kNoVoxel);
+  out.voxels.resize(keep);
+  const double span = static_cast<double>(out.max_count - out.min_count);
+  for (std::size_t s = 0; s < keep; ++s) {
+    const std::uint32_t v = occupied[s];
+    slot[v] = static_cast<std::uint32_t>(s);
+    UnionVoxel& vox = out.voxels[s];
+    vox.index = g.cell(v);
+    vox.centre = out.centre(vox.index);
+    vox.candidate_count = count[v];
+    vox.place_base_index =
+        span > 0.0 ? 100.0 * static_cast<double>(count[v] - out.min_count) / span : 100.0;
+    vox.candidates.reserve(count[v]);
+    vox.tasks.reserve(task_count[v]);
+  }
+
+  // Pass 2: collect the candidates of the kept cells (keys are recomputed when they did not
+  // fit in one batch).
+  for (std::size_t first = 0; first < T; first += batch) {
+    const std::size_t n = std::min(batch, T - first);
+    if (batch < T) {
+      compute_batch(first, n);
+    }
+    for (std::size_t k = 0; k < n; ++k) {
+      const std::size_t t = first + k;
+      const Pose& Tt = T_world_tasks[t];
+      const Eigen::Quaterniond q_task(Tt.linear());
+      const std::uint32_t* row = keys.data() + k * P;
+      for (std::size_t j = 0; j < P; ++j) {
+        const std::uint32_t v = row[j];
+        if (v == kNoVoxel || slot[v] == kNoVoxel) {
+          continue;
+        }
+        UnionVoxel& vox = out.voxels[slot[v]];
+        UnionCandidate c;
+        c.task = static_cast<std::uint32_t>(t);
+        c.irm_pose = static_cast<std::uint32_t>(j);
+        c.position = Tt.linear() * inv.position[j] + Tt.translation();
+        c.orientation = (q_task * inv.orientation[j]).normalized();
+        vox.candidates.push_back(c);
+        if (vox.tasks.empty() || vox.tasks.back() != c.task) {
+          vox.tasks.push_back(c.task);
+        }
+      }
+    }
+  }
+  return out;
+}
+
+}  // namespace reuleaux
