@@ -1,0 +1,44 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#pragma once
+
+/// @file
+/// Base placement results as JSON (bases, scores, per-task reachability, joint solutions) and
+/// as a table for the terminal.
+///
+/// JSON layout: {"method", "frame": "world", "union_map": {resolution_m, candidates,
+/// occupied_voxels, kept_voxels, best_voxel_tasks}, "bases_evaluated", "joint_names": [...],
+/// "tasks": [{"name", "position", "orientation_xyzw"}], "bases": [BASE...], "cover": [BASE...],
+/// "uncovered_tasks": [index...]} with BASE = {"rank", "position", "orientation_xyzw",
+/// "yaw_rad", "score", "reached", "task_count", "total_solutions", "place_base_index" (null
+/// when the base does not come from the union map), "tasks": [{"task", "name", "reached",
+/// "solution_count", "branch_count", "quality", "solutions": [[q...]...]}]}. Lengths in m,
+/// angles in rad, quaternions x y z w.
+
+#include "reuleaux/analysis/base_placement.hpp"
+
+#include <filesystem>
+#include <ostream>
+#include <string>
+#include <vector>
+
+namespace reuleaux::io {
+
+/// What a report shows besides the result itself.
+struct PlacementReport {
+  const PlacementResult* result = nullptr;
+  std::vector<Pose> T_world_tasks;
+  std::vector<std::string> task_names;   ///< one per task
+  std::vector<std::string> joint_names;  ///< the chain's
+};
+
+/// Writes the report as JSON to `out`.
+void write_placement_json(std::ostream& out, const PlacementReport& report);
+
+/// Writes the report as JSON to `file`. Throws reuleaux::Error when the file cannot be written.
+void save_placement_json(const std::filesystem::path& file, const PlacementReport& report);
+
+/// A readable table: one row per base (position, yaw, reached tasks, score), then which tasks
+/// the best base (and the cover, if any) reaches.
+[[nodiscard]] std::string placement_table(const PlacementReport& report);
+
+}  // namespace reuleaux::io

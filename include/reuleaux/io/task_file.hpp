@@ -1,0 +1,81 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#pragma once
+
+/// @file
+/// Task poses (and base poses) from YAML, JSON or CSV files, in named frames.
+///
+/// YAML and JSON (the same structure; JSON is read as YAML):
+///
+///     frame: world                # default frame of the file (optional)
+///     step: 0.05                  # path sampling step, m (optional)
+///     tasks:
+///       - name: pick              # optional
+///         frame: table            # optional, overrides the default
+///         position: [0.5, 0.1, 0.8]           # m
+///         orientation: [0, 0, 0, 1]           # quaternion x y z w, or:
+///         rpy: [0, 3.14159, 0]                # rad, fixed axes: R = Rz(yaw) Ry(pitch) Rx(roll)
+///     paths:
+///       - name: seam
+///         step: 0.02
+///         start: {position: [0.5, 0, 0.8], rpy: [3.14159, 0, 0]}
+///         segments:
+///           - line: {to: [0.7, 0, 0.8]}                 # optional orientation/rpy at the end
+///           - arc: {centre: [0.7, 0.1, 0.8], axis: [0, 0, 1], angle: 1.5708}
+///
+/// A file may also be a bare list of tasks. CSV: a header naming the columns x, y, z and
+/// either qx, qy, qz, qw or roll, pitch, yaw, optionally name and frame; '#' starts a comment
+/// line. A quaternion must have unit norm within 1e-3 (it is then normalised). Every error
+/// throws reuleaux::Error naming the file, the line, the item and the value.
+
+#include "reuleaux/core/types.hpp"
+#include "reuleaux/robot/robot_model.hpp"
+
+#include <filesystem>
+#include <functional>
+#include <map>
+#include <string>
+#include <string_view>
+#include <vector>
+
+namespace reuleaux::io {
+
+/// Frames a file may name, each as its pose in the world frame.
+struct TaskFrames {
+  std::map<std::string, Pose, std::less<>> T_world_frame;
+};
+
+/// Only "world".
+[[nodiscard]] TaskFrames world_frames();
+/// "world" plus every link of `model` at the default joint positions, with the robot's root
+/// link at the world origin.
+[[nodiscard]] TaskFrames robot_frames(const RobotModel& model);
+
+struct TaskFileOptions {
+  double path_step_m = 0.05;    ///< default path step when the file gives none, m
+  double path_step_rad = 0.1;   ///< largest tool rotation between path samples, rad
+  double unit_tolerance = 1e-3;  ///< allowed | |q| - 1 | of a quaternion
+};
+
+/// Poses read from a file, in the world frame, with a name each (paths give name[k]).
+struct TaskSet {
+  std::vector<Pose> T_world_task;
+  std::vector<std::string> names;
+};
+
+/// Reads a task file; the format comes from the extension (.yaml, .yml, .json, .csv).
+/// Throws reuleaux::Error when the file is missing, malformed, empty of tasks, or a task has a
+/// non-finite value, a non-unit quaternion or an unknown frame.
+[[nodiscard]] TaskSet load_task_file(const std::filesystem::path& file, const TaskFrames& frames,
+                                     const TaskFileOptions& options = {});
+
+/// Parses YAML or JSON task text; `source` names it in messages.
+[[nodiscard]] TaskSet parse_task_yaml(std::string_view text, std::string_view source,
+                                      const TaskFrames& frames,
+                                      const TaskFileOptions& options = {});
+
+/// Parses CSV task text; `source` names it in messages.
+[[nodiscard]] TaskSet parse_task_csv(std::string_view text, std::string_view source,
+                                     const TaskFrames& frames,
+                                     const TaskFileOptions& options = {});
+
+}  // namespace reuleaux::io

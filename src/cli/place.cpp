@@ -1,0 +1,217 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// reuleaux place: where to put the robot so that it reaches the task poses.
+
+#include "reuleaux/analysis/base_placement.hpp"
+#include "reuleaux/core/error.hpp"
+#include "reuleaux/io/placement_report.hpp"
+#include "reuleaux/io/task_file.hpp"
+#include "reuleaux/robot/ik_factory.hpp"
+
+#include "commands.hpp"
+#include "place_adapters.hpp"
+#include "robot_args.hpp"
+
+#include <cstdlib>
+#include <iostream>
+#include <memory>
+#include <numbers>
+
+namespace reuleaux::cli {
+namespace {
+
+struct PlaceArgs {
+  RobotArgs robot;
+  std::string irm;
+  std::string tasks;
+  std::string method = "pca";
+  std::size_t n = 5;
+  std::size_t m = 50;
+  std::string ik = "auto";
+  std::string place;  // arm | root
+  std::string scene;
+  std::string bases;
+  std::vector<double> region;     // xmin xmax ymin ymax zmin zmax
+  std::vector<double> yaw_range;  // rad
+  double floor = 0.0;
+  std::size_t yaw_samples = 36;
+  double resolution = 0.0;
+  double step = 0.05;
+  std::vector<std::string> scores;
+  std::string combine = "product";
+  bool cover = false;
+  bool no_refine = false;
+  std::size_t threads = 0;
+  std::string output;
+};
+
+PlacementOptions placement_options(const PlaceArgs& a) {
+  PlacementOptions o;
+  const auto method = parse_placement_method(a.method);
+  if (!method) {
+    throw Error("--method '" + a.method +
+                "': expected pca, grasp-reachability, ik-solution, vertical or user");
+  }
+  o.method = *method;
+  o.n_bases = a.n;
+  o.keep_voxels = a.m;
+  o.resolution_m = a.resolution;
+  o.floor_z_m = a.floor;
+  o.yaw_samples = a.yaw_samples;
+  o.cover = a.cover;
+  o.refine = !a.no_refine;
+  o.threads = a.threads;
+  if (!a.region.empty()) {
+    for (int k = 0; k < 3; ++k) {
+      o.region.lower[k] = a.region[static_cast<std::size_t>(2 * k)];
+      o.region.upper[k] = a.region[static_cast<std::size_t>(2 * k + 1)];
+      if (!(o.region.lower[k] <= o.region.upper[k])) {
+        throw Error("--region: axis " + std::string(1, "xyz"[k]) + " has min " +
+                    std::to_string(o.region.lower[k]) + " > max " +
+                    std::to_string(o.region.upper[k]));
+      }
+    }
+  }
+  if (!a.yaw_range.empty()) {
+    o.region.yaw_min_rad = a.yaw_range[0];
+    o.region.yaw_max_rad = a.yaw_range[1];
+    for (const double y : a.yaw_range) {
+      if (!(std::abs(y) <= std::numbers::pi + 1e-9)) {
+        throw Error("--yaw-range: " + std::to_string(y) + " rad is outside [-pi, pi]");
+      }
+    }
+  }
+  for (const std::string& s : a.scores) {
+    ScoreTerm term;
+    const std::size_t eq = s.find('=');
+    const std::string name = s.substr(0, eq);
+    if (eq != std::string::npos) {
+      const std::string w = s.substr(eq + 1);
+      char* end = nullptr;
+      term.weight = std::strtod(w.c_str(), &end);
+      if (w.empty() || end != w.c_str() + w.size() || !(term.weight > 0.0)) {
+        throw Error("--score '" + s + "': weight '" + w + "' is not a positive number");
+      }
+    }
+    if (name == "manipulability") {
+      term.metric = SolutionMetric::Manipulability;
+    } else if (name == "joint-limits") {
+      term.metric = SolutionMetric::JointLimitDistance;
+    } else {
+      throw Error("--score '" + s + "': expected manipulability[=W] or joint-limits[=W]");
+    }
+    o.evaluation.quality.terms.push_back(term);
+  }
+  if (a.combine == "product") {
+    o.evaluation.quality.combination = ScoreCombination::Product;
+  } else if (a.combine == "sum") {
+    o.evaluation.quality.combination = ScoreCombination::WeightedSum;
+  } else {
+    throw Error("--combine '" + a.combine + "': expected product or sum");
+  }
+  return o;
+}
+
+int run_place(const PlaceArgs& a) {
+  PlacementOptions options = placement_options(a);
+  const LoadedRobot robot = load_robot(a.robot);
+  for (const std::string& w : robot.warnings) {
+    std::cerr << "warning: " << w << '\n';
+  }
+  const KinematicChain chain(robot.model, robot.chain_options);
+
+  io::TaskFileOptions file_options;
+  file_options.path_step_m = a.step;
+  const io::TaskFrames frames = io::robot_frames(robot.model);
+  const io::TaskSet tasks = io::load_task_file(a.tasks, frames, file_options);
+  if (options.method == PlacementMethod::User) {
+    if (a.bases.empty()) {
+      throw Error("--method user needs --bases FILE (base poses, same format as the tasks)");
+    }
+    options.user_bases = io::load_task_file(a.bases, frames, file_options).T_world_task;
+  }
+
+  PlacementProblem problem;
+  problem.chain = &chain;
+  problem.T_world_tasks = tasks.T_world_task;
+  const std::string place =
+      a.place.empty() ? (options.method == PlacementMethod::Vertical ? "root" : "arm") : a.place;
+  if (place == "root") {
+    problem.T_base_chainbase = chain.T_root_base();
+  } else if (place != "arm") {
+    throw Error("--place '" + a.place + "': expected arm or root");
+  }
+
+  const ReachabilityMap irm =
+      options.method == PlacementMethod::User ? ReachabilityMap{} : load_inverse_map(a.irm);
+  const std::unique_ptr<IkSolver> ik = make_ik_solver(chain, a.ik);
+  problem.ik = ik.get();
+  PlacementValidators validators = make_placement_validators(robot, chain, a.scene);
+  for (const std::string& note : validators.notes) {
+    std::cerr << "note: " << note << '\n';
+  }
+  for (const auto& v : validators.owned) {
+    problem.validators.push_back(v.get());
+  }
+
+  const PlacementResult result = place_base(problem, irm, options);
+  io::PlacementReport report{&result, tasks.T_world_task, tasks.names, chain.joint_names()};
+  std::cout << io::placement_table(report);
+  if (!a.output.empty()) {
+    io::save_placement_json(a.output, report);
+    std::cout << "wrote " << a.output << '\n';
+  }
+  return result.bases.empty() || result.bases.front().reached == 0 ? 2 : 0;
+}
+
+}  // namespace
+
+void add_place_command(CLI::App& app, Action& run) {
+  auto a = std::make_shared<PlaceArgs>();
+  CLI::App* sub = app.add_subcommand(
+      "place", "Find base poses from which the robot reaches the task poses (exit 2: none)");
+  sub->add_option("--irm", a->irm, "Inverse reachability map of the arm (HDF5)");
+  sub->add_option("--tasks", a->tasks, "Task poses: YAML, JSON or CSV")->required();
+  sub->add_option("--method", a->method,
+                  "pca | grasp-reachability | ik-solution | vertical | user (default pca)");
+  sub->add_option("-n", a->n, "Number of bases returned (default 5)");
+  sub->add_option("-m", a->m, "Number of union-map voxels searched (default 50)");
+  sub->add_option("--robot", a->robot.urdf, "Robot description (URDF)")->required();
+  sub->add_option("--srdf", a->robot.srdf, "Semantic description (SRDF)");
+  sub->add_option("--group", a->robot.group, "SRDF planning group naming the arm chain");
+  sub->add_option("--base", a->robot.base, "Base link of the arm chain");
+  sub->add_option("--tip", a->robot.tip, "Tip link of the arm chain");
+  sub->add_option("--tool", a->robot.tool, "Tool offset after the tip: x y z roll pitch yaw")
+      ->expected(6);
+  sub->add_option("--package-path", a->robot.package_paths, "Folder for package:// URIs");
+  sub->add_option("--joint", a->robot.fixed_joints, "Joint outside the chain, NAME=VALUE");
+  sub->add_option("--ik", a->ik, "IK solver: auto, ur, opw, numeric, ikfast:LIB (default auto)");
+  sub->add_option("--place", a->place,
+                  "Frame placed: arm (the chain base) or root (the robot's root link; default "
+                  "for vertical)");
+  sub->add_option("--scene", a->scene, "Scene with obstacles the robot must not touch");
+  sub->add_option("--bases", a->bases, "Base poses to score (user method), task-file format");
+  sub->add_option("--region", a->region, "Base bounds: xmin xmax ymin ymax zmin zmax (m)")
+      ->expected(6);
+  sub->add_option("--yaw-range", a->yaw_range, "Allowed base yaw: min max (rad)")->expected(2);
+  sub->add_option("--floor", a->floor, "Floor height for the vertical method (m, default 0)");
+  sub->add_option("--yaw-samples", a->yaw_samples, "Yaws tried per voxel (vertical, default 36)");
+  sub->add_option("--resolution", a->resolution, "Union map voxel edge (m; default the map's)");
+  sub->add_option("--step", a->step, "Path sampling step (m, default 0.05)");
+  sub->add_option("--score", a->scores,
+                  "Solution quality: manipulability[=W], joint-limits[=W] (repeatable)");
+  sub->add_option("--combine", a->combine, "Combine scores: product (default) or sum");
+  sub->add_flag("--cover", a->cover, "Find a set of bases that together reach every task");
+  sub->add_flag("--no-refine", a->no_refine, "Skip the local refinement of the bases");
+  sub->add_option("--threads", a->threads, "Worker threads (0 = all cores)");
+  sub->add_option("-o,--output", a->output, "Result file (JSON)");
+  sub->callback([&run, a] {
+    run = [a] {
+      if (a->irm.empty() && a->method != "user") {
+        throw Error("--irm is required (except for --method user)");
+      }
+      return run_place(*a);
+    };
+  });
+}
+
+}  // namespace reuleaux::cli

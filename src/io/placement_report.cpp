@@ -1,0 +1,292 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#include "reuleaux/io/placement_report.hpp"
+
+#include "reuleaux/core/error.hpp"
+
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <numbers>
+#include <sstream>
+
+namespace reuleaux::io {
+
+namespace {
+
+// A minimal JSON emitter: values are written as they come; the caller keeps the structure.
+class Json {
+ public:
+  explicit Json(std::ostream& out) : out_(out) {}
+
+  void number(double v) {
+    if (!std::isfinite(v)) {
+      out_ << "null";
+      return;
+    }
+    char buf[32];
+    std::snprintf(buf, sizeof buf, "%.10g", v);
+    out_ << buf;
+  }
+  void string(std::string_view s) {
+    out_ << '"';
+    for (const char c : s) {
+      switch (c) {
+        case '"':
+          out_ << "\\\"";
+          break;
+        case '\\':
+          out_ << "\\\\";
+          break;
+        case '\n':
+          out_ << "\\n";
+          break;
+        case '\t':
+          out_ << "\\t";
+          break;
+        default:
+          if (static_cast<unsigned char>(c) < 0x20) {
+            char buf[8];
+            std::snprintf(buf, sizeof buf, "\\u%04x", static_cast<unsigned>(c));
+            out_ << buf;
+          } else {
+            out_ << c;
+          }
+      }
+    }
+    out_ << '"';
+  }
+  void key(std::string_view k) {
+    string(k);
+    out_ << ": ";
+  }
+  template <typename Vec>
+  void array(const Vec& v) {
+    out_ << '[';
+    for (Eigen::Index i = 0; i < static_cast<Eigen::Index>(v.size()); ++i) {
+      out_ << (i > 0 ? ", " : "");
+      number(v[i]);
+    }
+    out_ << ']';
+  }
+  std::ostream& raw() { return out_; }
+
+ private:
+  std::ostream& out_;
+};
+
+void write_base(Json& j, const BaseEvaluation& b, std::size_t rank, const PlacementReport& r,
+                const std::string& indent) {
+  std::ostream& o = j.raw();
+  const Eigen::Quaterniond q(b.T_world_base.linear());
+  o << indent << "{";
+  j.key("rank");
+  o << rank << ", ";
+  j.key("position");
+  j.array(b.T_world_base.translation());
+  o << ", ";
+  j.key("orientation_xyzw");
+  j.array(q.coeffs());
+  o << ", ";
+  j.key("yaw_rad");
+  j.number(yaw_of(b.T_world_base.linear()));
+  o << ",\n" << indent << " ";
+  j.key("score");
+  j.number(b.score);
+  o << ", ";
+  j.key("reached");
+  o << b.reached << ", ";
+  j.key("task_count");
+  o << b.tasks.size() << ", ";
+  j.key("total_solutions");
+  o << b.total_solutions << ", ";
+  j.key("place_base_index");
+  if (b.place_base_index < 0.0) {
+    o << "null";
+  } else {
+    j.number(b.place_base_index);
+  }
+  o << ",\n" << indent << " ";
+  j.key("tasks");
+  o << "[";
+  for (std::size_t i = 0; i < b.tasks.size(); ++i) {
+    const TaskReach& t = b.tasks[i];
+    o << (i > 0 ? "," : "") << "\n" << indent << "   {";
+    j.key("task");
+    o << i << ", ";
+    j.key("name");
+    j.string(i < r.task_names.size() ? r.task_names[i] : "task" + std::to_string(i));
+    o << ", ";
+    j.key("reached");
+    o << (t.reached ? "true" : "false") << ", ";
+    j.key("solution_count");
+    o << t.solution_count << ", ";
+    j.key("branch_count");
+    o << t.branch_count << ", ";
+    j.key("quality");
+    j.number(t.quality);
+    o << ", ";
+    j.key("solutions");
+    o << "[";
+    for (Eigen::Index k = 0; k < t.solutions.cols(); ++k) {
+      o << (k > 0 ? ", " : "");
+      j.array(t.solutions.col(k));
+    }
+    o << "]}";
+  }
+  o << "]}";
+}
+
+void write_bases(Json& j, const std::vector<BaseEvaluation>& bases, const PlacementReport& r) {
+  std::ostream& o = j.raw();
+  o << "[";
+  for (std::size_t i = 0; i < bases.size(); ++i) {
+    o << (i > 0 ? "," : "") << "\n";
+    write_base(j, bases[i], i + 1, r, "    ");
+  }
+  o << (bases.empty() ? "]" : "\n  ]");
+}
+
+std::string fmt(const char* f, double v) {
+  char buf[48];
+  std::snprintf(buf, sizeof buf, f, v);
+  return buf;
+}
+
+}  // namespace
+
+void write_placement_json(std::ostream& out, const PlacementReport& report) {
+  if (report.result == nullptr) {
+    throw Error("placement report: no result");
+  }
+  const PlacementResult& res = *report.result;
+  Json j(out);
+  out << "{\n  ";
+  j.key("method");
+  j.string(to_string(res.method));
+  out << ",\n  ";
+  j.key("frame");
+  j.string("world");
+  out << ",\n  ";
+  j.key("union_map");
+  out << "{";
+  j.key("resolution_m");
+  j.number(res.union_map.resolution_m);
+  out << ", ";
+  j.key("candidates");
+  out << res.union_map.candidates << ", ";
+  j.key("occupied_voxels");
+  out << res.union_map.occupied_voxels << ", ";
+  j.key("kept_voxels");
+  out << res.union_map.kept_voxels << ", ";
+  j.key("best_voxel_tasks");
+  out << res.union_map.best_voxel_tasks << "},\n  ";
+  j.key("bases_evaluated");
+  out << res.bases_evaluated << ",\n  ";
+  j.key("joint_names");
+  out << "[";
+  for (std::size_t i = 0; i < report.joint_names.size(); ++i) {
+    out << (i > 0 ? ", " : "");
+    j.string(report.joint_names[i]);
+  }
+  out << "],\n  ";
+  j.key("tasks");
+  out << "[";
+  for (std::size_t i = 0; i < report.T_world_tasks.size(); ++i) {
+    out << (i > 0 ? "," : "") << "\n    {";
+    j.key("name");
+    j.string(i < report.task_names.size() ? report.task_names[i] : "task" + std::to_string(i));
+    out << ", ";
+    j.key("position");
+    j.array(report.T_world_tasks[i].translation());
+    out << ", ";
+    j.key("orientation_xyzw");
+    j.array(Eigen::Quaterniond(report.T_world_tasks[i].linear()).coeffs());
+    out << "}";
+  }
+  out << (report.T_world_tasks.empty() ? "]" : "\n  ]") << ",\n  ";
+  j.key("bases");
+  write_bases(j, res.bases, report);
+  out << ",\n  ";
+  j.key("cover");
+  write_bases(j, res.cover, report);
+  out << ",\n  ";
+  j.key("uncovered_tasks");
+  out << "[";
+  for (std::size_t i = 0; i < res.uncovered_tasks.size(); ++i) {
+    out << (i > 0 ? ", " : "") << res.uncovered_tasks[i];
+  }
+  out << "]\n}\n";
+}
+
+void save_placement_json(const std::filesystem::path& file, const PlacementReport& report) {
+  std::ofstream out(file);
+  if (!out) {
+    throw Error(file.string() + ": cannot open the result file for writing");
+  }
+  write_placement_json(out, report);
+  out.flush();
+  if (!out) {
+    throw Error(file.string() + ": writing the result file failed");
+  }
+}
+
+std::string placement_table(const PlacementReport& report) {
+  if (report.result == nullptr) {
+    throw Error("placement report: no result");
+  }
+  const PlacementResult& res = *report.result;
+  std::ostringstream o;
+  const double deg = 180.0 / std::numbers::pi;
+  auto rows = [&](const std::vector<BaseEvaluation>& bases) {
+    o << "  rank       x [m]      y [m]      z [m]  yaw [deg]  reached   score  map index\n";
+    for (std::size_t i = 0; i < bases.size(); ++i) {
+      const BaseEvaluation& b = bases[i];
+      const Vector3 p = b.T_world_base.translation();
+      o << fmt("%6.0f", static_cast<double>(i + 1)) << fmt("%12.4f", p.x()) << fmt("%11.4f", p.y())
+        << fmt("%11.4f", p.z()) << fmt("%11.1f", yaw_of(b.T_world_base.linear()) * deg)
+        << fmt("%6.0f", static_cast<double>(b.reached)) << '/'
+        << fmt("%-3.0f", static_cast<double>(b.tasks.size())) << fmt("%7.1f", b.score)
+        << (b.place_base_index < 0.0 ? std::string("          -")
+                                     : fmt("%11.1f", b.place_base_index))
+        << '\n';
+    }
+  };
+  auto reach = [&](const BaseEvaluation& b) {
+    for (std::size_t i = 0; i < b.tasks.size(); ++i) {
+      const std::string name =
+          i < report.task_names.size() ? report.task_names[i] : "task" + std::to_string(i);
+      o << "    [" << (b.tasks[i].reached ? 'x' : ' ') << "] " << name;
+      if (b.tasks[i].reached) {
+        o << "  (" << b.tasks[i].solution_count << " solutions)";
+      }
+      o << '\n';
+    }
+  };
+  o << "method " << to_string(res.method) << ": " << res.bases.size() << " base(s), "
+    << res.bases_evaluated << " evaluated exactly";
+  if (res.method != PlacementMethod::User) {
+    o << "; union map " << res.union_map.candidates << " candidates in "
+      << res.union_map.occupied_voxels << " voxels of " << res.union_map.resolution_m << " m";
+  }
+  o << "\n";
+  if (res.bases.empty()) {
+    o << "  no base found\n";
+    return o.str();
+  }
+  rows(res.bases);
+  o << "tasks reached from base 1:\n";
+  reach(res.bases.front());
+  if (!res.cover.empty()) {
+    o << "cover: " << res.cover.size() << " base(s) together reach "
+      << (report.T_world_tasks.size() - res.uncovered_tasks.size()) << " of "
+      << report.T_world_tasks.size() << " tasks\n";
+    rows(res.cover);
+    for (std::size_t c = 0; c < res.cover.size(); ++c) {
+      o << "  cover base " << c + 1 << ":\n";
+      reach(res.cover[c]);
+    }
+  }
+  return o.str();
+}
+
+}  // namespace reuleaux::io

@@ -1,0 +1,484 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#include "reuleaux/io/task_file.hpp"
+
+#include "reuleaux/core/base_placement.hpp"
+#include "reuleaux/core/error.hpp"
+
+#include <yaml-cpp/yaml.h>
+
+#include <algorithm>
+#include <cctype>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <fstream>
+#include <optional>
+#include <sstream>
+
+namespace reuleaux::io {
+
+TaskFrames world_frames() {
+  TaskFrames f;
+  f.T_world_frame.emplace("world", Pose::Identity());
+  return f;
+}
+
+TaskFrames robot_frames(const RobotModel& model) {
+  TaskFrames f = world_frames();
+  const std::vector<Pose> T_root_link = model.link_poses(model.default_positions());
+  for (std::size_t i = 0; i < model.links().size(); ++i) {
+    f.T_world_frame.emplace(model.links()[i].name, T_root_link[i]);
+  }
+  return f;
+}
+
+namespace {
+
+std::string number(double v) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%g", v);
+  return buf;
+}
+
+// Where an item is, for messages: "tasks.yaml: line 7: task 2 ('pick')".
+struct Where {
+  std::string source;
+  int line = 0;  // 1-based; 0 = unknown
+  std::string item;
+
+  [[nodiscard]] std::string operator()(std::string_view what) const {
+    std::string s = source + ": ";
+    if (line > 0) {
+      s += "line " + std::to_string(line) + ": ";
+    }
+    if (!item.empty()) {
+      s += item + ": ";
+    }
+    return s + std::string(what);
+  }
+};
+
+const Pose& lookup_frame(const TaskFrames& frames, const std::string& name, const Where& w) {
+  const auto it = frames.T_world_frame.find(name);
+  if (it == frames.T_world_frame.end()) {
+    std::string known;
+    std::size_t shown = 0;
+    for (const auto& [k, v] : frames.T_world_frame) {
+      if (shown++ == 12) {
+        known += ", ...";
+        break;
+      }
+      known += (known.empty() ? "" : ", ") + k;
+    }
+    throw Error(w("unknown frame '" + name + "' (known: " + known + ")"));
+  }
+  return it->second;
+}
+
+void check_finite(std::span<const double> v, std::string_view field, const Where& w) {
+  for (const double x : v) {
+    if (!std::isfinite(x)) {
+      throw Error(w(std::string(field) + " has a non-finite value (" + number(x) + ")"));
+    }
+  }
+}
+
+Eigen::Quaterniond unit_quaternion(double x, double y, double z, double qw, double tol,
+                                   const Where& w) {
+  const std::array<double, 4> v{x, y, z, qw};
+  check_finite(v, "orientation", w);
+  const Eigen::Quaterniond q(qw, x, y, z);
+  const double n = q.norm();
+  if (std::abs(n - 1.0) > tol) {
+    throw Error(w("orientation quaternion (x y z w) = (" + number(x) + ", " + number(y) + ", " +
+                  number(z) + ", " + number(qw) + ") has norm " + number(n) +
+                  "; it must be unit length within " + number(tol)));
+  }
+  return q.normalized();
+}
+
+Eigen::Quaterniond from_rpy(double r, double p, double yaw, const Where& w) {
+  const std::array<double, 3> v{r, p, yaw};
+  check_finite(v, "rpy", w);
+  return Eigen::Quaterniond(Eigen::AngleAxisd(yaw, Vector3::UnitZ()) *
+                            Eigen::AngleAxisd(p, Vector3::UnitY()) *
+                            Eigen::AngleAxisd(r, Vector3::UnitX()));
+}
+
+// ---------------------------------------------------------------- YAML / JSON
+
+int line_of(const YAML::Node& n) { return n.Mark().line >= 0 ? n.Mark().line + 1 : 0; }
+
+Where at(const Where& w, const YAML::Node& n) {
+  Where out = w;
+  if (line_of(n) > 0) {
+    out.line = line_of(n);
+  }
+  return out;
+}
+
+double scalar_number(const YAML::Node& n, std::string_view field, const Where& here) {
+  const std::string text = n.IsScalar() ? n.Scalar() : std::string();
+  // Accept YAML's .nan/.inf spellings and the common nan/inf ones, so that they are reported
+  // as non-finite rather than as unreadable.
+  const char* s = text.c_str();
+  char* end = nullptr;
+  const double x = std::strtod(*s == '.' ? s + 1 : s, &end);
+  if (text.empty() || end == nullptr || *end != '\0') {
+    throw Error(here(std::string(field) + ": '" + text + "' is not a number"));
+  }
+  return x;
+}
+
+std::vector<double> numbers(const YAML::Node& n, std::size_t count, std::string_view field,
+                            const Where& w) {
+  const Where here = at(w, n);
+  if (!n.IsSequence() || n.size() != count) {
+    throw Error(here(std::string(field) + ": expected a list of " + std::to_string(count) +
+                     " numbers"));
+  }
+  std::vector<double> v(count);
+  for (std::size_t i = 0; i < count; ++i) {
+    v[i] = scalar_number(n[i], field, here);
+  }
+  check_finite(v, field, here);
+  return v;
+}
+
+Vector3 vec3(const YAML::Node& n, std::string_view field, const Where& w) {
+  const std::vector<double> v = numbers(n, 3, field, w);
+  return {v[0], v[1], v[2]};
+}
+
+// The orientation of a pose node: `orientation` (x y z w) or `rpy`; nullopt when neither.
+std::optional<Eigen::Quaterniond> orientation_of(const YAML::Node& n, const Where& w,
+                                                 double tol) {
+  const YAML::Node q = n["orientation"];
+  const YAML::Node rpy = n["rpy"];
+  if (q && rpy) {
+    throw Error(at(w, n)("give either 'orientation' or 'rpy', not both"));
+  }
+  if (q) {
+    const std::vector<double> v = numbers(q, 4, "orientation", w);
+    return unit_quaternion(v[0], v[1], v[2], v[3], tol, at(w, q));
+  }
+  if (rpy) {
+    const std::vector<double> v = numbers(rpy, 3, "rpy", w);
+    return from_rpy(v[0], v[1], v[2], at(w, rpy));
+  }
+  return std::nullopt;
+}
+
+Pose pose_of(const YAML::Node& n, const Where& w, double tol) {
+  if (!n.IsMap()) {
+    throw Error(at(w, n)("expected a map with 'position' and 'orientation' or 'rpy'"));
+  }
+  if (!n["position"]) {
+    throw Error(at(w, n)("missing 'position'"));
+  }
+  const auto q = orientation_of(n, w, tol);
+  if (!q) {
+    throw Error(at(w, n)("missing 'orientation' (quaternion x y z w) or 'rpy'"));
+  }
+  Pose T = Pose::Identity();
+  T.translation() = vec3(n["position"], "position", w);
+  T.linear() = q->toRotationMatrix();
+  return T;
+}
+
+std::string scalar(const YAML::Node& n, std::string_view field, const Where& w) {
+  if (!n.IsScalar()) {
+    throw Error(at(w, n)(std::string(field) + ": expected a string"));
+  }
+  return n.Scalar();
+}
+
+double positive(const YAML::Node& n, std::string_view field, const Where& w) {
+  const double v = scalar_number(n, field, at(w, n));
+  if (!(v > 0.0) || !std::isfinite(v)) {
+    throw Error(at(w, n)(std::string(field) + " must be > 0, got " + number(v)));
+  }
+  return v;
+}
+
+std::string item_name(const YAML::Node& n, const std::string& kind, std::size_t index,
+                      const Where& w) {
+  std::string name = kind + " " + std::to_string(index);
+  if (n.IsMap() && n["name"]) {
+    name += " ('" + scalar(n["name"], "name", w) + "')";
+  }
+  return name;
+}
+
+void read_tasks(const YAML::Node& list, const std::string& default_frame, const Where& file,
+                const TaskFrames& frames, const TaskFileOptions& opt, TaskSet& out) {
+  if (!list.IsSequence()) {
+    throw Error(at(file, list)("'tasks' must be a list"));
+  }
+  for (std::size_t i = 0; i < list.size(); ++i) {
+    const YAML::Node t = list[i];
+    Where w = at(file, t);
+    w.item = item_name(t, "task", i, file);
+    const std::string frame = t.IsMap() && t["frame"] ? scalar(t["frame"], "frame", w) : default_frame;
+    const Pose& T_world_frame = lookup_frame(frames, frame, at(w, t["frame"] ? t["frame"] : t));
+    out.T_world_task.push_back(T_world_frame * pose_of(t, w, opt.unit_tolerance));
+    out.names.push_back(t["name"] ? t["name"].Scalar() : "task" + std::to_string(i));
+  }
+}
+
+void read_paths(const YAML::Node& list, const std::string& default_frame, double default_step,
+                const Where& file, const TaskFrames& frames, const TaskFileOptions& opt,
+                TaskSet& out) {
+  if (!list.IsSequence()) {
+    throw Error(at(file, list)("'paths' must be a list"));
+  }
+  for (std::size_t i = 0; i < list.size(); ++i) {
+    const YAML::Node p = list[i];
+    Where w = at(file, p);
+    w.item = item_name(p, "path", i, file);
+    if (!p.IsMap() || !p["start"]) {
+      throw Error(w("missing 'start' pose"));
+    }
+    const std::string frame = p["frame"] ? scalar(p["frame"], "frame", w) : default_frame;
+    const Pose& T_world_frame = lookup_frame(frames, frame, w);
+    const double step = p["step"] ? positive(p["step"], "step", w) : default_step;
+    TaskPath path;
+    path.T_world_start = pose_of(p["start"], w, opt.unit_tolerance);
+    const YAML::Node segs = p["segments"];
+    if (segs && !segs.IsSequence()) {
+      throw Error(at(w, segs)("'segments' must be a list"));
+    }
+    for (std::size_t k = 0; segs && k < segs.size(); ++k) {
+      const YAML::Node s = segs[k];
+      Where ws = at(w, s);
+      ws.item = w.item + " segment " + std::to_string(k);
+      if (s.IsMap() && s["line"]) {
+        const YAML::Node l = s["line"];
+        if (!l.IsMap() || !l["to"]) {
+          throw Error(at(ws, l)("line: missing 'to'"));
+        }
+        LineSegment line;
+        line.end = vec3(l["to"], "to", ws);
+        line.end_orientation = orientation_of(l, ws, opt.unit_tolerance);
+        path.segments.emplace_back(line);
+      } else if (s.IsMap() && s["arc"]) {
+        const YAML::Node a = s["arc"];
+        if (!a.IsMap() || !a["centre"] || !a["angle"]) {
+          throw Error(at(ws, a)("arc: needs 'centre', 'angle' (rad) and optionally 'axis'"));
+        }
+        ArcSegment arc;
+        arc.centre = vec3(a["centre"], "centre", ws);
+        if (a["axis"]) {
+          arc.axis = vec3(a["axis"], "axis", ws);
+          if (!(arc.axis.norm() > 0.0)) {
+            throw Error(at(ws, a["axis"])("arc: axis must be non-zero"));
+          }
+        }
+        arc.angle_rad = scalar_number(a["angle"], "angle", at(ws, a["angle"]));
+        const std::array<double, 1> angle{arc.angle_rad};
+        check_finite(angle, "angle", at(ws, a["angle"]));
+        path.segments.emplace_back(arc);
+      } else {
+        throw Error(ws("expected a 'line' or an 'arc' segment"));
+      }
+    }
+    const std::vector<Pose> poses = sample_path(path, step, opt.path_step_rad);
+    const std::string base = p["name"] ? p["name"].Scalar() : "path" + std::to_string(i);
+    for (std::size_t k = 0; k < poses.size(); ++k) {
+      out.T_world_task.push_back(T_world_frame * poses[k]);
+      out.names.push_back(base + "[" + std::to_string(k) + "]");
+    }
+  }
+}
+
+// ---------------------------------------------------------------- CSV
+
+std::string trim(std::string_view s) {
+  std::size_t b = 0;
+  std::size_t e = s.size();
+  while (b < e && std::isspace(static_cast<unsigned char>(s[b])) != 0) {
+    ++b;
+  }
+  while (e > b && std::isspace(static_cast<unsigned char>(s[e - 1])) != 0) {
+    --e;
+  }
+  return std::string(s.substr(b, e - b));
+}
+
+std::vector<std::string> split(std::string_view line) {
+  std::vector<std::string> out;
+  std::size_t start = 0;
+  while (true) {
+    const std::size_t comma = line.find(',', start);
+    out.push_back(trim(line.substr(start, comma == std::string_view::npos ? line.npos
+                                                                            : comma - start)));
+    if (comma == std::string_view::npos) {
+      return out;
+    }
+    start = comma + 1;
+  }
+}
+
+std::string lower(std::string s) {
+  std::transform(s.begin(), s.end(), s.begin(),
+                 [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+  return s;
+}
+
+}  // namespace
+
+TaskSet parse_task_yaml(std::string_view text, std::string_view source, const TaskFrames& frames,
+                        const TaskFileOptions& options) {
+  const Where file{std::string(source), 0, ""};
+  YAML::Node root;
+  try {
+    root = YAML::Load(std::string(text));
+  } catch (const YAML::Exception& e) {
+    throw Error(file.source + ": line " + std::to_string(e.mark.line + 1) +
+                ": malformed file: " + e.msg);
+  }
+  TaskSet out;
+  try {
+    if (root.IsSequence()) {
+      read_tasks(root, "world", file, frames, options, out);
+    } else if (root.IsMap()) {
+      for (const auto& kv : root) {
+        const std::string key = kv.first.Scalar();
+        if (key != "frame" && key != "step" && key != "tasks" && key != "paths") {
+          throw Error(at(file, kv.first)("unknown key '" + key +
+                                         "' (expected frame, step, tasks, paths)"));
+        }
+      }
+      const std::string frame = root["frame"] ? scalar(root["frame"], "frame", file) : "world";
+      const double step =
+          root["step"] ? positive(root["step"], "step", file) : options.path_step_m;
+      if (root["tasks"]) {
+        read_tasks(root["tasks"], frame, file, frames, options, out);
+      }
+      if (root["paths"]) {
+        read_paths(root["paths"], frame, step, file, frames, options, out);
+      }
+    } else if (root.IsDefined() && !root.IsNull()) {
+      throw Error(file("expected a map with 'tasks' and/or 'paths', or a list of tasks"));
+    }
+  } catch (const YAML::Exception& e) {
+    throw Error(file.source + ": line " + std::to_string(e.mark.line + 1) + ": " + e.msg);
+  }
+  if (out.T_world_task.empty()) {
+    throw Error(file("no tasks (give a non-empty 'tasks' or 'paths' list)"));
+  }
+  return out;
+}
+
+TaskSet parse_task_csv(std::string_view text, std::string_view source, const TaskFrames& frames,
+                       const TaskFileOptions& options) {
+  const std::string src(source);
+  std::istringstream in{std::string(text)};
+  std::string line;
+  int line_no = 0;
+  std::vector<std::string> header;
+  int header_line = 0;
+  TaskSet out;
+  auto column = [&](std::string_view name) -> int {
+    for (std::size_t i = 0; i < header.size(); ++i) {
+      if (header[i] == name) {
+        return static_cast<int>(i);
+      }
+    }
+    return -1;
+  };
+  int cx = -1, cy = -1, cz = -1, cqx = -1, cqy = -1, cqz = -1, cqw = -1, cr = -1, cp = -1,
+      cyaw = -1, cname = -1, cframe = -1;
+  while (std::getline(in, line)) {
+    ++line_no;
+    const std::string t = trim(line);
+    if (t.empty() || t.front() == '#') {
+      continue;
+    }
+    const std::vector<std::string> cells = split(t);
+    if (header.empty()) {
+      for (const std::string& c : cells) {
+        header.push_back(lower(c));
+      }
+      header_line = line_no;
+      cx = column("x"), cy = column("y"), cz = column("z");
+      cqx = column("qx"), cqy = column("qy"), cqz = column("qz"), cqw = column("qw");
+      cr = column("roll"), cp = column("pitch"), cyaw = column("yaw");
+      cname = column("name"), cframe = column("frame");
+      const Where w{src, header_line, "header"};
+      if (cx < 0 || cy < 0 || cz < 0) {
+        throw Error(w("needs columns x, y, z (got '" + t + "')"));
+      }
+      const bool quat = cqx >= 0 && cqy >= 0 && cqz >= 0 && cqw >= 0;
+      const bool rpy = cr >= 0 && cp >= 0 && cyaw >= 0;
+      if (quat == rpy) {
+        throw Error(w("needs either columns qx, qy, qz, qw or columns roll, pitch, yaw (got '" +
+                      t + "')"));
+      }
+      continue;
+    }
+    const std::size_t index = out.T_world_task.size();
+    Where w{src, line_no, "task " + std::to_string(index)};
+    if (cells.size() != header.size()) {
+      throw Error(w("expected " + std::to_string(header.size()) + " values (as the header on line " +
+                    std::to_string(header_line) + "), got " + std::to_string(cells.size())));
+    }
+    const std::string name = cname >= 0 ? cells[static_cast<std::size_t>(cname)]
+                                        : "task" + std::to_string(index);
+    if (cname >= 0) {
+      w.item += " ('" + name + "')";
+    }
+    auto value = [&](int c) {
+      const std::string& s = cells[static_cast<std::size_t>(c)];
+      char* end = nullptr;
+      const double v = std::strtod(s.c_str(), &end);
+      if (s.empty() || end != s.c_str() + s.size()) {
+        throw Error(w("column '" + header[static_cast<std::size_t>(c)] + "': '" + s +
+                      "' is not a number"));
+      }
+      return v;
+    };
+    const std::array<double, 3> p{value(cx), value(cy), value(cz)};
+    check_finite(p, "position", w);
+    const Eigen::Quaterniond q =
+        cqx >= 0 ? unit_quaternion(value(cqx), value(cqy), value(cqz), value(cqw),
+                                   options.unit_tolerance, w)
+                 : from_rpy(value(cr), value(cp), value(cyaw), w);
+    const std::string frame = cframe >= 0 && !cells[static_cast<std::size_t>(cframe)].empty()
+                                  ? cells[static_cast<std::size_t>(cframe)]
+                                  : "world";
+    Pose T = Pose::Identity();
+    T.translation() = Vector3(p[0], p[1], p[2]);
+    T.linear() = q.toRotationMatrix();
+    out.T_world_task.push_back(lookup_frame(frames, frame, w) * T);
+    out.names.push_back(name);
+  }
+  if (header.empty()) {
+    throw Error(src + ": no tasks (the file is empty; expected a header and one task per line)");
+  }
+  if (out.T_world_task.empty()) {
+    throw Error(src + ": no tasks (only a header)");
+  }
+  return out;
+}
+
+TaskSet load_task_file(const std::filesystem::path& file, const TaskFrames& frames,
+                       const TaskFileOptions& options) {
+  std::ifstream in(file, std::ios::binary);
+  if (!in) {
+    throw Error(file.string() + ": task file does not exist or cannot be read");
+  }
+  std::ostringstream text;
+  text << in.rdbuf();
+  const std::string ext = lower(file.extension().string());
+  if (ext == ".csv") {
+    return parse_task_csv(text.str(), file.string(), frames, options);
+  }
+  if (ext == ".yaml" || ext == ".yml" || ext == ".json") {
+    return parse_task_yaml(text.str(), file.string(), frames, options);
+  }
+  throw Error(file.string() + ": unknown task file type '" + ext +
+              "' (expected .yaml, .yml, .json or .csv)");
+}
+
+}  // namespace reuleaux::io
