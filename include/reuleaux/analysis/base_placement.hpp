@@ -4,7 +4,8 @@
 /// @file
 /// Base placement (paper section V): from task poses and an inverse reachability map, the n
 /// best poses for the robot's base. Five methods:
-///  - Pca: floating base; per kept union-map voxel, the voxel centre (or the candidates' mean)
+///  - Pca: floating base; per kept union-map voxel, the candidates' mean position (or the voxel
+///    centre)
 ///    with the average orientation of its candidates (average_orientation()).
 ///  - GraspReachability: per kept voxel, the candidate base that reaches the most tasks.
 ///  - IkSolution: per kept voxel, the candidate with the most valid IK branches over all tasks
@@ -45,8 +46,10 @@ struct PlacementOptions {
   double floor_tolerance_m = 0.0;  ///< 0 = half the union map resolution
   double tilt_tolerance_rad = 0.1;
   std::size_t yaw_samples = 36;  ///< Vertical: yaws tried per voxel, uniform over the yaw range
-  /// Pca: use the mean of the voxel's candidate positions instead of the voxel centre.
-  bool pca_candidate_mean = false;
+  /// Pca: place the base at the mean of the voxel's candidate positions (default), or at the
+  /// voxel centre as the paper does (false). The mean lies where the candidates are, while the
+  /// centre may be up to half a voxel diagonal away from all of them.
+  bool pca_candidate_mean = true;
   /// GraspReachability / IkSolution: candidates tried per voxel (evenly spread over the voxel's
   /// candidates, which are ordered by task).
   std::size_t candidates_per_voxel = 16;
