@@ -5,8 +5,7 @@
 /// Base placement (paper section V): from task poses and an inverse reachability map, the n
 /// best poses for the robot's base. Five methods:
 ///  - Pca: floating base; per kept union-map voxel, the candidates' mean position (or the voxel
-///    centre)
-///    with the average orientation of its candidates (average_orientation()).
+///    centre) with the average orientation of its candidates (average_orientation()).
 ///  - GraspReachability: per kept voxel, the candidate base that reaches the most tasks.
 ///  - IkSolution: per kept voxel, the candidate with the most valid IK branches over all tasks
 ///    (normalised by EvaluationOptions::max_branches); ranked by that score.

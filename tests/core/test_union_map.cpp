@@ -1,0 +1,235 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// The union map against a brute-force binning of every candidate.
+
+#include "reuleaux/core/union_map.hpp"
+
+#include "reuleaux/core/error.hpp"
+
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <map>
+#include <numbers>
+#include <random>
+#include <set>
+#include <tuple>
+
+namespace reuleaux {
+namespace {
+
+using ::testing::HasSubstr;
+using ::testing::ThrowsMessage;
+
+Pose random_pose(std::mt19937_64& rng, double extent) {
+  std::uniform_real_distribution<double> u(-extent, extent);
+  std::normal_distribution<double> n(0.0, 1.0);
+  Pose T = Pose::Identity();
+  T.linear() = Eigen::Quaterniond(n(rng), n(rng), n(rng), n(rng)).normalized().toRotationMatrix();
+  T.translation() = Vector3(u(rng), u(rng), u(rng));
+  return T;
+}
+
+ReachabilityMap random_irm(std::size_t poses, double res, std::uint64_t seed) {
+  std::mt19937_64 rng(seed);
+  ReachabilityMap m;
+  m.kind = MapKind::InverseReachability;
+  m.resolution_m = res;
+  m.spheres.resize(1);
+  for (std::size_t i = 0; i < poses; ++i) {
+    const Pose T = random_pose(rng, 0.6);
+    MapPose p;
+    p.position = T.translation();
+    p.orientation = Eigen::Quaterniond(T.linear());
+    m.poses.push_back(p);
+  }
+  return m;
+}
+
+using Cell = std::tuple<long, long, long>;
+
+struct Oracle {
+  std::map<Cell, std::size_t> count;
+  std::map<Cell, std::set<std::size_t>> tasks;
+};
+
+// Every candidate computed directly as T_world_task * T_tool_base, binned on the map's grid.
+Oracle brute_force(const std::vector<Pose>& tasks, const ReachabilityMap& irm, const UnionMap& um) {
+  Oracle o;
+  for (std::size_t t = 0; t < tasks.size(); ++t) {
+    for (const MapPose& p : irm.poses) {
+      const Vector3 b = (tasks[t] * p.pose()).translation();
+      const Vector3 f = (b - um.origin) / um.resolution_m;
+      const Cell c{std::lround(std::floor(f.x())), std::lround(std::floor(f.y())),
+                   std::lround(std::floor(f.z()))};
+      ++o.count[c];
+      o.tasks[c].insert(t);
+    }
+  }
+  return o;
+}
+
+TEST(UnionMap, MatchesBruteForceBinningForTasksFarFromTheOrigin) {
+  const ReachabilityMap irm = random_irm(3000, 0.1, 1);
+  std::mt19937_64 rng(2);
+  std::vector<Pose> tasks;
+  for (int i = 0; i < 4; ++i) {
+    Pose T = random_pose(rng, 0.3);
+    T.translation() += Vector3(100.0, -50.0, 20.0);  // the original lost such tasks entirely
+    tasks.push_back(T);
+  }
+  UnionMapOptions opt;
+  opt.keep_voxels = 30;
+  const UnionMap um = build_union_map(tasks, irm, opt);
+  EXPECT_EQ(um.candidate_count, tasks.size() * irm.poses.size());
+  const Oracle o = brute_force(tasks, irm, um);
+  EXPECT_EQ(um.occupied_voxels, o.count.size());
+  ASSERT_EQ(um.voxels.size(), 30U);
+
+  // The kept voxels are the 30 best of the oracle by (tasks, count), with the same numbers.
+  std::vector<std::pair<std::size_t, std::size_t>> ranked;
+  for (const auto& [c, n] : o.count) {
+    ranked.emplace_back(o.tasks.at(c).size(), n);
+  }
+  std::sort(ranked.rbegin(), ranked.rend());
+  std::size_t lo = o.count.begin()->second;
+  std::size_t hi = lo;
+  for (const auto& [c, n] : o.count) {
+    lo = std::min(lo, n);
+    hi = std::max(hi, n);
+  }
+  for (std::size_t k = 0; k < um.voxels.size(); ++k) {
+    const UnionVoxel& v = um.voxels[k];
+    const Cell c{v.index.x(), v.index.y(), v.index.z()};
+    ASSERT_TRUE(o.count.count(c));
+    EXPECT_EQ(v.candidate_count, o.count.at(c));
+    EXPECT_EQ(v.tasks.size(), o.tasks.at(c).size());
+    EXPECT_EQ(v.candidates.size(), v.candidate_count);
+    EXPECT_EQ(std::make_pair(v.tasks.size(), v.candidate_count), ranked[k]);
+    EXPECT_NEAR(v.place_base_index,
+                100.0 * static_cast<double>(v.candidate_count - lo) / static_cast<double>(hi - lo),
+                1e-9);
+    // Voxel centres sit among the tasks, and every candidate lies in its voxel.
+    EXPECT_LT((v.centre - Vector3(100.0, -50.0, 20.0)).norm(), 0.6 * std::sqrt(3.0) + 0.3 * std::sqrt(3.0) + 0.2);
+    for (const UnionCandidate& cand : v.candidates) {
+      EXPECT_LE((cand.position - v.centre).cwiseAbs().maxCoeff(), 0.5 * um.resolution_m + 1e-9);
+      const Pose expected = tasks[cand.task] * irm.poses[cand.irm_pose].pose();
+      EXPECT_TRUE(cand.pose().isApprox(expected, 1e-9));
+    }
+  }
+  EXPECT_LT((um.origin - Vector3(100.0, -50.0, 20.0)).norm(), 3.0);
+}
+
+TEST(UnionMap, RanksVoxelsByContributingTasksBeforeCount) {
+  // Task 0 puts 5 candidates in one voxel near (1, 0, 0) and one in the voxel at the origin;
+  // task 1 puts one in the voxel at the origin too.
+  ReachabilityMap irm;
+  irm.kind = MapKind::InverseReachability;
+  irm.resolution_m = 0.1;
+  auto add = [&](const Vector3& p) {
+    MapPose mp;
+    mp.position = p;
+    irm.poses.push_back(mp);
+  };
+  for (int i = 0; i < 5; ++i) {
+    add(Vector3(1.02 + 0.01 * i, 0.03, 0.03));
+  }
+  add(Vector3(0.05, 0.05, 0.05));
+  Pose second = Pose::Identity();
+  second.translation() = Vector3(5.0, 0.0, 0.0);
+  // Task 1 (at x = 5) reaches the voxel at the origin only through this last pose.
+  const std::vector<Pose> tasks{Pose::Identity(), second};
+  irm.poses.push_back(MapPose{});
+  irm.poses.back().position = Vector3(-4.95, 0.05, 0.05);
+  UnionMapOptions opt;
+  const UnionMap um = build_union_map(tasks, irm, opt);
+  ASSERT_GE(um.voxels.size(), 2U);
+  EXPECT_EQ(um.voxels[0].tasks.size(), 2U);
+  EXPECT_NEAR(um.voxels[0].centre.x(), 0.05, 1e-9);
+  EXPECT_EQ(um.voxels[1].candidate_count, 5U);
+  EXPECT_EQ(um.voxels[1].tasks.size(), 1U);
+  EXPECT_DOUBLE_EQ(um.voxels[1].place_base_index, 100.0);
+}
+
+TEST(UnionMap, FloorSliceKeepsUprightCandidatesNearTheFloor) {
+  ReachabilityMap irm;
+  irm.kind = MapKind::InverseReachability;
+  irm.resolution_m = 0.1;
+  auto add = [&](const Vector3& p, const Eigen::Quaterniond& q) {
+    MapPose mp;
+    mp.position = p;
+    mp.orientation = q;
+    irm.poses.push_back(mp);
+  };
+  const Eigen::Quaterniond up = Eigen::Quaterniond::Identity();
+  const Eigen::Quaterniond tilted(Eigen::AngleAxisd(0.5, Vector3::UnitX()));
+  const Eigen::Quaterniond yawed(Eigen::AngleAxisd(2.0, Vector3::UnitZ()));
+  add(Vector3(0.3, 0.0, -1.0), up);       // on the floor (task at z = 1)
+  add(Vector3(0.6, 0.0, -0.97), yawed);   // on the floor, within tolerance, yaw 2 rad
+  add(Vector3(0.0, 0.3, -1.0), tilted);   // tilted
+  add(Vector3(0.0, -0.3, -0.5), up);      // above the floor
+  Pose task = Pose::Identity();
+  task.translation() = Vector3(2.0, 3.0, 1.0);
+  UnionMapOptions opt;
+  opt.floor.enabled = true;
+  opt.floor.z_m = 0.0;
+  opt.floor.tolerance_m = 0.05;
+  const UnionMap um = build_union_map({task}, irm, opt);
+  EXPECT_EQ(um.candidate_count, 2U);
+  EXPECT_EQ(um.dims.z(), 1);
+  for (const UnionVoxel& v : um.voxels) {
+    EXPECT_NEAR(v.centre.z(), 0.0, 1e-12);
+  }
+  opt.region.yaw_min_rad = -0.5;
+  opt.region.yaw_max_rad = 0.5;
+  EXPECT_EQ(build_union_map({task}, irm, opt).candidate_count, 1U);
+  opt.region.yaw_min_rad = 1.5;  // wrapping range [1.5, pi] u [-pi, -3]
+  opt.region.yaw_max_rad = -3.0;
+  EXPECT_EQ(build_union_map({task}, irm, opt).candidate_count, 1U);
+  opt.region = {};
+  opt.region.lower = Vector3(2.4, -10.0, -10.0);
+  EXPECT_EQ(build_union_map({task}, irm, opt).candidate_count, 1U);
+}
+
+TEST(UnionMap, ThreadCountDoesNotChangeTheResult) {
+  const ReachabilityMap irm = random_irm(2000, 0.08, 3);
+  std::mt19937_64 rng(4);
+  std::vector<Pose> tasks;
+  for (int i = 0; i < 9; ++i) {
+    tasks.push_back(random_pose(rng, 1.0));
+  }
+  UnionMapOptions opt;
+  opt.threads = 1;
+  const UnionMap a = build_union_map(tasks, irm, opt);
+  opt.threads = 2;
+  const UnionMap b = build_union_map(tasks, irm, opt);
+  ASSERT_EQ(a.voxels.size(), b.voxels.size());
+  for (std::size_t k = 0; k < a.voxels.size(); ++k) {
+    EXPECT_EQ(a.voxels[k].index, b.voxels[k].index);
+    EXPECT_EQ(a.voxels[k].candidate_count, b.voxels[k].candidate_count);
+  }
+}
+
+TEST(UnionMap, RejectsInvalidInput) {
+  ReachabilityMap irm = random_irm(10, 0.1, 5);
+  EXPECT_THAT([&] { (void)build_union_map({}, irm, {}); },
+              ThrowsMessage<Error>(HasSubstr("no task poses")));
+  irm.kind = MapKind::Reachability;
+  EXPECT_THAT([&] { (void)build_union_map({Pose::Identity()}, irm, {}); },
+              ThrowsMessage<Error>(HasSubstr("inverse reachability map is needed")));
+  irm.kind = MapKind::InverseReachability;
+  irm.resolution_m = 0.0;
+  EXPECT_THAT([&] { (void)build_union_map({Pose::Identity()}, irm, {}); },
+              ThrowsMessage<Error>(HasSubstr("resolution must be > 0")));
+  irm.resolution_m = 0.1;
+  Pose far = Pose::Identity();
+  far.translation() = Vector3(1000.0, 1000.0, 1000.0);
+  EXPECT_THAT([&] { (void)build_union_map({Pose::Identity(), far}, irm, {}); },
+              ThrowsMessage<Error>(HasSubstr("voxels (limit")));
+  irm.poses.clear();
+  EXPECT_THAT([&] { (void)build_union_map({Pose::Identity()}, irm, {}); },
+              ThrowsMessage<Error>(HasSubstr("no poses")));
+}
+
+}  // namespace
+}  // namespace reuleaux
