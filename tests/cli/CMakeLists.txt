@@ -31,3 +31,18 @@ reuleaux_cli_test(info_missing_mesh ARGS info ${CLI_TEST_DATA}/bad/missing_mesh.
                   FAIL "missing_mesh.urdf: link '[^']+' collision: mesh file '[^']*nothing.stl' does not exist")
 reuleaux_cli_test(info_bad_option ARGS info ${CLI_TEST_DATA}/planar_2r.urdf --tool 1 2
                   FAIL "tool")
+
+# reuleaux place: inputs are validated before any map is read.
+set(PLACE_ARGS place --robot ${CLI_TEST_DATA}/planar_2r.urdf --irm ${CLI_TEST_DATA}/nothing.h5)
+reuleaux_cli_test(place_bad_method ARGS ${PLACE_ARGS} --tasks ${CLI_TEST_DATA}/tasks/two_tasks.yaml
+                  --method best FAIL "--method 'best': expected pca, grasp-reachability")
+reuleaux_cli_test(place_nan_task ARGS ${PLACE_ARGS} --tasks ${CLI_TEST_DATA}/tasks/nan.yaml
+                  FAIL "nan.yaml: line 3: task 0 \\('p'\\): position has a non-finite value")
+reuleaux_cli_test(place_unknown_frame ARGS ${PLACE_ARGS} --tasks ${CLI_TEST_DATA}/tasks/unknown_frame.csv
+                  FAIL "unknown_frame.csv: line 2: task 0 \\('a'\\): unknown frame 'table' \\(known: base_link")
+reuleaux_cli_test(place_not_unit ARGS ${PLACE_ARGS} --tasks ${CLI_TEST_DATA}/tasks/not_unit.json
+                  FAIL "not_unit.json: line 1: task 0 \\('q'\\): orientation quaternion")
+reuleaux_cli_test(place_missing_map ARGS ${PLACE_ARGS} --tasks ${CLI_TEST_DATA}/tasks/two_tasks.yaml
+                  FAIL "nothing.h5: inverse reachability map file does not exist")
+reuleaux_cli_test(place_user_needs_bases ARGS ${PLACE_ARGS} --tasks ${CLI_TEST_DATA}/tasks/two_tasks.yaml
+                  --method user FAIL "--method user needs --bases FILE")

@@ -95,8 +95,8 @@ struct TaskPath {
 };
 
 /// Samples `path` into poses no more than `step_m` apart along the path (each segment is
-/// split into equal parts; every segment's end is included, and so is the start). An arc of
-/// zero radius is split so that the tool turns by at most `step_rad` per sample. Throws
+/// split into equal parts; every segment's end is included, and so is the start). Arcs are
+/// also split so that the tool turns by at most `step_rad` between samples. Throws
 /// reuleaux::Error when a step is not positive or an arc axis is zero.
 [[nodiscard]] std::vector<Pose> sample_path(const TaskPath& path, double step_m,
                                             double step_rad = 0.1);
