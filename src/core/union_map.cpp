@@ -34,8 +34,8 @@ double yaw_of(const Eigen::Matrix3d& R_world_frame) noexcept {
 namespace {
 
 constexpr std::uint32_t kNoVoxel = 0xFFFFFFFFU;
-// Upper bound on the keys held at once (4 bytes each): larger problems run in task batches.
-constexpr std::size_t kMaxKeys = std::size_t{1} << 26;
+// Memory allowed for the per-block count arrays of the first pass.
+constexpr std::size_t kMaxBlockBytes = std::size_t{1} << 29;
 
 struct InversePoses {
   std::vector<Vector3> position;  // the placed base in the tool frame
@@ -222,41 +222,51 @@ UnionMap build_union_map(const std::vector<Pose>& T_world_tasks, const Reachabil
 
   const std::size_t P = inv.position.size();
   const std::size_t T = T_world_tasks.size();
-  const std::size_t batch = std::max<std::size_t>(1, kMaxKeys / P);
-  const std::size_t workers = detail::worker_count(options.threads, T);
-  std::vector<std::uint32_t> keys(std::min(batch, T) * P);
+  // Each block of consecutive tasks is binned into its own count arrays, so no candidate key is
+  // ever stored; blocks are merged by summing (their task sets are disjoint, so per-cell task
+  // counts add up too). Fewer blocks when the per-block arrays would take too much memory.
+  std::size_t blocks = detail::worker_count(options.threads, T);
+  while (blocks > 1 && blocks * cells * 3 * sizeof(std::uint32_t) > kMaxBlockBytes) {
+    --blocks;
+  }
+  auto block_begin = [&](std::size_t b) { return b * T / blocks; };
 
-  auto compute_batch = [&](std::size_t first, std::size_t count) {
-    detail::parallel_for(count, workers, 1, [&](std::size_t /*worker*/, std::size_t k) {
-      task_keys(ctx, first + k, keys.data() + k * P);
-    });
+  struct BlockCounts {
+    std::vector<std::uint32_t> count;
+    std::vector<std::uint32_t> tasks;
   };
-
-  // Pass 1: candidate count and distinct contributing tasks per cell. Tasks are visited in
-  // order, so a per-cell stamp of the last task seen counts each task once.
-  std::vector<std::uint32_t> count(cells, 0);
-  std::vector<std::uint32_t> task_count(cells, 0);
-  std::vector<std::uint32_t> stamp(cells, kNoVoxel);
-  for (std::size_t first = 0; first < T; first += batch) {
-    const std::size_t n = std::min(batch, T - first);
-    compute_batch(first, n);
-    for (std::size_t k = 0; k < n; ++k) {
-      const auto t = static_cast<std::uint32_t>(first + k);
-      const std::uint32_t* row = keys.data() + k * P;
-      for (std::size_t j = 0; j < P; ++j) {
-        const std::uint32_t v = row[j];
+  std::vector<BlockCounts> per_block(blocks);
+  detail::parallel_for(blocks, blocks, 1, [&](std::size_t /*worker*/, std::size_t b) {
+    BlockCounts& bc = per_block[b];
+    bc.count.assign(cells, 0);
+    bc.tasks.assign(cells, 0);
+    std::vector<std::uint32_t> stamp(cells, kNoVoxel);
+    std::vector<std::uint32_t> row(P);
+    for (std::size_t t = block_begin(b); t < block_begin(b + 1); ++t) {
+      task_keys(ctx, t, row.data());
+      const auto tt = static_cast<std::uint32_t>(t);
+      for (const std::uint32_t v : row) {
         if (v == kNoVoxel) {
           continue;
         }
-        ++count[v];
-        if (stamp[v] != t) {
-          stamp[v] = t;
-          ++task_count[v];
+        ++bc.count[v];
+        // Tasks are visited in order, so a per-cell stamp of the last task counts each once.
+        if (stamp[v] != tt) {
+          stamp[v] = tt;
+          ++bc.tasks[v];
         }
       }
     }
+  });
+  std::vector<std::uint32_t> count = std::move(per_block[0].count);
+  std::vector<std::uint32_t> task_count = std::move(per_block[0].tasks);
+  for (std::size_t b = 1; b < blocks; ++b) {
+    for (std::size_t v = 0; v < cells; ++v) {
+      count[v] += per_block[b].count[v];
+      task_count[v] += per_block[b].tasks[v];
+    }
   }
-  stamp = {};
+  per_block.clear();
 
   std::vector<std::uint32_t> occupied;
   for (std::size_t v = 0; v < cells; ++v) {
@@ -305,29 +315,33 @@ UnionMap build_union_map(const std::vector<Pose>& T_world_tasks, const Reachabil
     vox.tasks.reserve(task_count[v]);
   }
 
-  // Pass 2: collect the candidates of the kept cells (keys are recomputed when they did not
-  // fit in one batch).
-  for (std::size_t first = 0; first < T; first += batch) {
-    const std::size_t n = std::min(batch, T - first);
-    if (batch < T) {
-      compute_batch(first, n);
-    }
-    for (std::size_t k = 0; k < n; ++k) {
-      const std::size_t t = first + k;
+  // Pass 2: collect the candidates of the kept cells, per block, then in block (= task) order.
+  std::vector<std::vector<std::vector<UnionCandidate>>> found(
+      blocks, std::vector<std::vector<UnionCandidate>>(keep));
+  detail::parallel_for(blocks, blocks, 1, [&](std::size_t /*worker*/, std::size_t b) {
+    std::vector<std::uint32_t> row(P);
+    for (std::size_t t = block_begin(b); t < block_begin(b + 1); ++t) {
+      task_keys(ctx, t, row.data());
       const Pose& Tt = T_world_tasks[t];
       const Eigen::Quaterniond q_task(Tt.linear());
-      const std::uint32_t* row = keys.data() + k * P;
       for (std::size_t j = 0; j < P; ++j) {
         const std::uint32_t v = row[j];
         if (v == kNoVoxel || slot[v] == kNoVoxel) {
           continue;
         }
-        UnionVoxel& vox = out.voxels[slot[v]];
         UnionCandidate c;
         c.task = static_cast<std::uint32_t>(t);
         c.irm_pose = static_cast<std::uint32_t>(j);
         c.position = Tt.linear() * inv.position[j] + Tt.translation();
         c.orientation = (q_task * inv.orientation[j]).normalized();
+        found[b][slot[v]].push_back(c);
+      }
+    }
+  });
+  for (std::size_t b = 0; b < blocks; ++b) {
+    for (std::size_t k = 0; k < keep; ++k) {
+      UnionVoxel& vox = out.voxels[k];
+      for (const UnionCandidate& c : found[b][k]) {
         vox.candidates.push_back(c);
         if (vox.tasks.empty() || vox.tasks.back() != c.task) {
           vox.tasks.push_back(c.task);
