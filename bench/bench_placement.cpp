@@ -49,7 +49,8 @@ ReachabilityMap sampled_irm(const KinematicChain& chain, std::size_t samples, do
     p.position = T.translation();
     p.orientation = Eigen::Quaterniond(T.linear());
     p.solution_count = 1;
-    cells[{std::lround(std::floor(p.position.x() / res)), std::lround(std::floor(p.position.y() / res)),
+    cells[{std::lround(std::floor(p.position.x() / res)),
+           std::lround(std::floor(p.position.y() / res)),
            std::lround(std::floor(p.position.z() / res))}]
         .push_back(p);
   }

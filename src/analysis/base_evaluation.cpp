@@ -102,8 +102,7 @@ BaseEvaluation evaluate_base(const PlacementProblem& problem, const Pose& T_worl
       // Trust no solver blindly: the solution must reproduce the task pose.
       const Pose T_fk = forward_kinematics(chain, q, ws.kinematics);
       const double dp = (T_fk.translation() - T_base_tool.translation()).norm();
-      const double dr =
-          Eigen::AngleAxisd(T_fk.linear().transpose() * T_base_tool.linear()).angle();
+      const double dr = Eigen::AngleAxisd(T_fk.linear().transpose() * T_base_tool.linear()).angle();
       if (!(dp <= options.fk_tolerance_m) || !(std::abs(dr) <= options.fk_tolerance_rad)) {
         continue;
       }

@@ -198,7 +198,8 @@ BaseEvaluation refine(const PlacementProblem& problem, BaseEvaluation best, cons
   const PlacementOptions& opt = *s.options;
   const bool floor = opt.method == PlacementMethod::Vertical;
   double step_p = 0.5 * s.resolution;
-  double step_yaw = std::numbers::pi / static_cast<double>(std::max<std::size_t>(4, opt.yaw_samples));
+  double step_yaw =
+      std::numbers::pi / static_cast<double>(std::max<std::size_t>(4, opt.yaw_samples));
   const int dims = floor ? 3 : 4;  // x, y, [z,] yaw
   for (int level = 0; level < 3; ++level) {
     for (int iter = 0; iter < 8; ++iter) {

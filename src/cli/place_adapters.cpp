@@ -18,8 +18,9 @@ ReachabilityMap load_inverse_map(const std::string& path) {
   if (!std::filesystem::is_regular_file(path, ec)) {
     throw Error(path + ": inverse reachability map file does not exist");
   }
-  throw Error(path + ": reading map files needs the HDF5 map reader, which is not part of this "
-                     "build");
+  throw Error(path +
+              ": reading map files needs the HDF5 map reader, which is not part of this "
+              "build");
 }
 
 PlacementValidators make_placement_validators(const LoadedRobot& /*robot*/,
@@ -29,8 +30,9 @@ PlacementValidators make_placement_validators(const LoadedRobot& /*robot*/,
   if (!scene_file.empty()) {
     throw Error(scene_file + ": scene collision checking is not part of this build");
   }
-  out.notes.emplace_back("self-collision is not checked: the collision checker is not part of "
-                         "this build");
+  out.notes.emplace_back(
+      "self-collision is not checked: the collision checker is not part of "
+      "this build");
   return out;
 }
 

@@ -91,9 +91,8 @@ SetCover greedy_set_cover(const std::vector<std::vector<std::size_t>>& sets,
       for (const std::size_t e : sets[i]) {
         gain += e < element_count && !covered[e] ? 1U : 0U;
       }
-      const bool wins =
-          gain > best_gain ||
-          (gain == best_gain && gain > 0 && !priority.empty() && priority[i] > priority[best]);
+      const bool wins = gain > best_gain || (gain == best_gain && gain > 0 && !priority.empty() &&
+                                             priority[i] > priority[best]);
       if (wins) {
         best = i;
         best_gain = gain;

@@ -18,8 +18,8 @@ namespace reuleaux::detail {
 
 /// Workers to use for `items` items when `threads` are asked for (0 = hardware concurrency).
 [[nodiscard]] inline std::size_t worker_count(std::size_t threads, std::size_t items) noexcept {
-  std::size_t n = threads == 0 ? std::max<std::size_t>(1, std::thread::hardware_concurrency())
-                               : threads;
+  std::size_t n =
+      threads == 0 ? std::max<std::size_t>(1, std::thread::hardware_concurrency()) : threads;
   return std::max<std::size_t>(1, std::min(n, items));
 }
 

@@ -18,8 +18,8 @@ bool BaseRegion::contains_yaw(double yaw_rad) const noexcept {
   }
   const double two_pi = 2.0 * std::numbers::pi;
   // Measure the yaw from yaw_min going counter-clockwise and compare with the range's width.
-  const double width = yaw_max_rad >= yaw_min_rad ? yaw_max_rad - yaw_min_rad
-                                                  : yaw_max_rad - yaw_min_rad + two_pi;
+  const double width =
+      yaw_max_rad >= yaw_min_rad ? yaw_max_rad - yaw_min_rad : yaw_max_rad - yaw_min_rad + two_pi;
   double d = std::fmod(yaw_rad - yaw_min_rad, two_pi);
   if (d < 0.0) {
     d += two_pi;
@@ -142,8 +142,9 @@ void task_keys(const KeyContext& c, std::size_t t, std::uint32_t* keys) noexcept
 UnionMap build_union_map(const std::vector<Pose>& T_world_tasks, const ReachabilityMap& irm,
                          const UnionMapOptions& options) {
   if (irm.kind != MapKind::InverseReachability) {
-    throw Error("union map: the map is a forward reachability map; an inverse reachability map "
-                "is needed");
+    throw Error(
+        "union map: the map is a forward reachability map; an inverse reachability map "
+        "is needed");
   }
   if (irm.poses.empty()) {
     throw Error("union map: the inverse reachability map has no poses");
@@ -279,9 +280,9 @@ UnionMap build_union_map(const std::vector<Pose>& T_world_tasks, const Reachabil
   if (occupied.empty()) {
     return out;
   }
-  const auto [min_it, max_it] = std::minmax_element(
-      occupied.begin(), occupied.end(),
-      [&](std::uint32_t a, std::uint32_t b) { return count[a] < count[b]; });
+  const auto [min_it, max_it] =
+      std::minmax_element(occupied.begin(), occupied.end(),
+                          [&](std::uint32_t a, std::uint32_t b) { return count[a] < count[b]; });
   out.min_count = count[*min_it];
   out.max_count = count[*max_it];
 
@@ -295,8 +296,8 @@ UnionMap build_union_map(const std::vector<Pose>& T_world_tasks, const Reachabil
     }
     return a < b;
   };
-  std::partial_sort(occupied.begin(),
-                    occupied.begin() + static_cast<std::ptrdiff_t>(keep), occupied.end(), better);
+  std::partial_sort(occupied.begin(), occupied.begin() + static_cast<std::ptrdiff_t>(keep),
+                    occupied.end(), better);
   occupied.resize(keep);
 
   std::vector<std::uint32_t> slot(cells, kNoVoxel);

@@ -134,8 +134,8 @@ std::vector<double> numbers(const YAML::Node& n, std::size_t count, std::string_
                             const Where& w) {
   const Where here = at(w, n);
   if (!n.IsSequence() || n.size() != count) {
-    throw Error(here(std::string(field) + ": expected a list of " + std::to_string(count) +
-                     " numbers"));
+    throw Error(
+        here(std::string(field) + ": expected a list of " + std::to_string(count) + " numbers"));
   }
   std::vector<double> v(count);
   for (std::size_t i = 0; i < count; ++i) {
@@ -151,8 +151,7 @@ Vector3 vec3(const YAML::Node& n, std::string_view field, const Where& w) {
 }
 
 // The orientation of a pose node: `orientation` (x y z w) or `rpy`; nullopt when neither.
-std::optional<Eigen::Quaterniond> orientation_of(const YAML::Node& n, const Where& w,
-                                                 double tol) {
+std::optional<Eigen::Quaterniond> orientation_of(const YAML::Node& n, const Where& w, double tol) {
   const YAML::Node q = n["orientation"];
   const YAML::Node rpy = n["rpy"];
   if (q && rpy) {
@@ -219,7 +218,8 @@ void read_tasks(const YAML::Node& list, const std::string& default_frame, const 
     const YAML::Node t = list[i];
     Where w = at(file, t);
     w.item = item_name(t, "task", i, file);
-    const std::string frame = t.IsMap() && t["frame"] ? scalar(t["frame"], "frame", w) : default_frame;
+    const std::string frame =
+        t.IsMap() && t["frame"] ? scalar(t["frame"], "frame", w) : default_frame;
     const Pose& T_world_frame = lookup_frame(frames, frame, at(w, t["frame"] ? t["frame"] : t));
     out.T_world_task.push_back(T_world_frame * pose_of(t, w, opt.unit_tolerance));
     out.names.push_back(t["name"] ? t["name"].Scalar() : "task" + std::to_string(i));
@@ -310,8 +310,8 @@ std::vector<std::string> split(std::string_view line) {
   std::size_t start = 0;
   while (true) {
     const std::size_t comma = line.find(',', start);
-    out.push_back(trim(line.substr(start, comma == std::string_view::npos ? line.npos
-                                                                            : comma - start)));
+    out.push_back(
+        trim(line.substr(start, comma == std::string_view::npos ? line.npos : comma - start)));
     if (comma == std::string_view::npos) {
       return out;
     }
@@ -345,13 +345,12 @@ TaskSet parse_task_yaml(std::string_view text, std::string_view source, const Ta
       for (const auto& kv : root) {
         const std::string key = kv.first.Scalar();
         if (key != "frame" && key != "step" && key != "tasks" && key != "paths") {
-          throw Error(at(file, kv.first)("unknown key '" + key +
-                                         "' (expected frame, step, tasks, paths)"));
+          throw Error(
+              at(file, kv.first)("unknown key '" + key + "' (expected frame, step, tasks, paths)"));
         }
       }
       const std::string frame = root["frame"] ? scalar(root["frame"], "frame", file) : "world";
-      const double step =
-          root["step"] ? positive(root["step"], "step", file) : options.path_step_m;
+      const double step = root["step"] ? positive(root["step"], "step", file) : options.path_step_m;
       if (root["tasks"]) {
         read_tasks(root["tasks"], frame, file, frames, options, out);
       }
@@ -412,19 +411,20 @@ TaskSet parse_task_csv(std::string_view text, std::string_view source, const Tas
       const bool quat = cqx >= 0 && cqy >= 0 && cqz >= 0 && cqw >= 0;
       const bool rpy = cr >= 0 && cp >= 0 && cyaw >= 0;
       if (quat == rpy) {
-        throw Error(w("needs either columns qx, qy, qz, qw or columns roll, pitch, yaw (got '" +
-                      t + "')"));
+        throw Error(
+            w("needs either columns qx, qy, qz, qw or columns roll, pitch, yaw (got '" + t + "')"));
       }
       continue;
     }
     const std::size_t index = out.T_world_task.size();
     Where w{src, line_no, "task " + std::to_string(index)};
     if (cells.size() != header.size()) {
-      throw Error(w("expected " + std::to_string(header.size()) + " values (as the header on line " +
-                    std::to_string(header_line) + "), got " + std::to_string(cells.size())));
+      throw Error(w("expected " + std::to_string(header.size()) +
+                    " values (as the header on line " + std::to_string(header_line) + "), got " +
+                    std::to_string(cells.size())));
     }
-    const std::string name = cname >= 0 ? cells[static_cast<std::size_t>(cname)]
-                                        : "task" + std::to_string(index);
+    const std::string name =
+        cname >= 0 ? cells[static_cast<std::size_t>(cname)] : "task" + std::to_string(index);
     if (cname >= 0) {
       w.item += " ('" + name + "')";
     }
@@ -433,17 +433,16 @@ TaskSet parse_task_csv(std::string_view text, std::string_view source, const Tas
       char* end = nullptr;
       const double v = std::strtod(s.c_str(), &end);
       if (s.empty() || end != s.c_str() + s.size()) {
-        throw Error(w("column '" + header[static_cast<std::size_t>(c)] + "': '" + s +
-                      "' is not a number"));
+        throw Error(
+            w("column '" + header[static_cast<std::size_t>(c)] + "': '" + s + "' is not a number"));
       }
       return v;
     };
     const std::array<double, 3> p{value(cx), value(cy), value(cz)};
     check_finite(p, "position", w);
-    const Eigen::Quaterniond q =
-        cqx >= 0 ? unit_quaternion(value(cqx), value(cqy), value(cqz), value(cqw),
-                                   options.unit_tolerance, w)
-                 : from_rpy(value(cr), value(cp), value(cyaw), w);
+    const Eigen::Quaterniond q = cqx >= 0 ? unit_quaternion(value(cqx), value(cqy), value(cqz),
+                                                            value(cqw), options.unit_tolerance, w)
+                                          : from_rpy(value(cr), value(cp), value(cyaw), w);
     const std::string frame = cframe >= 0 && !cells[static_cast<std::size_t>(cframe)].empty()
                                   ? cells[static_cast<std::size_t>(cframe)]
                                   : "world";

@@ -32,9 +32,7 @@ RobotModel planar_arm_limited(const std::vector<double>& lengths, const std::vec
 
 namespace {
 
-double wrap(double a) {
-  return std::remainder(a, 2.0 * std::numbers::pi);
-}
+double wrap(double a) { return std::remainder(a, 2.0 * std::numbers::pi); }
 
 // Both elbow branches of the planar 3R inverse kinematics, unwrapped (joint values in (-pi, pi]).
 int planar_ik(const Pose& T, const std::array<double, 3>& l, std::array<Eigen::Vector3d, 2>& q) {
@@ -52,7 +50,8 @@ int planar_ik(const Pose& T, const std::array<double, 3>& l, std::array<Eigen::V
   int n = 0;
   for (const double s : {1.0, -1.0}) {
     const double q2 = s * a2;
-    const double q1 = std::atan2(wy, wx) - std::atan2(l[1] * std::sin(q2), l[0] + l[1] * std::cos(q2));
+    const double q1 =
+        std::atan2(wy, wx) - std::atan2(l[1] * std::sin(q2), l[0] + l[1] * std::cos(q2));
     q[static_cast<std::size_t>(n++)] = Eigen::Vector3d(wrap(q1), wrap(q2), wrap(phi - q1 - q2));
   }
   return n;
@@ -99,11 +98,11 @@ ReachabilityMap fk_sampled_irm(const KinematicChain& chain, std::size_t samples,
   map.resolution_m = resolution_m;
   for (auto& [key, poses] : cells) {
     MapSphere sphere;
-    sphere.centre = (Vector3(static_cast<double>(std::get<0>(key)),
-                             static_cast<double>(std::get<1>(key)),
-                             static_cast<double>(std::get<2>(key))) +
-                     Vector3::Constant(0.5)) *
-                    resolution_m;
+    sphere.centre =
+        (Vector3(static_cast<double>(std::get<0>(key)), static_cast<double>(std::get<1>(key)),
+                 static_cast<double>(std::get<2>(key))) +
+         Vector3::Constant(0.5)) *
+        resolution_m;
     sphere.sampled = static_cast<std::uint32_t>(poses.size());
     sphere.reachable = sphere.sampled;
     sphere.first_pose = map.poses.size();
@@ -117,8 +116,8 @@ ReachabilityMap fk_sampled_irm(const KinematicChain& chain, std::size_t samples,
   return map;
 }
 
-bool planar_reaches(const Pose& T_world_armbase, const Pose& T_world_task,
-                    std::array<double, 3> l, const KinematicChain& chain) {
+bool planar_reaches(const Pose& T_world_armbase, const Pose& T_world_task, std::array<double, 3> l,
+                    const KinematicChain& chain) {
   std::array<Eigen::Vector3d, 2> q;
   const int n = planar_ik(T_world_armbase.inverse() * T_world_task, l, q);
   for (int k = 0; k < n; ++k) {

@@ -45,7 +45,7 @@ ReachabilityMap fk_sampled_irm(const KinematicChain& chain, std::size_t samples,
 /// Closed-form reach test of a planar 3R arm whose base is at `T_world_armbase` (upright in the
 /// plane z = 0) for the planar task `T_world_task`, with joint limits: true when some (q1, q2,
 /// q3) within the limits reaches the task. Brute-force over both elbow branches and 2 pi shifts.
-bool planar_reaches(const Pose& T_world_armbase, const Pose& T_world_task,
-                    std::array<double, 3> l, const KinematicChain& chain);
+bool planar_reaches(const Pose& T_world_armbase, const Pose& T_world_task, std::array<double, 3> l,
+                    const KinematicChain& chain);
 
 }  // namespace reuleaux::test

@@ -8,7 +8,6 @@
 #include "analysis/placement_fixtures.hpp"
 #include "support/planar.hpp"
 #include "support/test_support.hpp"
-
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
@@ -31,7 +30,8 @@ Pose planar_pose(double x, double y, double yaw) { return upright_pose(x, y, 0.0
 // The wrist point of a planar task: where joint 3 must be.
 Eigen::Vector2d wrist(const Pose& T_world_task) {
   const double phi = yaw_of(T_world_task.linear());
-  return T_world_task.translation().head<2>() - kL[2] * Eigen::Vector2d(std::cos(phi), std::sin(phi));
+  return T_world_task.translation().head<2>() -
+         kL[2] * Eigen::Vector2d(std::cos(phi), std::sin(phi));
 }
 
 // Closed form with full joint ranges: an upright base in the plane reaches a planar task iff
@@ -59,7 +59,9 @@ std::vector<Pose> triangle_tasks(const Vector3& c, double delta) {
 }
 
 struct PlanarSetup {
-  explicit PlanarSetup(const RobotModel& m, std::uint64_t seed = 7, std::size_t samples = 20000)
+  explicit PlanarSetup(
+      const RobotModel& m, std::uint64_t seed = 7,
+      std::size_t samples = static_cast<std::size_t>(std::max(5000, test::scaled(20000))))
       : model(m),
         chain(model, ChainOptions{"base_link", "tip", Pose::Identity(), {}}),
         ik(chain, kL),
@@ -132,8 +134,8 @@ TEST(BasePlacement, ReturnedSolutionsReproduceTheTasks) {
 TEST(BasePlacement, ValidationRejectsCandidatesTheMapLikesButTheLimitsForbid) {
   // The map is built with full joint ranges; the arm placed has a limited shoulder and elbow.
   const PlanarSetup wide(full_range_arm());
-  const PlanarSetup narrow(test::planar_arm_limited({kL[0], kL[1], kL[2]}, {-0.5, 0.3, -kPi},
-                                                    {0.5, kPi, kPi}));
+  const PlanarSetup narrow(
+      test::planar_arm_limited({kL[0], kL[1], kL[2]}, {-0.5, 0.3, -kPi}, {0.5, kPi, kPi}));
   const std::vector<Pose> tasks = triangle_tasks(Vector3(-3.0, 4.0, 0.0), 0.06);
   const PlacementProblem problem = narrow.problem(tasks);
 
@@ -159,7 +161,8 @@ TEST(BasePlacement, ValidationRejectsCandidatesTheMapLikesButTheLimitsForbid) {
     const PlacementResult r = place_base(problem, wide.irm, opt);
     for (const BaseEvaluation& b : r.bases) {
       for (std::size_t i = 0; i < tasks.size(); ++i) {
-        EXPECT_EQ(b.tasks[i].reached, test::planar_reaches(b.T_world_base, tasks[i], kL, narrow.chain));
+        EXPECT_EQ(b.tasks[i].reached,
+                  test::planar_reaches(b.T_world_base, tasks[i], kL, narrow.chain));
         for (Eigen::Index k = 0; k < b.tasks[i].solutions.cols(); ++k) {
           EXPECT_TRUE(narrow.chain.within_limits(b.tasks[i].solutions.col(k)));
         }
@@ -334,8 +337,8 @@ TEST(BasePlacement, VerticalMethodPlacesAGroundRobotUprightOnTheFloor) {
     for (const BaseEvaluation& b : r.bases) {
       EXPECT_TRUE(opt.region.contains_yaw(yaw_of(b.T_world_base.linear())));
       for (std::size_t i = 0; i < tasks.size(); ++i) {
-        EXPECT_EQ(b.tasks[i].reached, annulus_reaches(b.T_world_base * problem.T_base_chainbase,
-                                                      tasks[i]));
+        EXPECT_EQ(b.tasks[i].reached,
+                  annulus_reaches(b.T_world_base * problem.T_base_chainbase, tasks[i]));
       }
     }
   }

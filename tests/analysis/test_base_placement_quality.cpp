@@ -13,7 +13,6 @@
 #include "analysis/placement_fixtures.hpp"
 #include "support/planar.hpp"
 #include "support/test_support.hpp"
-
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -41,17 +40,17 @@ BaseEvaluation brute_force(const PlacementProblem& problem, const Grid& g,
   BaseEvaluation best;
   bool any = false;
   const auto n = [&](int a) {
-    return g.floor && a == 2 ? 1
-                             : static_cast<int>(std::floor((g.upper[a] - g.lower[a]) / g.step_m)) + 1;
+    return g.floor && a == 2
+               ? 1
+               : static_cast<int>(std::floor((g.upper[a] - g.lower[a]) / g.step_m)) + 1;
   };
   for (int i = 0; i < n(0); ++i) {
     for (int j = 0; j < n(1); ++j) {
       for (int k = 0; k < n(2); ++k) {
         for (std::size_t y = 0; y < g.yaws; ++y) {
-          const Pose T = upright_pose(g.lower.x() + i * g.step_m, g.lower.y() + j * g.step_m,
-                                      g.lower.z() + k * g.step_m,
-                                      -kPi + 2.0 * kPi * static_cast<double>(y) /
-                                                 static_cast<double>(g.yaws));
+          const Pose T = upright_pose(
+              g.lower.x() + i * g.step_m, g.lower.y() + j * g.step_m, g.lower.z() + k * g.step_m,
+              -kPi + 2.0 * kPi * static_cast<double>(y) / static_cast<double>(g.yaws));
           BaseEvaluation e = evaluate_base(problem, T, eval, ws);
           if (!any || better_base(e, best, eval.kind)) {
             best = std::move(e);
@@ -85,8 +84,8 @@ struct Tally {
   }
   void print(const std::string& what) const {
     std::cout << "[quality] " << what << ": " << sets << " task sets, ours reaches as many tasks "
-              << "as the grid's best in " << reach_ok << ", score ratio ours/grid (equal reach) min "
-              << min_ratio << ", mean "
+              << "as the grid's best in " << reach_ok
+              << ", score ratio ours/grid (equal reach) min " << min_ratio << ", mean "
               << (equal_reach > 0 ? sum_ratio / static_cast<double>(equal_reach) : 0.0) << '\n';
   }
 };
@@ -108,11 +107,12 @@ Grid around(const std::vector<Pose>& tasks, double margin, double step, std::siz
 
 TEST(BasePlacementQuality, PlanarArmMatchesAnExhaustiveGridSearch) {
   const std::array<double, 3> l{0.5, 0.4, 0.1};
-  const RobotModel model = test::planar_arm_limited({l[0], l[1], l[2]}, {-kPi / 2, -2.5, -2.0},
-                                                    {kPi / 2, 2.5, 2.0});
+  const RobotModel model =
+      test::planar_arm_limited({l[0], l[1], l[2]}, {-kPi / 2, -2.5, -2.0}, {kPi / 2, 2.5, 2.0});
   const KinematicChain chain(model, ChainOptions{"base_link", "tip", Pose::Identity(), {}});
   const test::Planar3RIk ik(chain, l);
-  const ReachabilityMap irm = test::fk_sampled_irm(chain, 20000, 0.05, 99);
+  const ReachabilityMap irm = test::fk_sampled_irm(
+      chain, static_cast<std::size_t>(std::max(5000, test::scaled(20000))), 0.05, 99);
   EvaluationOptions eval;
   eval.quality.terms = {{SolutionMetric::JointLimitDistance, 1.0}};
   Tally pca;
@@ -168,7 +168,8 @@ Pose random_task(std::mt19937_64& rng, const Vector3& centre, double half) {
 TEST(BasePlacementQuality, Ur5FloatingBaseMatchesAnExhaustiveGridSearch) {
   REULEAUX_REQUIRE_SHARED_ROBOTS();
   const auto loaded = io::load_urdf(test::shared_robot("ur5/ur5.urdf"));
-  const KinematicChain chain(loaded.model, ChainOptions{"base_link", "tool0", Pose::Identity(), {}});
+  const KinematicChain chain(loaded.model,
+                             ChainOptions{"base_link", "tool0", Pose::Identity(), {}});
   const std::unique_ptr<IkSolver> ik = solver_or_null(chain);
   if (!ik) {
     GTEST_SKIP() << "no IK solver for the UR5 in this build";
@@ -183,8 +184,8 @@ TEST(BasePlacementQuality, Ur5FloatingBaseMatchesAnExhaustiveGridSearch) {
     for (int t = 0; t < 4; ++t) {
       problem.T_world_tasks.push_back(random_task(rng, Vector3(0.0, 0.0, 0.5), 0.3));
     }
-    const BaseEvaluation grid = brute_force(problem, around(problem.T_world_tasks, 0.9, 0.1, 12),
-                                            EvaluationOptions{});
+    const BaseEvaluation grid =
+        brute_force(problem, around(problem.T_world_tasks, 0.9, 0.1, 12), EvaluationOptions{});
     PlacementOptions opt;
     opt.method = PlacementMethod::GraspReachability;
     tally.add(place_base(problem, irm, opt).bases.front(), grid);

@@ -2,7 +2,6 @@
 // Orientation averaging, solution scores, greedy set cover and task paths.
 
 #include "reuleaux/core/base_placement.hpp"
-
 #include "reuleaux/core/error.hpp"
 
 #include <gmock/gmock.h>
@@ -128,8 +127,8 @@ TEST(SamplePath, ArcKeepsTheRadiusAndTurnsTheTool) {
   ASSERT_EQ(poses.size(), 9U);
   for (std::size_t k = 0; k < poses.size(); ++k) {
     const double a = std::numbers::pi / 2 * static_cast<double>(k) / 8.0;
-    EXPECT_TRUE(poses[k].translation().isApprox(
-        Vector3(1.0 + std::cos(a), std::sin(a), 0.5), 1e-12));
+    EXPECT_TRUE(
+        poses[k].translation().isApprox(Vector3(1.0 + std::cos(a), std::sin(a), 0.5), 1e-12));
     EXPECT_NEAR(std::atan2(poses[k].linear()(1, 0), poses[k].linear()(0, 0)), a, 1e-12);
   }
   EXPECT_THAT([&] { (void)sample_path(path, 0.0); },

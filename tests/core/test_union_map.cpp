@@ -1,9 +1,8 @@
 // SPDX-License-Identifier: BSD-3-Clause
 // The union map against a brute-force binning of every candidate.
 
-#include "reuleaux/core/union_map.hpp"
-
 #include "reuleaux/core/error.hpp"
+#include "reuleaux/core/union_map.hpp"
 
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
@@ -110,7 +109,8 @@ TEST(UnionMap, MatchesBruteForceBinningForTasksFarFromTheOrigin) {
                 100.0 * static_cast<double>(v.candidate_count - lo) / static_cast<double>(hi - lo),
                 1e-9);
     // Voxel centres sit among the tasks, and every candidate lies in its voxel.
-    EXPECT_LT((v.centre - Vector3(100.0, -50.0, 20.0)).norm(), 0.6 * std::sqrt(3.0) + 0.3 * std::sqrt(3.0) + 0.2);
+    EXPECT_LT((v.centre - Vector3(100.0, -50.0, 20.0)).norm(),
+              0.6 * std::sqrt(3.0) + 0.3 * std::sqrt(3.0) + 0.2);
     for (const UnionCandidate& cand : v.candidates) {
       EXPECT_LE((cand.position - v.centre).cwiseAbs().maxCoeff(), 0.5 * um.resolution_m + 1e-9);
       const Pose expected = tasks[cand.task] * irm.poses[cand.irm_pose].pose();
@@ -164,10 +164,10 @@ TEST(UnionMap, FloorSliceKeepsUprightCandidatesNearTheFloor) {
   const Eigen::Quaterniond up = Eigen::Quaterniond::Identity();
   const Eigen::Quaterniond tilted(Eigen::AngleAxisd(0.5, Vector3::UnitX()));
   const Eigen::Quaterniond yawed(Eigen::AngleAxisd(2.0, Vector3::UnitZ()));
-  add(Vector3(0.3, 0.0, -1.0), up);       // on the floor (task at z = 1)
-  add(Vector3(0.6, 0.0, -0.97), yawed);   // on the floor, within tolerance, yaw 2 rad
-  add(Vector3(0.0, 0.3, -1.0), tilted);   // tilted
-  add(Vector3(0.0, -0.3, -0.5), up);      // above the floor
+  add(Vector3(0.3, 0.0, -1.0), up);      // on the floor (task at z = 1)
+  add(Vector3(0.6, 0.0, -0.97), yawed);  // on the floor, within tolerance, yaw 2 rad
+  add(Vector3(0.0, 0.3, -1.0), tilted);  // tilted
+  add(Vector3(0.0, -0.3, -0.5), up);     // above the floor
   Pose task = Pose::Identity();
   task.translation() = Vector3(2.0, 3.0, 1.0);
   UnionMapOptions opt;
@@ -224,8 +224,11 @@ TEST(UnionMap, RejectsInvalidInput) {
   irm.resolution_m = 0.1;
   Pose far = Pose::Identity();
   far.translation() = Vector3(1000.0, 1000.0, 1000.0);
-  EXPECT_THAT([&] { (void)build_union_map({Pose::Identity(), far}, irm, {}); },
-              ThrowsMessage<Error>(HasSubstr("voxels (limit")));
+  EXPECT_THAT(
+      [&] {
+        (void)build_union_map({Pose::Identity(), far}, irm, {});
+      },
+      ThrowsMessage<Error>(HasSubstr("voxels (limit")));
   irm.poses.clear();
   EXPECT_THAT([&] { (void)build_union_map({Pose::Identity()}, irm, {}); },
               ThrowsMessage<Error>(HasSubstr("no poses")));

@@ -5,7 +5,6 @@
 
 #include "analysis/placement_fixtures.hpp"
 #include "support/planar.hpp"
-
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 #include <yaml-cpp/yaml.h>
@@ -29,8 +28,8 @@ TEST(PlacementReport, JsonHoldsBasesReachAndSolutions) {
   opt.method = PlacementMethod::User;
   opt.user_bases = {upright_pose(-0.7, 0.0, 0.0, 0.2)};
   const PlacementResult r = place_base(problem, ReachabilityMap{}, opt);
-  const io::PlacementReport report{&r, problem.T_world_tasks, {"near", "far \"x\""},
-                                    chain.joint_names()};
+  const io::PlacementReport report{
+      &r, problem.T_world_tasks, {"near", "far \"x\""}, chain.joint_names()};
   std::ostringstream out;
   io::write_placement_json(out, report);
 
@@ -48,10 +47,10 @@ TEST(PlacementReport, JsonHoldsBasesReachAndSolutions) {
   ASSERT_EQ(sols.size(), r.bases[0].tasks[0].solution_count);
   for (std::size_t k = 0; k < sols.size(); ++k) {
     for (std::size_t i = 0; i < 3; ++i) {
-      EXPECT_NEAR(sols[k][i].as<double>(),
-                  r.bases[0].tasks[0].solutions(static_cast<Eigen::Index>(i),
-                                                static_cast<Eigen::Index>(k)),
-                  1e-9);
+      EXPECT_NEAR(
+          sols[k][i].as<double>(),
+          r.bases[0].tasks[0].solutions(static_cast<Eigen::Index>(i), static_cast<Eigen::Index>(k)),
+          1e-9);
     }
   }
   EXPECT_EQ(j["joint_names"].size(), 3U);

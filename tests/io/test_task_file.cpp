@@ -1,13 +1,11 @@
 // SPDX-License-Identifier: BSD-3-Clause
 // Task files: YAML, JSON and CSV, frames, paths, and the messages of bad files.
 
-#include "reuleaux/io/task_file.hpp"
-
 #include "reuleaux/core/error.hpp"
+#include "reuleaux/io/task_file.hpp"
 
 #include "support/planar.hpp"
 #include "support/test_support.hpp"
-
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
@@ -58,14 +56,14 @@ tasks:
   EXPECT_EQ(t.names[1], "task1");
   EXPECT_TRUE(test::pose_near(
       t.T_world_task[0],
-      expected_pose(Vector3(0.5, 0.1, 0.8), Eigen::Quaterniond(Eigen::AngleAxisd(
-                                                std::numbers::pi / 2, Vector3::UnitZ()))),
+      expected_pose(Vector3(0.5, 0.1, 0.8),
+                    Eigen::Quaterniond(Eigen::AngleAxisd(std::numbers::pi / 2, Vector3::UnitZ()))),
       1e-12, 1e-12));
   const Eigen::Quaterniond rpy(Eigen::AngleAxisd(0.3, Vector3::UnitZ()) *
                                Eigen::AngleAxisd(0.2, Vector3::UnitY()) *
                                Eigen::AngleAxisd(0.1, Vector3::UnitX()));
-  EXPECT_TRUE(test::pose_near(t.T_world_task[1], expected_pose(Vector3(1, 2, 3), rpy), 1e-12,
-                              1e-12));
+  EXPECT_TRUE(
+      test::pose_near(t.T_world_task[1], expected_pose(Vector3(1, 2, 3), rpy), 1e-12, 1e-12));
   // The tip of the stretched planar arm is at x = 1.0 at the default state.
   EXPECT_TRUE(t.T_world_task[2].translation().isApprox(Vector3(1.0, 0.0, 0.1), 1e-12));
 }
@@ -88,12 +86,12 @@ TEST(TaskFile, ReadsJsonAndPaths) {
 }
 
 TEST(TaskFile, ReadsCsvWithEitherOrientationForm) {
-  const io::TaskSet q = csv(
-      "# a comment\n"
-      "name, x, y, z, qx, qy, qz, qw\n"
-      "a, 1, 2, 3, 0, 0, 0, 1\n"
-      "\n"
-      "b, 4, 5, 6, 1, 0, 0, 0\n");
+  const io::TaskSet q =
+      csv("# a comment\n"
+          "name, x, y, z, qx, qy, qz, qw\n"
+          "a, 1, 2, 3, 0, 0, 0, 1\n"
+          "\n"
+          "b, 4, 5, 6, 1, 0, 0, 0\n");
   ASSERT_EQ(q.T_world_task.size(), 2U);
   EXPECT_EQ(q.names[1], "b");
   EXPECT_TRUE(q.T_world_task[1].linear().isApprox(
@@ -104,31 +102,40 @@ TEST(TaskFile, ReadsCsvWithEitherOrientationForm) {
 }
 
 TEST(TaskFile, NonFiniteValuesAreReportedWithTheirPlace) {
-  EXPECT_THAT([] { (void)yaml("tasks:\n  - name: p\n    position: [0, .nan, 1]\n"
-                              "    orientation: [0, 0, 0, 1]\n"); },
-              ThrowsMessage<Error>(AllOf(HasSubstr("tasks.yaml: line 3"),
-                                         HasSubstr("task 0 ('p')"),
-                                         HasSubstr("position has a non-finite value (nan)"))));
+  EXPECT_THAT(
+      [] {
+        (void)yaml(
+            "tasks:\n  - name: p\n    position: [0, .nan, 1]\n"
+            "    orientation: [0, 0, 0, 1]\n");
+      },
+      ThrowsMessage<Error>(AllOf(HasSubstr("tasks.yaml: line 3"), HasSubstr("task 0 ('p')"),
+                                 HasSubstr("position has a non-finite value (nan)"))));
   EXPECT_THAT([] { (void)csv("x,y,z,qx,qy,qz,qw\n0,0,0,0,0,0,1\n1,nan,0,0,0,0,1\n"); },
               ThrowsMessage<Error>(AllOf(HasSubstr("tasks.csv: line 3: task 1"),
                                          HasSubstr("non-finite value (nan)"))));
 }
 
 TEST(TaskFile, NonUnitQuaternionsAreRejectedWithTheTolerance) {
-  EXPECT_THAT([] { (void)yaml("tasks:\n  - position: [0, 0, 0]\n    orientation: [0, 0, 0, 1.2]\n"); },
-              ThrowsMessage<Error>(AllOf(HasSubstr("line 3"), HasSubstr("task 0"),
-                                         HasSubstr("has norm 1.2"),
-                                         HasSubstr("unit length within 0.001"))));
+  EXPECT_THAT(
+      [] { (void)yaml("tasks:\n  - position: [0, 0, 0]\n    orientation: [0, 0, 0, 1.2]\n"); },
+      ThrowsMessage<Error>(AllOf(HasSubstr("line 3"), HasSubstr("task 0"),
+                                 HasSubstr("has norm 1.2"),
+                                 HasSubstr("unit length within 0.001"))));
   // Within the tolerance the quaternion is accepted and normalised.
-  const io::TaskSet t = yaml("tasks:\n  - position: [0, 0, 0]\n    orientation: [0, 0, 0, 1.0005]\n");
+  const io::TaskSet t =
+      yaml("tasks:\n  - position: [0, 0, 0]\n    orientation: [0, 0, 0, 1.0005]\n");
   EXPECT_NEAR(Eigen::Quaterniond(t.T_world_task[0].linear()).norm(), 1.0, 1e-12);
 }
 
 TEST(TaskFile, UnknownFramesListTheKnownOnes) {
-  EXPECT_THAT([] { (void)yaml("tasks:\n  - frame: table\n    position: [0, 0, 0]\n"
-                              "    orientation: [0, 0, 0, 1]\n"); },
-              ThrowsMessage<Error>(AllOf(HasSubstr("tasks.yaml: line 2"),
-                                         HasSubstr("unknown frame 'table' (known: world)"))));
+  EXPECT_THAT(
+      [] {
+        (void)yaml(
+            "tasks:\n  - frame: table\n    position: [0, 0, 0]\n"
+            "    orientation: [0, 0, 0, 1]\n");
+      },
+      ThrowsMessage<Error>(AllOf(HasSubstr("tasks.yaml: line 2"),
+                                 HasSubstr("unknown frame 'table' (known: world)"))));
   EXPECT_THAT([] { (void)csv("frame,x,y,z,qx,qy,qz,qw\nshelf,0,0,0,0,0,0,1\n"); },
               ThrowsMessage<Error>(HasSubstr("line 2: task 0: unknown frame 'shelf'")));
 }
@@ -144,13 +151,14 @@ TEST(TaskFile, EmptyFilesAreRejected) {
 }
 
 TEST(TaskFile, MalformedFilesNameTheLine) {
-  EXPECT_THAT([] { (void)yaml("tasks:\n  - position: [0, 0\n  - x\n"); },
-              ThrowsMessage<Error>(AllOf(HasSubstr("tasks.yaml: line"),
-                                         HasSubstr("malformed file"))));
+  EXPECT_THAT(
+      [] { (void)yaml("tasks:\n  - position: [0, 0\n  - x\n"); },
+      ThrowsMessage<Error>(AllOf(HasSubstr("tasks.yaml: line"), HasSubstr("malformed file"))));
   EXPECT_THAT([] { (void)yaml("tasks:\n  - position: [0, 0]\n    orientation: [0, 0, 0, 1]\n"); },
               ThrowsMessage<Error>(HasSubstr("line 2: task 0: position: expected a list of 3")));
-  EXPECT_THAT([] { (void)yaml("tasks:\n  - position: [0, a, 0]\n    orientation: [0, 0, 0, 1]\n"); },
-              ThrowsMessage<Error>(HasSubstr("position: 'a' is not a number")));
+  EXPECT_THAT(
+      [] { (void)yaml("tasks:\n  - position: [0, a, 0]\n    orientation: [0, 0, 0, 1]\n"); },
+      ThrowsMessage<Error>(HasSubstr("position: 'a' is not a number")));
   EXPECT_THAT([] { (void)yaml("tasks:\n  - position: [0, 0, 0]\n"); },
               ThrowsMessage<Error>(HasSubstr("missing 'orientation'")));
   EXPECT_THAT([] { (void)yaml("task:\n  - position: [0, 0, 0]\n"); },

@@ -27,7 +27,7 @@ struct PlacementProblem {
   /// The chain's base in the placed frame: identity to place the arm base itself, the arm mount
   /// transform (KinematicChain::T_root_base()) to place a whole robot by its root link.
   Pose T_base_chainbase = Pose::Identity();
-  std::vector<Pose> T_world_tasks;  ///< tool poses to reach, world frame
+  std::vector<Pose> T_world_tasks;                    ///< tool poses to reach, world frame
   std::vector<const PlacementValidator*> validators;  ///< all must accept a solution
 };
 
@@ -88,7 +88,8 @@ struct EvaluationWorkspace {
 
 /// Evaluates the placed frame at `T_world_base` against every task of `problem` (assumed
 /// valid: see validate_problem). Keeps the joint solutions when `keep_solutions`.
-[[nodiscard]] BaseEvaluation evaluate_base(const PlacementProblem& problem, const Pose& T_world_base,
+[[nodiscard]] BaseEvaluation evaluate_base(const PlacementProblem& problem,
+                                           const Pose& T_world_base,
                                            const EvaluationOptions& options,
                                            EvaluationWorkspace& ws, bool keep_solutions = false);
 

@@ -80,9 +80,9 @@ struct UnionMapOptions {
 
 /// One candidate base in a kept voxel.
 struct UnionCandidate {
-  std::uint32_t task = 0;      ///< index into the task poses
-  std::uint32_t irm_pose = 0;  ///< index into the inverse map's poses
-  Vector3 position = Vector3::Zero();                               ///< m, world frame
+  std::uint32_t task = 0;              ///< index into the task poses
+  std::uint32_t irm_pose = 0;          ///< index into the inverse map's poses
+  Vector3 position = Vector3::Zero();  ///< m, world frame
   Eigen::Quaterniond orientation = Eigen::Quaterniond::Identity();  ///< world frame
 
   [[nodiscard]] Pose pose() const {

@@ -51,8 +51,8 @@ struct TaskFrames {
 [[nodiscard]] TaskFrames robot_frames(const RobotModel& model);
 
 struct TaskFileOptions {
-  double path_step_m = 0.05;    ///< default path step when the file gives none, m
-  double path_step_rad = 0.1;   ///< largest tool rotation between path samples, rad
+  double path_step_m = 0.05;     ///< default path step when the file gives none, m
+  double path_step_rad = 0.1;    ///< largest tool rotation between path samples, rad
   double unit_tolerance = 1e-3;  ///< allowed | |q| - 1 | of a quaternion
 };
 
@@ -75,7 +75,6 @@ struct TaskSet {
 
 /// Parses CSV task text; `source` names it in messages.
 [[nodiscard]] TaskSet parse_task_csv(std::string_view text, std::string_view source,
-                                     const TaskFrames& frames,
-                                     const TaskFileOptions& options = {});
+                                     const TaskFrames& frames, const TaskFileOptions& options = {});
 
 }  // namespace reuleaux::io
