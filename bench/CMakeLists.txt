@@ -2,7 +2,6 @@
 # Benchmarks: one executable per bench_<topic>.cpp (Google Benchmark). Built with
 # -DREULEAUX_BUILD_BENCHMARKS=ON; run them from the build folder, e.g. bench/bench_kinematics.
 find_package(benchmark REQUIRED)
-find_package(orocos_kdl QUIET)
 
 file(GLOB REULEAUX_BENCH_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/bench_*.cpp)
 foreach(source ${REULEAUX_BENCH_SOURCES})
@@ -13,6 +12,7 @@ foreach(source ${REULEAUX_BENCH_SOURCES})
     REULEAUX_SHARED_DIR="${REULEAUX_SHARED_DIR}"
     REULEAUX_DATA_DIR="${PROJECT_SOURCE_DIR}/data")
   reuleaux_target_warnings(${name})
+  reuleaux_target_sanitizers(${name})
 endforeach()
 
 # The numeric IK benchmark runs Orocos KDL's position solvers as a baseline (KDL is used only
