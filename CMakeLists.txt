@@ -29,6 +29,10 @@ find_package(urdfdom REQUIRED)
 find_package(tinyxml2 REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(Threads REQUIRED)
+find_package(fcl REQUIRED)
+find_package(assimp REQUIRED)
+find_package(yaml-cpp REQUIRED)
+find_package(Qhull REQUIRED)
 
 if(REULEAUX_ENABLE_CLANG_TIDY)
   find_program(CLANG_TIDY_EXE NAMES clang-tidy REQUIRED)
@@ -48,7 +52,8 @@ target_include_directories(reuleaux PUBLIC
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_link_libraries(reuleaux
   PUBLIC Eigen3::Eigen
-  PRIVATE urdfdom::urdfdom_model tinyxml2::tinyxml2 Threads::Threads)
+  PRIVATE urdfdom::urdfdom_model tinyxml2::tinyxml2 Threads::Threads
+          fcl assimp::assimp yaml-cpp Qhull::qhull_r)
 set_target_properties(reuleaux PROPERTIES POSITION_INDEPENDENT_CODE ON)
 reuleaux_target_warnings(reuleaux)
 reuleaux_target_sanitizers(reuleaux)

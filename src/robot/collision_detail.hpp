@@ -1,0 +1,93 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#pragma once
+
+// Query structures shared by the collision model, the checkers and the collision analysis. FCL
+// types live here, never in public headers.
+
+#include "reuleaux/robot/collision_model.hpp"
+#include "reuleaux/robot/mesh.hpp"
+#include "reuleaux/robot/robot_model.hpp"
+
+#include <fcl/geometry/collision_geometry.h>
+#include <fcl/narrowphase/collision_request.h>
+#include <fcl/narrowphase/collision_result.h>
+
+#include <cstddef>
+#include <memory>
+#include <string>
+#include <vector>
+
+namespace reuleaux::detail {
+
+/// One piece of geometry (a primitive or a mesh) of a link or of a scene object.
+struct CollisionPart {
+  ShapeType type = ShapeType::Box;
+  Vector3 size = Vector3::Zero();  ///< as Geometry::size
+  std::size_t mesh = kNoMesh;      ///< into the owner's mesh list
+  Pose T_owner_part = Pose::Identity();
+  /// Oriented bounding box: its frame in the part frame and its half edge lengths.
+  Pose T_part_box = Pose::Identity();
+  Vector3 box_half = Vector3::Zero();
+  /// Bounding sphere in the part frame.
+  Vector3 sphere_centre = Vector3::Zero();
+  double sphere_radius = 0.0;
+  /// The exact shape: an FCL primitive, or the mesh as a bounding volume hierarchy.
+  std::shared_ptr<const fcl::CollisionGeometryd> exact;
+  /// The convex hull of a mesh (null for primitives and when hulls were not built).
+  std::shared_ptr<const fcl::CollisionGeometryd> hull;
+};
+
+/// All parts of one link (or scene object), with a sphere enclosing them in the owner's frame.
+struct CollisionBody {
+  std::vector<CollisionPart> parts;
+  Vector3 sphere_centre = Vector3::Zero();
+  double sphere_radius = 0.0;
+  [[nodiscard]] bool empty() const noexcept { return parts.empty(); }
+};
+
+struct CollisionModelData {
+  std::string source;
+  std::vector<std::string> link_names;
+  std::vector<CollisionBody> links;  ///< indexed like RobotModel::links()
+  std::vector<TriangleMesh> meshes;
+  bool hulls = false;
+};
+
+/// Builds a part from a geometry description; `mesh` must be given for meshes (its index
+/// stored as `mesh_index`). Hulls are built when `with_hull` is set and qhull succeeds.
+[[nodiscard]] CollisionPart make_part(const Geometry& geometry, const TriangleMesh* mesh,
+                                      std::size_t mesh_index, bool with_hull);
+
+/// Sets the body's bounding sphere from its parts.
+void finish_body(CollisionBody& body);
+
+/// What the narrow phase may use.
+struct PairTest {
+  bool use_hulls = true;       ///< convex hulls instead of meshes where there are hulls
+  bool use_prefilters = true;  ///< bounding sphere and box tests before the narrow phase
+};
+
+/// Per-thread FCL request/result.
+struct NarrowPhase {
+  NarrowPhase();
+  fcl::CollisionRequestd request;
+  fcl::CollisionResultd result;
+};
+
+/// True when the two oriented boxes (frames in a common frame, half edge lengths) overlap.
+[[nodiscard]] bool boxes_overlap(const Pose& T_a, const Vector3& half_a, const Pose& T_b,
+                                 const Vector3& half_b) noexcept;
+
+/// True when the parts collide, with T_a and T_b the parts' own frames in a common frame.
+[[nodiscard]] bool parts_collide(const CollisionPart& a, const Pose& T_a, const CollisionPart& b,
+                                 const Pose& T_b, const PairTest& test, NarrowPhase& np);
+
+/// True when the bodies collide, with T_a and T_b the owners' frames in a common frame.
+[[nodiscard]] bool bodies_collide(const CollisionBody& a, const Pose& T_a, const CollisionBody& b,
+                                  const Pose& T_b, const PairTest& test, NarrowPhase& np);
+
+/// Distance between two parts (m, 0 when they touch or overlap).
+[[nodiscard]] double parts_distance(const CollisionPart& a, const Pose& T_a, const CollisionPart& b,
+                                    const Pose& T_b, bool use_hulls, NarrowPhase& np);
+
+}  // namespace reuleaux::detail

@@ -1,0 +1,101 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#include "reuleaux/robot/self_collision.hpp"
+
+#include "reuleaux/core/error.hpp"
+#include "reuleaux/robot/kinematics.hpp"
+
+#include "collision_detail.hpp"
+
+#include <cassert>
+
+namespace reuleaux {
+namespace {
+
+struct SelfCollisionWorkspace final : ValidityWorkspace {
+  explicit SelfCollisionWorkspace(const KinematicChain& chain)
+      : kinematics(chain), T_base_link(chain.link_anchors().size(), Pose::Identity()) {}
+  KinematicsWorkspace kinematics;
+  std::vector<Pose> T_base_link;
+  detail::NarrowPhase narrow_phase;
+};
+
+SelfCollisionWorkspace& own(ValidityWorkspace& ws) {
+  assert(dynamic_cast<SelfCollisionWorkspace*>(&ws) != nullptr);
+  return static_cast<SelfCollisionWorkspace&>(ws);
+}
+
+}  // namespace
+
+SelfCollisionChecker::SelfCollisionChecker(const CollisionModel& model, const KinematicChain& chain,
+                                           const AllowedCollisionMatrix& acm,
+                                           const SelfCollisionOptions& options)
+    : model_(model), chain_(chain), options_(options) {
+  const std::size_t n = model.link_count();
+  if (acm.link_count != n) {
+    throw Error(model.source() + ": the allowed-collision matrix is for a robot with " +
+                std::to_string(acm.link_count) + " links, this one has " + std::to_string(n));
+  }
+  if (chain.link_anchors().size() != n) {
+    throw Error(model.source() + ": the chain '" + chain.base_link() + "' -> '" + chain.tip_link() +
+                "' belongs to another robot (" + chain.source() + ")");
+  }
+  const auto& anchors = chain.link_anchors();
+  for (std::size_t a = 0; a < n; ++a) {
+    if (!model.has_geometry(a)) {
+      continue;
+    }
+    for (std::size_t b = a + 1; b < n; ++b) {
+      if (!model.has_geometry(b) || is_disabled(acm, a, b)) {
+        continue;
+      }
+      if (options.skip_rigid_pairs && anchors[a].anchor == anchors[b].anchor) {
+        continue;
+      }
+      pairs_.emplace_back(a, b);
+    }
+  }
+}
+
+std::unique_ptr<ValidityWorkspace> SelfCollisionChecker::make_workspace() const {
+  return std::make_unique<SelfCollisionWorkspace>(chain_);
+}
+
+bool SelfCollisionChecker::is_valid(const Eigen::Ref<const JointVector>& q,
+                                    ValidityWorkspace& ws) const {
+  return !in_collision(q, ws);
+}
+
+bool SelfCollisionChecker::in_collision(const Eigen::Ref<const JointVector>& q,
+                                        ValidityWorkspace& ws) const {
+  SelfCollisionWorkspace& w = own(ws);
+  forward_kinematics(chain_, q, w.kinematics);
+  link_poses(chain_, w.kinematics, w.T_base_link);
+  const detail::CollisionModelData& d = model_.data();
+  const detail::PairTest test{options_.use_convex_hulls, options_.use_bounding_volumes};
+  for (const auto& [a, b] : pairs_) {
+    if (detail::bodies_collide(d.links[a], w.T_base_link[a], d.links[b], w.T_base_link[b], test,
+                               w.narrow_phase)) {
+      return true;
+    }
+  }
+  return false;
+}
+
+std::vector<LinkIndexPair> SelfCollisionChecker::colliding_pairs(
+    const Eigen::Ref<const JointVector>& q, ValidityWorkspace& ws) const {
+  SelfCollisionWorkspace& w = own(ws);
+  forward_kinematics(chain_, q, w.kinematics);
+  link_poses(chain_, w.kinematics, w.T_base_link);
+  const detail::CollisionModelData& d = model_.data();
+  const detail::PairTest test{options_.use_convex_hulls, options_.use_bounding_volumes};
+  std::vector<LinkIndexPair> out;
+  for (const auto& [a, b] : pairs_) {
+    if (detail::bodies_collide(d.links[a], w.T_base_link[a], d.links[b], w.T_base_link[b], test,
+                               w.narrow_phase)) {
+      out.emplace_back(a, b);
+    }
+  }
+  return out;
+}
+
+}  // namespace reuleaux
