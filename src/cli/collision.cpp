@@ -30,8 +30,7 @@ int run_analyse(const AnalyseArgs& args) {
     std::cerr << "warning: " << w << '\n';
   }
   const RobotModel& model = robot.model;
-  const CollisionModel collision(model, io::load_collision_meshes(model),
-                                 {.convex_hulls = args.hulls});
+  const CollisionModel collision(model, io::load_collision_meshes(model));
   AllowedCollisionMatrix start;
   start.link_count = model.links().size();
   if (robot.srdf) {
@@ -42,7 +41,7 @@ int run_analyse(const AnalyseArgs& args) {
   options.always_samples = std::min<std::size_t>(1000, args.samples);
   options.seed = args.seed;
   options.threads = args.threads;
-  options.use_convex_hulls = args.hulls;
+  options.mesh_test = args.hulls ? MeshTest::ConvexPieces : MeshTest::Exact;
   const CollisionAnalysisResult result = analyse_self_collisions(model, collision, start, options);
   io::save_acm(args.output, result.acm, model, {args.samples, args.seed});
 
@@ -78,8 +77,9 @@ void add_collision_command(CLI::App& app, Action& run) {
       ->check(CLI::PositiveNumber);
   analyse->add_option("--seed", args->seed, "Seed of the random configurations");
   analyse->add_option("--threads", args->threads, "Threads (0: all cores)");
-  analyse->add_flag("--hulls", args->hulls,
-                    "Test convex hulls of meshes instead of the meshes (faster, conservative)");
+  analyse->add_flag(
+      "--hulls", args->hulls,
+      "Decide on convex pieces of the meshes instead of the meshes (faster, conservative)");
   analyse->callback([&run, args] { run = [args] { return run_analyse(*args); }; });
 }
 

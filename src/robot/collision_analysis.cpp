@@ -97,7 +97,7 @@ CollisionAnalysisResult analyse_self_collisions(const RobotModel& model,
       }
     }
   }
-  const detail::PairTest test{options.use_convex_hulls, true};
+  const detail::PairTest test = detail::pair_test(options.mesh_test, true);
   auto collides = [&](const std::vector<Pose>& T, std::size_t a, std::size_t b,
                       detail::NarrowPhase& np) {
     return detail::bodies_collide(d.links[a], T[a], d.links[b], T[b], test, np);

@@ -19,6 +19,15 @@
 
 namespace reuleaux::detail {
 
+/// A convex volume with its bounding sphere and box (frames relative to its part).
+struct ConvexPiece {
+  std::shared_ptr<const fcl::CollisionGeometryd> shape;
+  Vector3 sphere_centre = Vector3::Zero();
+  double sphere_radius = 0.0;
+  Pose T_part_box = Pose::Identity();
+  Vector3 box_half = Vector3::Zero();
+};
+
 /// One piece of geometry (a primitive or a mesh) of a link or of a scene object.
 struct CollisionPart {
   ShapeType type = ShapeType::Box;
@@ -33,8 +42,9 @@ struct CollisionPart {
   double sphere_radius = 0.0;
   /// The exact shape: an FCL primitive, or the mesh as a bounding volume hierarchy.
   std::shared_ptr<const fcl::CollisionGeometryd> exact;
-  /// The convex hull of a mesh (null for primitives and when hulls were not built).
-  std::shared_ptr<const fcl::CollisionGeometryd> hull;
+  /// Convex volumes covering the part: the primitive itself, or the convex pieces of a mesh
+  /// (empty for a mesh when they were not built).
+  std::vector<ConvexPiece> pieces;
 };
 
 /// All parts of one link (or scene object), with a sphere enclosing them in the owner's frame.
@@ -53,19 +63,32 @@ struct CollisionModelData {
   bool hulls = false;
 };
 
+struct PieceOptions {
+  bool build = true;
+  int max_split_levels = 3;
+  double split_volume_fraction = 0.97;
+};
+
 /// Builds a part from a geometry description; `mesh` must be given for meshes (its index
-/// stored as `mesh_index`). Hulls are built when `with_hull` is set and qhull succeeds.
+/// stored as `mesh_index`). A mesh's convex pieces are built when asked and qhull succeeds.
 [[nodiscard]] CollisionPart make_part(const Geometry& geometry, const TriangleMesh* mesh,
-                                      std::size_t mesh_index, bool with_hull);
+                                      std::size_t mesh_index, const PieceOptions& pieces);
 
 /// Sets the body's bounding sphere from its parts.
 void finish_body(CollisionBody& body);
 
 /// What the narrow phase may use.
 struct PairTest {
-  bool use_hulls = true;       ///< convex hulls instead of meshes where there are hulls
-  bool use_prefilters = true;  ///< bounding sphere and box tests before the narrow phase
+  /// The convex pieces decide (conservative); otherwise they only rule pairs out and the
+  /// meshes decide.
+  bool pieces_decide = false;
+  /// Bounding spheres, boxes and convex pieces before the exact test.
+  bool use_prefilters = true;
 };
+
+[[nodiscard]] inline PairTest pair_test(MeshTest mesh_test, bool bounding_volumes) noexcept {
+  return {mesh_test == MeshTest::ConvexPieces, bounding_volumes};
+}
 
 /// Per-thread FCL request/result.
 struct NarrowPhase {
@@ -86,8 +109,9 @@ struct NarrowPhase {
 [[nodiscard]] bool bodies_collide(const CollisionBody& a, const Pose& T_a, const CollisionBody& b,
                                   const Pose& T_b, const PairTest& test, NarrowPhase& np);
 
-/// Distance between two parts (m, 0 when they touch or overlap).
+/// Distance between two parts (m, 0 when they touch or overlap), on the exact shapes or, when
+/// `pieces` is set, on the convex pieces (a lower bound).
 [[nodiscard]] double parts_distance(const CollisionPart& a, const Pose& T_a, const CollisionPart& b,
-                                    const Pose& T_b, bool use_hulls, NarrowPhase& np);
+                                    const Pose& T_b, bool pieces, NarrowPhase& np);
 
 }  // namespace reuleaux::detail

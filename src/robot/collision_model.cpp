@@ -54,8 +54,26 @@ std::shared_ptr<const fcl::CollisionGeometryd> make_convex(const TriangleMesh& h
 
 }  // namespace
 
+namespace {
+
+ConvexPiece piece_of(const TriangleMesh& hull) {
+  ConvexPiece piece;
+  piece.shape = make_convex(hull);
+  const MeshBounds b = bounds(hull);
+  const Vector3 centre = 0.5 * (b.min + b.max);
+  piece.T_part_box = Pose(Eigen::Translation3d(centre));
+  piece.box_half = 0.5 * (b.max - b.min);
+  piece.sphere_centre = centre;
+  for (const Vector3& v : hull.vertices) {
+    piece.sphere_radius = std::max(piece.sphere_radius, (v - centre).norm());
+  }
+  return piece;
+}
+
+}  // namespace
+
 CollisionPart make_part(const Geometry& geometry, const TriangleMesh* mesh, std::size_t mesh_index,
-                        bool with_hull) {
+                        const PieceOptions& pieces) {
   CollisionPart part;
   part.type = geometry.type;
   part.size = geometry.size;
@@ -101,14 +119,18 @@ CollisionPart make_part(const Geometry& geometry, const TriangleMesh* mesh, std:
         part.sphere_radius = std::max(part.sphere_radius, (v - centre).norm());
       }
       part.exact = make_bvh(*mesh);
-      if (with_hull) {
-        if (const auto hull = convex_hull(mesh->vertices)) {
-          part.hull = make_convex(*hull);
+      if (pieces.build) {
+        for (const TriangleMesh& hull :
+             convex_pieces(*mesh, pieces.max_split_levels, pieces.split_volume_fraction)) {
+          part.pieces.push_back(piece_of(hull));
         }
       }
-      break;
+      return part;
     }
   }
+  // A primitive is its own convex piece.
+  part.pieces.push_back(
+      {part.exact, part.sphere_centre, part.sphere_radius, part.T_part_box, part.box_half});
   return part;
 }
 
@@ -164,7 +186,8 @@ CollisionModel::CollisionModel(const RobotModel& model, const RobotMeshes& meshe
                     "' was not loaded");
       }
       d.links[l].parts.push_back(detail::make_part(
-          g, g.type == ShapeType::Mesh ? &d.meshes[m] : nullptr, m, options.convex_hulls));
+          g, g.type == ShapeType::Mesh ? &d.meshes[m] : nullptr, m,
+          {options.convex_hulls, options.max_split_levels, options.split_volume_fraction}));
     }
     detail::finish_body(d.links[l]);
   }

@@ -5,13 +5,14 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 namespace reuleaux::detail {
 
 NarrowPhase::NarrowPhase() {
   request.num_max_contacts = 1;
   request.enable_contact = false;
-  request.gjk_solver_type = fcl::GST_INDEP;
+  request.gjk_solver_type = fcl::GST_LIBCCD;
 }
 
 bool boxes_overlap(const Pose& T_a, const Vector3& half_a, const Pose& T_b,
@@ -50,35 +51,66 @@ bool boxes_overlap(const Pose& T_a, const Vector3& half_a, const Pose& T_b,
 
 namespace {
 
-const fcl::CollisionGeometryd* pick(const CollisionPart& p, bool use_hulls) noexcept {
-  return use_hulls && p.hull ? p.hull.get() : p.exact.get();
+bool spheres_apart(const Pose& T_a, const Vector3& c_a, double r_a, const Pose& T_b,
+                   const Vector3& c_b, double r_b) noexcept {
+  const double reach = r_a + r_b;
+  return (T_a * c_a - T_b * c_b).squaredNorm() > reach * reach;
+}
+
+bool exact_collide(const CollisionPart& a, const Pose& T_a, const CollisionPart& b, const Pose& T_b,
+                   NarrowPhase& np) {
+  np.result.clear();
+  return fcl::collide(a.exact.get(), T_a, b.exact.get(), T_b, np.request, np.result) > 0;
+}
+
+/// True when some convex piece of a meets some convex piece of b.
+bool pieces_collide(const CollisionPart& a, const Pose& T_a, const CollisionPart& b,
+                    const Pose& T_b, bool prefilter, NarrowPhase& np) {
+  for (const ConvexPiece& pa : a.pieces) {
+    for (const ConvexPiece& pb : b.pieces) {
+      if (prefilter &&
+          (spheres_apart(T_a, pa.sphere_centre, pa.sphere_radius, T_b, pb.sphere_centre,
+                         pb.sphere_radius) ||
+           !boxes_overlap(T_a * pa.T_part_box, pa.box_half, T_b * pb.T_part_box, pb.box_half))) {
+        continue;
+      }
+      np.result.clear();
+      if (fcl::collide(pa.shape.get(), T_a, pb.shape.get(), T_b, np.request, np.result) > 0) {
+        return true;
+      }
+    }
+  }
+  return false;
 }
 
 }  // namespace
 
 bool parts_collide(const CollisionPart& a, const Pose& T_a, const CollisionPart& b, const Pose& T_b,
                    const PairTest& test, NarrowPhase& np) {
-  if (test.use_prefilters) {
-    const double reach = a.sphere_radius + b.sphere_radius;
-    if ((T_a * a.sphere_centre - T_b * b.sphere_centre).squaredNorm() > reach * reach) {
-      return false;
+  if (test.use_prefilters &&
+      (spheres_apart(T_a, a.sphere_centre, a.sphere_radius, T_b, b.sphere_centre,
+                     b.sphere_radius) ||
+       !boxes_overlap(T_a * a.T_part_box, a.box_half, T_b * b.T_part_box, b.box_half))) {
+    return false;
+  }
+  const bool have_pieces = !a.pieces.empty() && !b.pieces.empty();
+  if (have_pieces && (test.use_prefilters || test.pieces_decide)) {
+    if (!pieces_collide(a, T_a, b, T_b, test.use_prefilters, np)) {
+      return false;  // the pieces cover the shapes: nothing can touch
     }
-    if (!boxes_overlap(T_a * a.T_part_box, a.box_half, T_b * b.T_part_box, b.box_half)) {
-      return false;
+    const bool both_primitive = a.type != ShapeType::Mesh && b.type != ShapeType::Mesh;
+    if (test.pieces_decide || both_primitive) {
+      return true;
     }
   }
-  np.result.clear();
-  return fcl::collide(pick(a, test.use_hulls), T_a, pick(b, test.use_hulls), T_b, np.request,
-                      np.result) > 0;
+  return exact_collide(a, T_a, b, T_b, np);
 }
 
 bool bodies_collide(const CollisionBody& a, const Pose& T_a, const CollisionBody& b,
                     const Pose& T_b, const PairTest& test, NarrowPhase& np) {
-  if (test.use_prefilters) {
-    const double reach = a.sphere_radius + b.sphere_radius;
-    if ((T_a * a.sphere_centre - T_b * b.sphere_centre).squaredNorm() > reach * reach) {
-      return false;
-    }
+  if (test.use_prefilters &&
+      spheres_apart(T_a, a.sphere_centre, a.sphere_radius, T_b, b.sphere_centre, b.sphere_radius)) {
+    return false;
   }
   for (const CollisionPart& pa : a.parts) {
     const Pose T_pa = T_a * pa.T_owner_part;
@@ -92,17 +124,29 @@ bool bodies_collide(const CollisionBody& a, const Pose& T_a, const CollisionBody
 }
 
 double parts_distance(const CollisionPart& a, const Pose& T_a, const CollisionPart& b,
-                      const Pose& T_b, bool use_hulls, NarrowPhase& np) {
-  np.result.clear();
-  if (fcl::collide(pick(a, use_hulls), T_a, pick(b, use_hulls), T_b, np.request, np.result) > 0) {
-    return 0.0;
-  }
+                      const Pose& T_b, bool pieces, NarrowPhase& np) {
   fcl::DistanceRequestd request;
   request.enable_nearest_points = false;
-  request.gjk_solver_type = fcl::GST_INDEP;
+  request.gjk_solver_type = np.request.gjk_solver_type;
   fcl::DistanceResultd result;
-  const double d = fcl::distance(pick(a, use_hulls), T_a, pick(b, use_hulls), T_b, request, result);
-  return std::max(0.0, d);
+  auto distance = [&](const fcl::CollisionGeometryd* ga, const fcl::CollisionGeometryd* gb) {
+    np.result.clear();
+    if (fcl::collide(ga, T_a, gb, T_b, np.request, np.result) > 0) {
+      return 0.0;
+    }
+    result.clear();
+    return std::max(0.0, fcl::distance(ga, T_a, gb, T_b, request, result));
+  };
+  if (!pieces || a.pieces.empty() || b.pieces.empty()) {
+    return distance(a.exact.get(), b.exact.get());
+  }
+  double best = std::numeric_limits<double>::infinity();
+  for (const ConvexPiece& pa : a.pieces) {
+    for (const ConvexPiece& pb : b.pieces) {
+      best = std::min(best, distance(pa.shape.get(), pb.shape.get()));
+    }
+  }
+  return best;
 }
 
 }  // namespace reuleaux::detail

@@ -5,6 +5,7 @@ extern "C" {
 #include <libqhull_r/qhull_ra.h>
 }
 
+#include <algorithm>
 #include <cstdio>
 #include <map>
 #include <memory>
@@ -87,6 +88,99 @@ std::optional<TriangleMesh> convex_hull(const std::vector<Vector3>& points) {
   if (out.triangles.size() < 4) {
     return std::nullopt;
   }
+  return out;
+}
+
+double enclosed_volume(const TriangleMesh& mesh) noexcept {
+  double six_v = 0.0;
+  for (const auto& t : mesh.triangles) {
+    six_v += mesh.vertices[t[0]].dot(mesh.vertices[t[1]].cross(mesh.vertices[t[2]]));
+  }
+  return six_v / 6.0;
+}
+
+namespace {
+
+std::vector<Vector3> vertices_of(const TriangleMesh& mesh,
+                                 const std::vector<std::size_t>& triangles) {
+  std::vector<Vector3> out;
+  out.reserve(triangles.size() * 3);
+  for (std::size_t t : triangles) {
+    for (std::uint32_t v : mesh.triangles[t]) {
+      out.push_back(mesh.vertices[v]);
+    }
+  }
+  return out;
+}
+
+void split(const TriangleMesh& mesh, const std::vector<std::size_t>& triangles, TriangleMesh hull,
+           int depth, double keep_fraction, std::vector<TriangleMesh>& out) {
+  constexpr std::size_t kMinTriangles = 8;
+  const double volume = enclosed_volume(hull);
+  struct Candidate {
+    double volume = 0.0;
+    std::vector<std::size_t> halves[2];
+    TriangleMesh hulls[2];
+  };
+  std::optional<Candidate> best;
+  if (depth > 0 && triangles.size() >= 2 * kMinTriangles) {
+    std::vector<Vector3> centroids;
+    centroids.reserve(triangles.size());
+    for (std::size_t t : triangles) {
+      const auto& tri = mesh.triangles[t];
+      centroids.push_back((mesh.vertices[tri[0]] + mesh.vertices[tri[1]] + mesh.vertices[tri[2]]) /
+                          3.0);
+    }
+    for (int axis = 0; axis < 3; ++axis) {
+      std::vector<std::size_t> order(triangles.size());
+      for (std::size_t i = 0; i < order.size(); ++i) {
+        order[i] = i;
+      }
+      const std::size_t mid = order.size() / 2;
+      std::nth_element(
+          order.begin(), order.begin() + static_cast<std::ptrdiff_t>(mid), order.end(),
+          [&](std::size_t a, std::size_t b) { return centroids[a][axis] < centroids[b][axis]; });
+      Candidate c;
+      for (std::size_t i = 0; i < order.size(); ++i) {
+        c.halves[i < mid ? 0 : 1].push_back(triangles[order[i]]);
+      }
+      bool ok = true;
+      for (int h = 0; h < 2 && ok; ++h) {
+        auto piece = convex_hull(vertices_of(mesh, c.halves[h]));
+        ok = piece.has_value();
+        if (ok) {
+          c.volume += enclosed_volume(*piece);
+          c.hulls[h] = std::move(*piece);
+        }
+      }
+      if (ok && (!best || c.volume < best->volume)) {
+        best = std::move(c);
+      }
+    }
+  }
+  if (best && best->volume <= keep_fraction * volume) {
+    for (int h = 0; h < 2; ++h) {
+      split(mesh, best->halves[h], std::move(best->hulls[h]), depth - 1, keep_fraction, out);
+    }
+    return;
+  }
+  out.push_back(std::move(hull));
+}
+
+}  // namespace
+
+std::vector<TriangleMesh> convex_pieces(const TriangleMesh& mesh, int max_depth,
+                                        double keep_fraction) {
+  std::vector<TriangleMesh> out;
+  auto hull = convex_hull(mesh.vertices);
+  if (!hull) {
+    return out;
+  }
+  std::vector<std::size_t> all(mesh.triangles.size());
+  for (std::size_t i = 0; i < all.size(); ++i) {
+    all[i] = i;
+  }
+  split(mesh, all, std::move(*hull), max_depth, keep_fraction, out);
   return out;
 }
 

@@ -98,7 +98,7 @@ EnvironmentChecker::EnvironmentChecker(const CollisionModel& model, const Kinema
     detail::CollisionBody body;
     const TriangleMesh* mesh =
         object.geometry.type == ShapeType::Mesh ? &scene.meshes[object.mesh] : nullptr;
-    body.parts.push_back(detail::make_part(object.geometry, mesh, object.mesh, false));
+    body.parts.push_back(detail::make_part(object.geometry, mesh, object.mesh, {}));
     detail::finish_body(body);
     data_->objects.push_back(std::move(body));
     if (object.frame == kWorldFrame) {
@@ -162,7 +162,8 @@ bool EnvironmentChecker::in_collision(const Eigen::Ref<const JointVector>& q,
   EnvironmentWorkspace& w = own(ws);
   place(chain_, q, T_world_base, data_->in_world, data_->T_base_frame, w);
   const detail::CollisionModelData& d = model_.data();
-  const detail::PairTest test{options_.use_convex_hulls, options_.use_bounding_volumes};
+  const detail::PairTest test =
+      detail::pair_test(options_.mesh_test, options_.use_bounding_volumes);
   for (std::size_t o = 0; o < data_->objects.size(); ++o) {
     for (const std::size_t l : data_->robot_links) {
       if (detail::bodies_collide(d.links[l], w.T_base_link[l], data_->objects[o],
@@ -194,8 +195,8 @@ Clearance EnvironmentChecker::clearance(const Eigen::Ref<const JointVector>& q,
           if (lower >= best.distance_m) {
             continue;
           }
-          const double dist =
-              detail::parts_distance(pl, T_pl, po, T_po, options_.use_convex_hulls, w.narrow_phase);
+          const double dist = detail::parts_distance(
+              pl, T_pl, po, T_po, options_.mesh_test == MeshTest::ConvexPieces, w.narrow_phase);
           if (dist < best.distance_m) {
             best = {dist, l, o};
           }

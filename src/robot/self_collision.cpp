@@ -71,7 +71,8 @@ bool SelfCollisionChecker::in_collision(const Eigen::Ref<const JointVector>& q,
   forward_kinematics(chain_, q, w.kinematics);
   link_poses(chain_, w.kinematics, w.T_base_link);
   const detail::CollisionModelData& d = model_.data();
-  const detail::PairTest test{options_.use_convex_hulls, options_.use_bounding_volumes};
+  const detail::PairTest test =
+      detail::pair_test(options_.mesh_test, options_.use_bounding_volumes);
   for (const auto& [a, b] : pairs_) {
     if (detail::bodies_collide(d.links[a], w.T_base_link[a], d.links[b], w.T_base_link[b], test,
                                w.narrow_phase)) {
@@ -87,7 +88,8 @@ std::vector<LinkIndexPair> SelfCollisionChecker::colliding_pairs(
   forward_kinematics(chain_, q, w.kinematics);
   link_poses(chain_, w.kinematics, w.T_base_link);
   const detail::CollisionModelData& d = model_.data();
-  const detail::PairTest test{options_.use_convex_hulls, options_.use_bounding_volumes};
+  const detail::PairTest test =
+      detail::pair_test(options_.mesh_test, options_.use_bounding_volumes);
   std::vector<LinkIndexPair> out;
   for (const auto& [a, b] : pairs_) {
     if (detail::bodies_collide(d.links[a], w.T_base_link[a], d.links[b], w.T_base_link[b], test,

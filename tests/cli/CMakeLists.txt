@@ -31,3 +31,14 @@ reuleaux_cli_test(info_missing_mesh ARGS info ${CLI_TEST_DATA}/bad/missing_mesh.
                   FAIL "missing_mesh.urdf: link '[^']+' collision: mesh file '[^']*nothing.stl' does not exist")
 reuleaux_cli_test(info_bad_option ARGS info ${CLI_TEST_DATA}/planar_2r.urdf --tool 1 2
                   FAIL "tool")
+
+# collision analyse: the allowed-collision matrix of the bundled UR5-like arm.
+reuleaux_cli_test(collision_analyse ARGS collision analyse ${PROJECT_SOURCE_DIR}/data/robots/ur5_like/ur5_like.urdf
+                  --srdf ${PROJECT_SOURCE_DIR}/data/robots/ur5_like/ur5_like.srdf --samples 300 --seed 3
+                  -o ${CMAKE_CURRENT_BINARY_DIR}/ur5_like.acm.yaml
+                  PASS "pairs disabled \\([0-9]+ from the SRDF, [0-9]+ adjacent.*written: .*ur5_like.acm.yaml")
+reuleaux_cli_test(collision_analyse_missing_mesh ARGS collision analyse ${CLI_TEST_DATA}/bad/missing_mesh.urdf
+                  -o ${CMAKE_CURRENT_BINARY_DIR}/never.acm.yaml
+                  FAIL "missing_mesh.urdf: link '[^']+' collision: mesh file '[^']*nothing.stl' does not exist")
+reuleaux_cli_test(collision_analyse_no_output ARGS collision analyse ${CLI_TEST_DATA}/planar_2r.urdf
+                  FAIL "output")

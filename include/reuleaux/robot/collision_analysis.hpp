@@ -27,8 +27,8 @@ struct CollisionAnalysisOptions {
   double always_fraction = 0.95;      ///< share of those in collision to call a pair "Always"
   std::uint64_t seed = 1;             ///< the random configurations depend only on it
   std::size_t threads = 0;            ///< 0: the hardware's concurrency
-  /// Test the exact meshes (false) or their convex hulls (true, faster but conservative).
-  bool use_convex_hulls = false;
+  /// Exact mesh tests, or the conservative convex pieces (faster; fewer pairs found "Never").
+  MeshTest mesh_test = MeshTest::Exact;
 };
 
 struct CollisionAnalysisResult {

@@ -23,8 +23,24 @@ struct CollisionModelData;
 }  // namespace detail
 
 struct CollisionModelOptions {
-  /// Also build the convex hull of every mesh, for the fast narrow phase of the checkers.
+  /// Also cover every mesh by convex pieces (hulls of parts of the mesh, qhull) for the fast
+  /// path of the checkers.
   bool convex_hulls = true;
+  /// A mesh is split in two while that shrinks the summed hull volume to this fraction or
+  /// less...
+  double split_volume_fraction = 0.97;
+  /// ...down to this many levels (at most 2^levels pieces per mesh; 0: one hull per mesh).
+  int max_split_levels = 3;
+};
+
+/// How a pair involving meshes is decided.
+enum class MeshTest {
+  /// By the meshes' triangles. The convex pieces (when built) only rule out pairs early, so the
+  /// answer is the exact one.
+  Exact,
+  /// By the convex pieces alone: faster, conservative (a pair may be reported in collision a
+  /// little before its meshes touch).
+  ConvexPieces,
 };
 
 /// A sphere enclosing a link's collision geometry, in the link's frame (m).

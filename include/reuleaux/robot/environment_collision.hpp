@@ -20,9 +20,10 @@
 namespace reuleaux {
 
 struct EnvironmentOptions {
-  /// Robot meshes as convex hulls (when the CollisionModel has them); scene meshes are exact.
-  bool use_convex_hulls = true;
-  /// Bounding sphere and oriented box tests before the narrow phase.
+  /// Exact answers from the meshes, or conservative ones from the convex pieces of robot and
+  /// scene meshes. Clearance with ConvexPieces is a lower bound.
+  MeshTest mesh_test = MeshTest::Exact;
+  /// Bounding spheres, oriented boxes and convex pieces before the exact test.
   bool use_bounding_volumes = true;
   /// Where the chain's base stands in the world frame for is_valid().
   Pose T_world_base = Pose::Identity();

@@ -6,8 +6,8 @@
 /// allowed-collision matrix and that move relative to each other when the chain's joints move
 /// are tested: links rigidly attached to each other in the chain's base frame (e.g. a mobile
 /// base and its torso when only the arm moves) never change their contact state, so they are
-/// skipped. Each pair goes through a bounding-sphere test, an oriented-box test, then the
-/// narrow phase on convex hulls (default) or on the exact meshes.
+/// skipped. Each pair goes through bounding-sphere and oriented-box tests, then a test of the
+/// convex pieces covering the meshes, and only then (unless the pieces decide) the meshes.
 
 #include "reuleaux/core/types.hpp"
 #include "reuleaux/robot/allowed_collision_matrix.hpp"
@@ -23,10 +23,11 @@
 namespace reuleaux {
 
 struct SelfCollisionOptions {
-  /// Narrow phase on the convex hulls of meshes (conservative: a hull encloses its mesh) when
-  /// the CollisionModel has them; false tests the exact meshes.
-  bool use_convex_hulls = true;
-  /// Bounding sphere and oriented box tests before the narrow phase.
+  /// Exact answers from the meshes (default), or faster conservative ones from their convex
+  /// pieces, which may report a pair in collision where a link is concave.
+  MeshTest mesh_test = MeshTest::Exact;
+  /// Bounding spheres, oriented boxes and (when the CollisionModel has them) convex pieces
+  /// rule pairs out before the exact test. False: every pair goes to the exact test.
   bool use_bounding_volumes = true;
   /// Skip pairs of links that are rigid relative to each other given the chain.
   bool skip_rigid_pairs = true;
