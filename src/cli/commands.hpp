@@ -15,5 +15,6 @@ using Action = std::function<int()>;
 void add_info_command(CLI::App& app, Action& run);
 void add_ik_command(CLI::App& app, Action& run);
 void add_place_command(CLI::App& app, Action& run);
+void add_collision_command(CLI::App& app, Action& run);
 
 }  // namespace reuleaux::cli

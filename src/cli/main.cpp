@@ -17,6 +17,7 @@ int main(int argc, char** argv) {
   reuleaux::cli::add_info_command(app, run);
   reuleaux::cli::add_ik_command(app, run);
   reuleaux::cli::add_place_command(app, run);
+  reuleaux::cli::add_collision_command(app, run);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
