@@ -3,14 +3,296 @@
 
 #include "reuleaux/core/error.hpp"
 
+#include "ik_analytic_detail.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+#include <utility>
+
 namespace reuleaux {
 
-AnalyticFit check_opw_fit(const KinematicChain& /*chain*/) {
-  return {false, "the opw solver is not part of this build"};
+namespace {
+
+using detail::AxisLine;
+using detail::kAxisTolerance;
+using detail::kLengthTolerance;
+using detail::sign_of;
+
+constexpr double kPi = std::numbers::pi;
+// Below this |sin t5| the wrist is singular (axes 4 and 6 coincide).
+constexpr double kWristSingular = 1e-12;
+
+std::array<double, 6> model_angles(const OpwParameters& p, const std::array<double, 6>& q) {
+  std::array<double, 6> t{};
+  for (std::size_t i = 0; i < 6; ++i) {
+    t[i] = p.sign_corrections[i] * q[i] - p.offsets[i];
+  }
+  return t;
 }
 
+void store(const OpwParameters& p, const std::array<double, 6>& t, bool degenerate,
+           AnalyticSolutions& out) noexcept {
+  if (out.count == AnalyticSolutions::kMaxSolutions) {
+    return;
+  }
+  for (std::size_t i = 0; i < 6; ++i) {
+    out.q[out.count][i] = p.sign_corrections[i] * (t[i] + p.offsets[i]);
+  }
+  out.degenerate[out.count] = degenerate;
+  ++out.count;
+}
+
+class OpwSolver final : public detail::AnalyticIkSolver {
+ public:
+  OpwSolver(const KinematicChain& chain, const OpwModel& model)
+      : AnalyticIkSolver(chain, model.T_base_model, model.T_flange_tool, model.fit_error),
+        parameters_(model.parameters) {}
+
+  [[nodiscard]] std::string_view name() const noexcept override { return "opw"; }
+
+ protected:
+  void raw_inverse(const Pose& T_model_flange, AnalyticSolutions& out,
+                   double domain_slack) const noexcept override {
+    opw_inverse(parameters_, T_model_flange, out, domain_slack);
+  }
+  [[nodiscard]] Pose model_forward(const std::array<double, 6>& q) const noexcept override {
+    return opw_forward(parameters_, q);
+  }
+
+ private:
+  OpwParameters parameters_;
+};
+
+}  // namespace
+
+Pose opw_forward(const OpwParameters& p, const std::array<double, 6>& q) noexcept {
+  const std::array<double, 6> t = model_angles(p, q);
+  using Eigen::AngleAxisd;
+  using Eigen::Translation3d;
+  const Vector3 ey = Vector3::UnitY();
+  const Vector3 ez = Vector3::UnitZ();
+  Pose T = Pose::Identity();
+  T = T * AngleAxisd(t[0], ez) * Translation3d(p.a1, p.b, p.c1) * AngleAxisd(t[1], ey) *
+      Translation3d(0, 0, p.c2) * AngleAxisd(t[2], ey) * Translation3d(p.a2, 0, p.c3) *
+      AngleAxisd(t[3], ez) * AngleAxisd(t[4], ey) * AngleAxisd(t[5], ez) *
+      Translation3d(0, 0, p.c4);
+  return T;
+}
+
+void opw_inverse(const OpwParameters& p, const Pose& T_model_flange, AnalyticSolutions& out,
+                 double domain_slack) noexcept {
+  out.count = 0;
+  out.reachable = false;
+  const Eigen::Matrix3d& R = T_model_flange.linear();
+  const Vector3 c = T_model_flange.translation() - p.c4 * R.col(2);  // wrist centre
+
+  // Joint 1: in the frame turned by t1 the wrist centre is at (X, b) with X = +-sqrt(rho^2 -
+  // b^2) (the arm in front of or behind axis 1).
+  double h2 = c.x() * c.x() + c.y() * c.y() - p.b * p.b;
+  bool shoulder_degenerate = false;
+  if (h2 < 0.0) {
+    if (h2 < -domain_slack) {
+      return;  // the wrist centre is closer to axis 1 than the lateral offset b
+    }
+    h2 = 0.0;
+    shoulder_degenerate = true;
+  }
+  const double h = std::sqrt(h2);
+  shoulder_degenerate = shoulder_degenerate || h < kNearSingular;
+  const double psi = std::atan2(c.y(), c.x());
+  const double k2 = p.a2 * p.a2 + p.c3 * p.c3;
+  const double k = std::sqrt(k2);
+  const double psi3 = std::atan2(p.a2, p.c3);
+
+  for (const double X : {h, -h}) {
+    const double t1 = psi - std::atan2(p.b, X);
+    // Joints 2, 3: the planar two-link problem from axis 2 to the wrist centre, angles measured
+    // from the turned z axis towards x: (px, pz) = c2 (sin t2, cos t2) + k (sin u, cos u), with
+    // u = t2 + t3 + psi3.
+    const double px = X - p.a1;
+    const double pz = c.z() - p.c1;
+    const double d_raw = (px * px + pz * pz - p.c2 * p.c2 - k2) / (2.0 * p.c2 * k);
+    if (std::abs(d_raw) > 1.0 + domain_slack) {
+      continue;
+    }
+    out.reachable = true;
+    const double d = std::clamp(d_raw, -1.0, 1.0);
+    const bool elbow_clamped = d != d_raw;
+    const double s_abs = std::sqrt(std::max(0.0, 1.0 - d * d));
+    const double c1 = std::cos(t1);
+    const double s1 = std::sin(t1);
+    for (int branch3 = 0; branch3 < 2; ++branch3) {
+      const double sb = branch3 == 0 ? s_abs : -s_abs;
+      const double beta = std::atan2(sb, d);
+      const double t2 = std::atan2(px, pz) - std::atan2(k * sb, p.c2 + k * d);
+      const double t3 = beta - psi3;
+      // Wrist: R_c^T R = Rz(t4) Ry(t5) Rz(t6) with R_c = Rz(t1) Ry(t2 + t3).
+      const double c23 = std::cos(t2 + t3);
+      const double s23 = std::sin(t2 + t3);
+      Eigen::Matrix3d Rc;
+      Rc << c1 * c23, -s1, c1 * s23, s1 * c23, c1, s1 * s23, -s23, 0.0, c23;
+      const Eigen::Matrix3d m = Rc.transpose() * R;
+      const double s5_abs = std::hypot(m(0, 2), m(1, 2));
+      const bool wrist_singular = s5_abs < kWristSingular;
+      // At the singularity only t4 + t6 (or t4 - t6) matters: keep q4 = 0.
+      const double t4 = wrist_singular ? -p.offsets[3] : std::atan2(m(1, 2), m(0, 2));
+      const double t5 = std::atan2(s5_abs, m(2, 2));
+      const double c4 = wrist_singular ? std::cos(t4) : m(0, 2) / s5_abs;
+      const double s4 = wrist_singular ? std::sin(t4) : m(1, 2) / s5_abs;
+      const double r5 = std::hypot(s5_abs, m(2, 2));
+      // t6 from the residual Ry(-t5) Rz(-t4) m = Rz(t6), consistent with t4 and t5.
+      const Eigen::Matrix3d N =
+          detail::rot_y(m(2, 2) / r5, -s5_abs / r5) * detail::rot_z(c4, -s4) * m;
+      const double t6 = std::atan2(N(1, 0) - N(0, 1), N(0, 0) + N(1, 1));
+      const bool degenerate =
+          shoulder_degenerate || elbow_clamped || s_abs < kNearSingular || s5_abs < kNearSingular;
+      store(p, {t1, t2, t3, t4, t5, t6}, degenerate, out);
+      if (!wrist_singular) {
+        // Rz(t4 + pi) Ry(-t5) Rz(t6 + pi) is the same rotation.
+        store(p, {t1, t2, t3, t4 + kPi, -t5, t6 + kPi}, degenerate, out);
+      }
+    }
+  }
+}
+
+OpwExtraction extract_opw_model(const KinematicChain& chain) {
+  OpwExtraction out;
+  const auto fail = [&out](std::string reason) {
+    out.fit = {false, std::move(reason)};
+    return out;
+  };
+  if (std::string r = detail::six_revolute_reason(chain, "OPW"); !r.empty()) {
+    return fail(r);
+  }
+  const detail::ZeroGeometry g = detail::zero_geometry(chain);
+  const AxisLine& l1 = g.axes[0];
+  const AxisLine& l2 = g.axes[1];
+  const AxisLine& l3 = g.axes[2];
+  const AxisLine& l4 = g.axes[3];
+  const AxisLine& l5 = g.axes[4];
+  const AxisLine& l6 = g.axes[5];
+
+  // The spherical wrist first: axes 4, 5, 6 through one point, 5 normal to 4 and 6.
+  for (const auto& [i, j] : {std::pair<std::size_t, std::size_t>{3, 4}, {4, 5}}) {
+    if (std::string r = detail::perpendicular_reason(chain, g, i, j); !r.empty()) {
+      return fail(r + "; the OPW solver needs a spherical wrist with axis 5 normal to 4 and 6");
+    }
+  }
+  const Vector3 c45 = detail::closest_midpoint(l4, l5);
+  const Vector3 c56 = detail::closest_midpoint(l5, l6);
+  const double wrist_offset =
+      std::max({detail::line_distance(l4, l5), detail::line_distance(l5, l6), (c45 - c56).norm()});
+  if (wrist_offset > kLengthTolerance) {
+    return fail("wrist axes do not intersect: offset " + detail::format_number(wrist_offset) +
+                " m, so not a spherical wrist (OPW)");
+  }
+  // The ortho-parallel basis: axis 2 normal to axis 1, axis 3 parallel to 2, axis 4 normal to 3.
+  if (std::string r = detail::perpendicular_reason(chain, g, 0, 1); !r.empty()) {
+    return fail(r + "; the OPW solver needs axis 2 normal to axis 1");
+  }
+  if (std::string r = detail::parallel_reason(chain, g, 1, 2); !r.empty()) {
+    return fail(r + "; the OPW solver needs axes 2 and 3 parallel");
+  }
+  if (std::string r = detail::perpendicular_reason(chain, g, 2, 3); !r.empty()) {
+    return fail(r + "; the OPW solver needs axis 4 normal to axes 2 and 3");
+  }
+  if (detail::line_distance(l2, l3) <= kLengthTolerance) {
+    return fail("axes of joints '" + chain.joint_names()[1] + "' and '" + chain.joint_names()[2] +
+                "' coincide");
+  }
+  const Vector3 wrist = 0.5 * (c45 + c56);
+  OpwParameters& p = out.model.parameters;
+
+  // Model frame: z along axis 1 (towards the shoulder), origin the foot of the base origin on
+  // axis 1, y along axis 2 with x = y x z pointing from axis 1 towards axis 2.
+  Vector3 z = l1.direction;
+  const Vector3 origin = l1.point - z * z.dot(l1.point);
+  if ((l2.point - origin).dot(z) < -kLengthTolerance) {
+    z = -z;
+  }
+  p.c1 = (l2.point - origin).dot(z);
+  Vector3 y = (l2.direction - z * z.dot(l2.direction)).normalized();
+  Vector3 x = y.cross(z);
+  const double a1 = (l2.point - origin).dot(x);
+  if (a1 < -kLengthTolerance || (a1 <= kLengthTolerance && (wrist - origin).dot(x) < 0.0)) {
+    y = -y;
+    x = -x;
+  }
+  p.a1 = (l2.point - origin).dot(x);
+  p.b = (wrist - origin).dot(y);
+
+  // Upper arm: Ry(t2) (0, 0, c2) = c2 (sin t2, 0, cos t2).
+  const Vector3 upper = l3.point - l2.point;
+  p.c2 = std::hypot(upper.dot(x), upper.dot(z));
+  const double t2_0 = std::atan2(upper.dot(x), upper.dot(z));
+  // Forearm: axis 4 is Ry(t2 + t3) z, oriented so that c3 >= 0; a2 the elbow offset.
+  const Vector3 fore = wrist - l3.point;
+  Vector3 u4 = l4.direction;
+  if (fore.dot(u4) < 0.0) {
+    u4 = -u4;
+  }
+  const double t23_0 = detail::angle_in_xz(u4, x, z);
+  const Vector3 fz = std::sin(t23_0) * x + std::cos(t23_0) * z;
+  const Vector3 fx = std::cos(t23_0) * x - std::sin(t23_0) * z;
+  p.c3 = fore.dot(fz);
+  p.a2 = fore.dot(fx);
+
+  // Wrist frame (fx, y, fz) at t4 = 0; axis 5 is Rz(t4) y in it, axis 6 is Rz(t4) Ry(t5) z.
+  const Vector3 w5 = l5.direction;
+  const int s5 = std::abs(w5.dot(y)) > kAxisTolerance ? sign_of(w5.dot(y)) : sign_of(-w5.dot(fx));
+  const Vector3 u5 = s5 * w5;
+  const double t4_0 = std::atan2(-u5.dot(fx), u5.dot(y));
+  const Vector3 ax = std::cos(t4_0) * fx + std::sin(t4_0) * y;  // the turned x axis
+  const Vector3 flange = g.T_base_tip.translation();
+  const Vector3 w6 = l6.direction;
+  int s6 = sign_of((flange - wrist).dot(w6));
+  if (std::abs((flange - wrist).dot(w6)) <= kLengthTolerance) {
+    s6 = std::abs(w6.dot(fz)) > kAxisTolerance ? sign_of(w6.dot(fz)) : sign_of(w6.dot(ax));
+  }
+  const Vector3 u6 = s6 * w6;
+  const double t5_0 = std::atan2(u6.dot(ax), u6.dot(fz));
+  p.c4 = (flange - wrist).dot(u6);
+
+  p.offsets = {0.0, -t2_0, -(t23_0 - t2_0), -t4_0, -t5_0, 0.0};
+  p.sign_corrections = {sign_of(l1.direction.dot(z)),
+                        sign_of(l2.direction.dot(y)),
+                        sign_of(l3.direction.dot(y)),
+                        sign_of(l4.direction.dot(u4)),
+                        s5,
+                        s6};
+
+  Pose& T_base_model = out.model.T_base_model;
+  T_base_model = Pose::Identity();
+  T_base_model.linear().col(0) = x;
+  T_base_model.linear().col(1) = y;
+  T_base_model.linear().col(2) = z;
+  T_base_model.translation() = origin;
+  out.model.T_flange_tool =
+      (T_base_model * opw_forward(p, std::array<double, 6>{})).inverse() * g.T_base_tool;
+
+  const OpwModel& model = out.model;
+  out.model.fit_error = detail::fit_error(chain, [&model](const std::array<double, 6>& q) {
+    return model.T_base_model * opw_forward(model.parameters, q) * model.T_flange_tool;
+  });
+  if (!(out.model.fit_error <= detail::kFitTolerance)) {
+    return fail("the OPW model reproduces the chain's forward kinematics only to " +
+                detail::format_number(out.model.fit_error) +
+                " (m or rad); the joint axes are close to, but not in, the OPW arrangement");
+  }
+  out.fit = {true, {}};
+  return out;
+}
+
+AnalyticFit check_opw_fit(const KinematicChain& chain) { return extract_opw_model(chain).fit; }
+
 std::unique_ptr<IkSolver> make_opw_solver(const KinematicChain& chain) {
-  throw Error(chain.source() + ": " + check_opw_fit(chain).reason);
+  const OpwExtraction e = extract_opw_model(chain);
+  if (!e.fit.fits) {
+    throw Error(chain.source() + ": chain '" + chain.base_link() + "' -> '" + chain.tip_link() +
+                "' does not fit the OPW solver: " + e.fit.reason);
+  }
+  return std::make_unique<OpwSolver>(chain, e.model);
 }
 
 }  // namespace reuleaux

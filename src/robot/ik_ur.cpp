@@ -3,14 +3,317 @@
 
 #include "reuleaux/core/error.hpp"
 
+#include "ik_analytic_detail.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+#include <utility>
+
 namespace reuleaux {
 
-AnalyticFit check_ur_fit(const KinematicChain& /*chain*/) {
-  return {false, "the ur solver is not part of this build"};
+namespace {
+
+using detail::AxisLine;
+using detail::kLengthTolerance;
+using detail::rot_y;
+using detail::rot_z;
+using detail::sign_of;
+
+constexpr double kPi = std::numbers::pi;
+// Below this |sin t5| the wrist is singular (axes 4 and 6 parallel).
+constexpr double kWristSingular = 1e-12;
+
+std::array<double, 6> model_angles(const UrParameters& p, const std::array<double, 6>& q) {
+  std::array<double, 6> t{};
+  for (std::size_t i = 0; i < 6; ++i) {
+    t[i] = p.sign_corrections[i] * q[i] - p.offsets[i];
+  }
+  return t;
 }
 
+void store(const UrParameters& p, const std::array<double, 6>& t, bool degenerate,
+           AnalyticSolutions& out) noexcept {
+  if (out.count == AnalyticSolutions::kMaxSolutions) {
+    return;
+  }
+  for (std::size_t i = 0; i < 6; ++i) {
+    out.q[out.count][i] = p.sign_corrections[i] * (t[i] + p.offsets[i]);
+  }
+  out.degenerate[out.count] = degenerate;
+  ++out.count;
+}
+
+// At the wrist singularity (axes 4 and 6 parallel) the arm has a one-parameter self-motion:
+// t2 + t3 + t4 (the direction of axis 5 in the arm plane) is free, and with it the point W1 on
+// a circle of radius d5 about W2. Picks the direction that brings the shoulder-to-W1 distance
+// closest to the middle of the elbow's reachable annulus [|a2 - a3|, a2 + a3], so that a
+// solution exists whenever one exists for some split.
+double singular_wrist_angle(const UrParameters& p, const Vector3& w2_1) noexcept {
+  const double vx = w2_1.x();
+  const double vz = w2_1.z() - p.d1;
+  const double v = std::hypot(vx, vz);
+  if (std::abs(p.d5) < 1e-12 || v < 1e-12) {
+    return -p.offsets[3];
+  }
+  const double wanted =
+      std::clamp(std::max(p.a2, p.a3), std::abs(v - std::abs(p.d5)), v + std::abs(p.d5));
+  // |V - d5 u|^2 = v^2 + d5^2 - 2 d5 v cos(t - alpha), u = (sin t, cos t).
+  const double c =
+      std::clamp((v * v + p.d5 * p.d5 - wanted * wanted) / (2.0 * p.d5 * v), -1.0, 1.0);
+  return std::atan2(vx, vz) + std::acos(c);
+}
+
+class UrSolver final : public detail::AnalyticIkSolver {
+ public:
+  UrSolver(const KinematicChain& chain, const UrModel& model)
+      : AnalyticIkSolver(chain, model.T_base_model, model.T_flange_tool, model.fit_error),
+        parameters_(model.parameters) {}
+
+  [[nodiscard]] std::string_view name() const noexcept override { return "ur"; }
+
+ protected:
+  void raw_inverse(const Pose& T_model_flange, AnalyticSolutions& out,
+                   double domain_slack) const noexcept override {
+    ur_inverse(parameters_, T_model_flange, out, domain_slack);
+  }
+  [[nodiscard]] Pose model_forward(const std::array<double, 6>& q) const noexcept override {
+    return ur_forward(parameters_, q);
+  }
+
+ private:
+  UrParameters parameters_;
+};
+
+}  // namespace
+
+Pose ur_forward(const UrParameters& p, const std::array<double, 6>& q) noexcept {
+  const std::array<double, 6> t = model_angles(p, q);
+  using Eigen::AngleAxisd;
+  using Eigen::Translation3d;
+  const Vector3 ey = Vector3::UnitY();
+  const Vector3 ez = Vector3::UnitZ();
+  Pose T = Pose::Identity();
+  T = T * AngleAxisd(t[0], ez) * Translation3d(0, 0, p.d1) * AngleAxisd(t[1], ey) *
+      Translation3d(p.a2, 0, 0) * AngleAxisd(t[2], ey) * Translation3d(p.a3, 0, 0) *
+      AngleAxisd(t[3], ey) * Translation3d(0, p.d4, 0) * AngleAxisd(t[4], ez) *
+      Translation3d(0, 0, p.d5) * AngleAxisd(t[5], ey) * Translation3d(0, p.d6, 0);
+  return T;
+}
+
+void ur_inverse(const UrParameters& p, const Pose& T_model_flange, AnalyticSolutions& out,
+                double domain_slack) noexcept {
+  out.count = 0;
+  out.reachable = false;
+  const Eigen::Matrix3d& R = T_model_flange.linear();
+  // Axis 6 is the flange's y axis; W2 is where it meets axis 5.
+  const Vector3 n = R.col(1);
+  const Vector3 w2 = T_model_flange.translation() - p.d6 * n;
+
+  // Joint 1: in the frame turned by t1 the wrist lies in the plane y = d4 (the arm plane is
+  // normal to the parallel axes 2, 3, 4), i.e. rho sin(psi - t1) = d4.
+  const double rho = std::hypot(w2.x(), w2.y());
+  const double psi = std::atan2(w2.y(), w2.x());
+  double sigma = 0.0;
+  bool shoulder_degenerate = false;
+  if (rho <= std::abs(p.d4)) {
+    if (std::abs(p.d4) - rho > domain_slack) {
+      return;  // the wrist is inside the cylinder of radius |d4| about axis 1
+    }
+    sigma = rho > 0.0 ? std::copysign(1.0, p.d4) : 0.0;
+    shoulder_degenerate = true;
+  } else {
+    sigma = p.d4 / rho;
+  }
+  const double as = std::asin(sigma);
+  shoulder_degenerate = shoulder_degenerate || std::sqrt(1.0 - sigma * sigma) < kNearSingular;
+  const std::array<double, 2> t1s{psi - as, psi - kPi + as};
+
+  for (const double t1 : t1s) {
+    const double c1 = std::cos(t1);
+    const double s1 = std::sin(t1);
+    // Joint 5: axis 6 makes the angle t5 with the parallel axes' direction (the turned y).
+    // R1 = Rz(-t1) R = Ry(t2 + t3 + t4) Rz(t5) Ry(t6), whose y row is (s5 c6, c5, s5 s6).
+    Eigen::Matrix3d R1;
+    R1.row(0) = c1 * R.row(0) + s1 * R.row(1);
+    R1.row(1) = -s1 * R.row(0) + c1 * R.row(1);
+    R1.row(2) = R.row(2);
+    // |sin t5| from the other two entries of the row: sqrt(1 - c5^2) would lose half the
+    // digits near the singularity.
+    const double c5 = R1(1, 1);
+    const double s5_abs = std::hypot(R1(1, 0), R1(1, 2));
+    const bool wrist_singular = s5_abs < kWristSingular;
+    const Vector3 w2_1(c1 * w2.x() + s1 * w2.y(), -s1 * w2.x() + c1 * w2.y(), w2.z());
+
+    for (int branch5 = 0; branch5 < (wrist_singular ? 1 : 2); ++branch5) {
+      const double sign5 = branch5 == 0 ? 1.0 : -1.0;
+      const double t5 = std::atan2(sign5 * s5_abs, c5);
+      double t6 = 0.0;
+      double t234 = 0.0;
+      if (!wrist_singular) {
+        // Joint 6 from the turned y row (s5 c6, c5, s5 s6); the rest is a rotation about y by
+        // t2 + t3 + t4, taken from the residual so that it stays consistent with t6.
+        t6 = std::atan2(sign5 * R1(1, 2), sign5 * R1(1, 0));
+        const double r5 = std::hypot(s5_abs, c5);
+        const Eigen::Matrix3d P = R1 *
+                                  rot_y(sign5 * R1(1, 0) / s5_abs, -sign5 * R1(1, 2) / s5_abs) *
+                                  rot_z(c5 / r5, -sign5 * s5_abs / r5);
+        t234 = std::atan2(P(0, 2) - P(2, 0), P(0, 0) + P(2, 2));
+      } else {
+        t234 = singular_wrist_angle(p, w2_1);
+        // Rz(-t5) Ry(-t234) R1 = Ry(t6).
+        const Eigen::Matrix3d P = rot_z(-t5) * rot_y(-t234) * R1;
+        t6 = std::atan2(P(0, 2) - P(2, 0), P(0, 0) + P(2, 2));
+      }
+      // W1 (axis 4 meets axis 5) and the planar two-link problem for joints 2 and 3.
+      const double x = w2_1.x() - p.d5 * std::sin(t234);
+      const double z = p.d1 - (w2_1.z() - p.d5 * std::cos(t234));
+      const double d_raw = (x * x + z * z - p.a2 * p.a2 - p.a3 * p.a3) / (2.0 * p.a2 * p.a3);
+      if (std::abs(d_raw) > 1.0 + domain_slack) {
+        continue;
+      }
+      out.reachable = true;
+      const double d = std::clamp(d_raw, -1.0, 1.0);
+      const bool elbow_clamped = d != d_raw;
+      const double s3_abs = std::sqrt(std::max(0.0, 1.0 - d * d));
+      const bool degenerate =
+          shoulder_degenerate || elbow_clamped || s5_abs < kNearSingular || s3_abs < kNearSingular;
+      for (int branch3 = 0; branch3 < 2; ++branch3) {
+        const double s3 = branch3 == 0 ? s3_abs : -s3_abs;
+        const double t3 = std::atan2(s3, d);
+        const double t2 = std::atan2(z, x) - std::atan2(p.a3 * s3, p.a2 + p.a3 * d);
+        const double t4 = t234 - t2 - t3;
+        store(p, {t1, t2, t3, t4, t5, t6}, degenerate, out);
+      }
+    }
+  }
+}
+
+UrExtraction extract_ur_model(const KinematicChain& chain) {
+  UrExtraction out;
+  const auto fail = [&out](std::string reason) {
+    out.fit = {false, std::move(reason)};
+    return out;
+  };
+  if (std::string r = detail::six_revolute_reason(chain, "UR"); !r.empty()) {
+    return fail(r);
+  }
+  const detail::ZeroGeometry g = detail::zero_geometry(chain);
+  const std::string& name2 = chain.joint_names()[1];
+  const std::string& name3 = chain.joint_names()[2];
+  const std::string& name4 = chain.joint_names()[3];
+  // The family's signature first: three parallel middle axes.
+  for (const auto& [i, j] : {std::pair<std::size_t, std::size_t>{1, 2}, {2, 3}}) {
+    if (std::string r = detail::parallel_reason(chain, g, i, j); !r.empty()) {
+      return fail(r + "; the UR solver needs the axes of joints 2, 3 and 4 parallel");
+    }
+  }
+  if (detail::line_distance(g.axes[1], g.axes[2]) <= kLengthTolerance) {
+    return fail("axes of joints '" + name2 + "' and '" + name3 + "' coincide");
+  }
+  if (detail::line_distance(g.axes[2], g.axes[3]) <= kLengthTolerance) {
+    return fail("axes of joints '" + name3 + "' and '" + name4 + "' coincide");
+  }
+  const std::array<std::pair<std::size_t, std::size_t>, 3> meets{{{0, 1}, {3, 4}, {4, 5}}};
+  for (const auto& [i, j] : meets) {
+    const std::string need = "; the UR solver needs axis " + std::to_string(j + 1) +
+                             " to meet axis " + std::to_string(i + 1) + " at a right angle";
+    if (std::string r = detail::perpendicular_reason(chain, g, i, j); !r.empty()) {
+      return fail(r + need);
+    }
+    if (std::string r = detail::intersect_reason(chain, g, i, j); !r.empty()) {
+      return fail(r + need);
+    }
+  }
+
+  const AxisLine& l1 = g.axes[0];
+  const AxisLine& l2 = g.axes[1];
+  const AxisLine& l3 = g.axes[2];
+  const AxisLine& l4 = g.axes[3];
+  const AxisLine& l5 = g.axes[4];
+  const AxisLine& l6 = g.axes[5];
+  UrParameters& p = out.model.parameters;
+
+  // Model frame: z along axis 1 (pointing to the shoulder), origin the foot of the base origin
+  // on axis 1, y along the parallel axes (pointing to the wrist), x = y x z.
+  Vector3 z = l1.direction;
+  const Vector3 origin = l1.point - z * z.dot(l1.point);
+  const Vector3 shoulder = detail::closest_midpoint(l1, l2);
+  if ((shoulder - origin).dot(z) < -kLengthTolerance) {
+    z = -z;
+  }
+  p.d1 = (shoulder - origin).dot(z);
+  const Vector3 w1 = detail::closest_midpoint(l4, l5);
+  const Vector3 w2 = detail::closest_midpoint(l5, l6);
+  Vector3 y = (l2.direction - z * z.dot(l2.direction)).normalized();
+  if ((w1 - origin).dot(y) < -kLengthTolerance) {
+    y = -y;
+  }
+  p.d4 = (w1 - origin).dot(y);
+  const Vector3 x = y.cross(z);
+
+  // Upper arm and forearm: Ry(t) (a, 0, 0) = a (cos t, 0, -sin t).
+  const Vector3 upper = l3.point - shoulder;
+  p.a2 = std::hypot(upper.dot(x), upper.dot(z));
+  const double t2_0 = std::atan2(-upper.dot(z), upper.dot(x));
+  const Vector3 fore = w1 - l3.point;
+  p.a3 = std::hypot(fore.dot(x), fore.dot(z));
+  const double t23_0 = std::atan2(-fore.dot(z), fore.dot(x));
+
+  // Axis 5 is Ry(t2 + t3 + t4) z; oriented so that d5 >= 0.
+  Vector3 u5 = l5.direction;
+  if ((w2 - w1).dot(u5) < -kLengthTolerance) {
+    u5 = -u5;
+  }
+  p.d5 = (w2 - w1).dot(u5);
+  const double t234_0 = detail::angle_in_xz(u5, x, z);
+
+  // Axis 6 is Ry(t234) Rz(t5) y = -sin t5 a + cos t5 y with a = Ry(t234) x; d6 >= 0.
+  const Vector3 flange = g.T_base_tip.translation();
+  Vector3 u6 = l6.direction;
+  if ((flange - w2).dot(u6) < -kLengthTolerance) {
+    u6 = -u6;
+  }
+  p.d6 = (flange - w2).dot(u6);
+  const Vector3 a = std::cos(t234_0) * x - std::sin(t234_0) * z;
+  const double t5_0 = std::atan2(-u6.dot(a), u6.dot(y));
+
+  p.offsets = {0.0, -t2_0, -(t23_0 - t2_0), -(t234_0 - t23_0), -t5_0, 0.0};
+  p.sign_corrections = {sign_of(l1.direction.dot(z)),  sign_of(l2.direction.dot(y)),
+                        sign_of(l3.direction.dot(y)),  sign_of(l4.direction.dot(y)),
+                        sign_of(l5.direction.dot(u5)), sign_of(l6.direction.dot(u6))};
+
+  Pose& T_base_model = out.model.T_base_model;
+  T_base_model = Pose::Identity();
+  T_base_model.linear().col(0) = x;
+  T_base_model.linear().col(1) = y;
+  T_base_model.linear().col(2) = z;
+  T_base_model.translation() = origin;
+  out.model.T_flange_tool =
+      (T_base_model * ur_forward(p, std::array<double, 6>{})).inverse() * g.T_base_tool;
+
+  const UrModel& model = out.model;
+  out.model.fit_error = detail::fit_error(chain, [&model](const std::array<double, 6>& q) {
+    return model.T_base_model * ur_forward(model.parameters, q) * model.T_flange_tool;
+  });
+  if (!(out.model.fit_error <= detail::kFitTolerance)) {
+    return fail("the UR model reproduces the chain's forward kinematics only to " +
+                detail::format_number(out.model.fit_error) +
+                " (m or rad); the joint axes are close to, but not in, the UR arrangement");
+  }
+  out.fit = {true, {}};
+  return out;
+}
+
+AnalyticFit check_ur_fit(const KinematicChain& chain) { return extract_ur_model(chain).fit; }
+
 std::unique_ptr<IkSolver> make_ur_solver(const KinematicChain& chain) {
-  throw Error(chain.source() + ": " + check_ur_fit(chain).reason);
+  const UrExtraction e = extract_ur_model(chain);
+  if (!e.fit.fits) {
+    throw Error(chain.source() + ": chain '" + chain.base_link() + "' -> '" + chain.tip_link() +
+                "' does not fit the UR solver: " + e.fit.reason);
+  }
+  return std::make_unique<UrSolver>(chain, e.model);
 }
 
 }  // namespace reuleaux
