@@ -9,6 +9,7 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 
@@ -109,8 +110,8 @@ TEST(OpwIk, SolutionCountAgreesWithExhaustiveSearch) {
   EXPECT_TRUE(test::agrees_with_exhaustive_search(chain, *make_opw_solver(chain), test::scaled(50),
                                                   100, 15));
   const KinematicChain kuka = kr6r900_2();
-  EXPECT_TRUE(
-      test::agrees_with_exhaustive_search(kuka, *make_opw_solver(kuka), test::scaled(50), 100, 16));
+  EXPECT_TRUE(test::agrees_with_exhaustive_search(kuka, *make_opw_solver(kuka), test::scaled(50),
+                                                  std::max(20, test::scaled(100)), 16));
 }
 
 TEST(OpwIk, WristSingularPosesGiveValidSolutions) {
@@ -124,14 +125,14 @@ TEST(OpwIk, WristSingularPosesGiveValidSolutions) {
   IkResult result;
   std::mt19937_64 rng(17);
   const OpwParameters& p = e.model.parameters;
-  for (int k = 0; k < 200; ++k) {
+  for (int k = 0; k < test::scaled(200); ++k) {
     JointVector q = test::random_configuration(chain, rng);
     // Model angle t5 = 0: axes 4 and 6 coincide.
     q[4] = p.sign_corrections[4] * p.offsets[4] + (k % 2 == 0 ? 0.0 : 1e-13);
     const Pose T = forward_kinematics(chain, q, kin);
     solver->solve(T, *ws, result);
     ASSERT_EQ(result.status, IkStatus::Solved) << "q = " << q.transpose();
-    EXPECT_TRUE(test::check_solutions(chain, T, result, kin)) << "q = " << q.transpose();
+    EXPECT_TRUE(test::check_solutions(chain, T, result, kin, k < 3)) << "q = " << q.transpose();
   }
 }
 

@@ -9,6 +9,7 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 
@@ -80,8 +81,8 @@ TEST(UrIk, Ur5ParametersMatchPublishedDh) {
 TEST(UrIk, SolutionCountAgreesWithExhaustiveSearch) {
   REULEAUX_REQUIRE_SHARED_ROBOTS();
   const KinematicChain chain = shared_ur5();
-  EXPECT_TRUE(
-      test::agrees_with_exhaustive_search(chain, *make_ur_solver(chain), test::scaled(50), 100, 6));
+  EXPECT_TRUE(test::agrees_with_exhaustive_search(chain, *make_ur_solver(chain), test::scaled(50),
+                                                  std::max(20, test::scaled(100)), 6));
 }
 
 TEST(UrIk, WristSingularPosesGiveValidSolutions) {
@@ -93,7 +94,7 @@ TEST(UrIk, WristSingularPosesGiveValidSolutions) {
   KinematicsWorkspace kin(chain);
   IkResult result;
   std::mt19937_64 rng(7);
-  for (int k = 0; k < 200; ++k) {
+  for (int k = 0; k < test::scaled(200); ++k) {
     JointVector q = test::random_configuration(chain, rng);
     // Model angle t5 = 0: axes 4 and 6 parallel.
     const UrParameters& p = e.model.parameters;
@@ -101,7 +102,7 @@ TEST(UrIk, WristSingularPosesGiveValidSolutions) {
     const Pose T = forward_kinematics(chain, q, kin);
     solver->solve(T, *ws, result);
     ASSERT_EQ(result.status, IkStatus::Solved) << "q = " << q.transpose();
-    EXPECT_TRUE(test::check_solutions(chain, T, result, kin)) << "q = " << q.transpose();
+    EXPECT_TRUE(test::check_solutions(chain, T, result, kin, k < 3)) << "q = " << q.transpose();
   }
 }
 

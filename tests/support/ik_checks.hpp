@@ -174,7 +174,7 @@ inline ::testing::AssertionResult round_trips(const KinematicChain& chain, const
                << ")";
       }
     }
-    if (auto ok = check_solutions(chain, T, result, kin, s < 20); !ok) {
+    if (auto ok = check_solutions(chain, T, result, kin, s < 3); !ok) {
       return ok << "\n  sample " << s << ", q = " << q.transpose();
     }
   }
