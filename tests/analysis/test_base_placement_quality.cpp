@@ -16,6 +16,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdlib>
 #include <iostream>
 #include <numbers>
 #include <random>
@@ -165,7 +166,23 @@ Pose random_task(std::mt19937_64& rng, const Vector3& centre, double half) {
   return T;
 }
 
+/// Task sets for the real-robot comparisons: they take about a minute per set, so they run only
+/// when REULEAUX_PLACEMENT_QUALITY gives the number of sets (20 for the figures in BENCHMARKS.md).
+int quality_sets() {
+  const char* env = std::getenv("REULEAUX_PLACEMENT_QUALITY");
+  return env ? std::atoi(env) : 0;
+}
+
+#define REULEAUX_REQUIRE_QUALITY_RUN()                                                      \
+  do {                                                                                      \
+    if (quality_sets() <= 0) {                                                              \
+      GTEST_SKIP() << "exhaustive grid comparison takes minutes per task set: run it with " \
+                      "REULEAUX_PLACEMENT_QUALITY=20 (see BENCHMARKS.md)";                  \
+    }                                                                                       \
+  } while (false)
+
 TEST(BasePlacementQuality, Ur5FloatingBaseMatchesAnExhaustiveGridSearch) {
+  REULEAUX_REQUIRE_QUALITY_RUN();
   REULEAUX_REQUIRE_SHARED_ROBOTS();
   const auto loaded = io::load_urdf(test::shared_robot("ur5/ur5.urdf"));
   const KinematicChain chain(loaded.model,
@@ -176,7 +193,7 @@ TEST(BasePlacementQuality, Ur5FloatingBaseMatchesAnExhaustiveGridSearch) {
   }
   const ReachabilityMap irm = test::fk_sampled_irm(chain, 100000, 0.08, 5);
   Tally tally;
-  for (int s = 0; s < test::scaled(2); ++s) {
+  for (int s = 0; s < quality_sets(); ++s) {
     std::mt19937_64 rng(static_cast<std::uint64_t>(2000 + s));
     PlacementProblem problem;
     problem.chain = &chain;
@@ -194,6 +211,7 @@ TEST(BasePlacementQuality, Ur5FloatingBaseMatchesAnExhaustiveGridSearch) {
 }
 
 TEST(BasePlacementQuality, MobileManipulatorOnTheFloorMatchesAnExhaustiveGridSearch) {
+  REULEAUX_REQUIRE_QUALITY_RUN();
   const auto loaded =
       io::load_urdf(test::bundled("robots/mobile_manipulator/mobile_manipulator.urdf"));
   const KinematicChain chain(loaded.model,
@@ -204,7 +222,7 @@ TEST(BasePlacementQuality, MobileManipulatorOnTheFloorMatchesAnExhaustiveGridSea
   }
   const ReachabilityMap irm = test::fk_sampled_irm(chain, 100000, 0.08, 6);
   Tally tally;
-  for (int s = 0; s < test::scaled(2); ++s) {
+  for (int s = 0; s < quality_sets(); ++s) {
     std::mt19937_64 rng(static_cast<std::uint64_t>(3000 + s));
     PlacementProblem problem;
     problem.chain = &chain;
