@@ -29,6 +29,8 @@ struct PlaceArgs {
   std::string ik = "auto";
   std::string place;  // arm | root
   std::string scene;
+  std::string acm;
+  bool no_collision = false;
   std::string bases;
   std::vector<double> region;     // xmin xmax ymin ymax zmin zmax
   std::vector<double> yaw_range;  // rad
@@ -145,7 +147,8 @@ int run_place(const PlaceArgs& a) {
       options.method == PlacementMethod::User ? ReachabilityMap{} : load_inverse_map(a.irm);
   const std::unique_ptr<IkSolver> ik = make_ik_solver(chain, a.ik);
   problem.ik = ik.get();
-  PlacementValidators validators = make_placement_validators(robot, chain, a.scene);
+  PlacementValidators validators = make_placement_validators(robot, chain, problem.T_base_chainbase,
+                                                             a.scene, a.acm, !a.no_collision);
   for (const std::string& note : validators.notes) {
     std::cerr << "note: " << note << '\n';
   }
@@ -188,7 +191,10 @@ void add_place_command(CLI::App& app, Action& run) {
   sub->add_option("--place", a->place,
                   "Frame placed: arm (the chain base) or root (the robot's root link; default "
                   "for vertical)");
-  sub->add_option("--scene", a->scene, "Scene with obstacles the robot must not touch");
+  sub->add_option("--scene", a->scene,
+                  "Scene with obstacles the robot must not touch (YAML; objects in frame world)");
+  sub->add_option("--acm", a->acm, "Allowed-collision matrix (reuleaux collision analyse)");
+  sub->add_flag("--no-collision", a->no_collision, "Do not check self-collision");
   sub->add_option("--bases", a->bases, "Base poses to score (user method), task-file format");
   sub->add_option("--region", a->region, "Base bounds: xmin xmax ymin ymax zmin zmax (m)")
       ->expected(6);

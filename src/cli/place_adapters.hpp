@@ -9,6 +9,7 @@
 #include "reuleaux/core/reachability_map.hpp"
 #include "reuleaux/robot/kinematic_chain.hpp"
 
+#include "collision_setup.hpp"
 #include "robot_args.hpp"
 
 #include <memory>
@@ -22,14 +23,18 @@ namespace reuleaux::cli {
 
 /// Validators owned for the duration of a placement, and notes for the user.
 struct PlacementValidators {
+  CollisionSetup collision;  ///< declared first: the validators refer to its model
+  std::vector<std::unique_ptr<StateValidator>> states;
   std::vector<std::unique_ptr<PlacementValidator>> owned;
   std::vector<std::string> notes;
 };
 
 /// Self-collision of the chain, and collision with the scene in `scene_file` when it is not
 /// empty. Throws reuleaux::Error when the scene cannot be used.
-[[nodiscard]] PlacementValidators make_placement_validators(const LoadedRobot& robot,
-                                                            const KinematicChain& chain,
-                                                            const std::string& scene_file);
+/// `T_placed_chainbase` is where the chain's base sits in the frame the placement positions (the
+/// chain base itself, or the robot root). `check_self` false skips self-collision.
+[[nodiscard]] PlacementValidators make_placement_validators(
+    const LoadedRobot& robot, const KinematicChain& chain, const Pose& T_placed_chainbase,
+    const std::string& scene_file, const std::string& acm_file, bool check_self);
 
 }  // namespace reuleaux::cli
