@@ -39,7 +39,8 @@ endif()
 file(GLOB_RECURSE REULEAUX_LIB_SOURCES CONFIGURE_DEPENDS
      ${PROJECT_SOURCE_DIR}/src/core/*.cpp
      ${PROJECT_SOURCE_DIR}/src/robot/*.cpp
-     ${PROJECT_SOURCE_DIR}/src/io/*.cpp)
+     ${PROJECT_SOURCE_DIR}/src/io/*.cpp
+     ${PROJECT_SOURCE_DIR}/src/analysis/*.cpp)
 add_library(reuleaux ${REULEAUX_LIB_SOURCES})
 add_library(reuleaux::reuleaux ALIAS reuleaux)
 target_compile_features(reuleaux PUBLIC cxx_std_20)

@@ -5,7 +5,8 @@ include(GoogleTest)
 file(GLOB_RECURSE REULEAUX_TEST_SOURCES CONFIGURE_DEPENDS
      ${CMAKE_CURRENT_SOURCE_DIR}/core/*.cpp
      ${CMAKE_CURRENT_SOURCE_DIR}/robot/*.cpp
-     ${CMAKE_CURRENT_SOURCE_DIR}/io/*.cpp)
+     ${CMAKE_CURRENT_SOURCE_DIR}/io/*.cpp
+     ${CMAKE_CURRENT_SOURCE_DIR}/analysis/*.cpp)
 add_executable(reuleaux_tests ${REULEAUX_TEST_SOURCES} ${CMAKE_CURRENT_SOURCE_DIR}/support/test_support.cpp ${CMAKE_CURRENT_SOURCE_DIR}/support/planar.cpp)
 target_include_directories(reuleaux_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(reuleaux_tests PRIVATE reuleaux::reuleaux GTest::gtest GTest::gmock GTest::gtest_main)

@@ -64,6 +64,9 @@ struct MapMetadata {
   std::string solver;     ///< IK solver name
   std::string collision;  ///< e.g. "self", "none"
   std::string tool_version;
+  /// The sampled workspace, e.g. "cube:half_width=1,centre=0 0 0" (empty when unknown).
+  std::string region;
+  std::uint64_t voxels_sampled = 0;  ///< voxels whose spheres were sampled (0 when unknown)
 };
 
 struct ReachabilityMap {
@@ -71,8 +74,14 @@ struct ReachabilityMap {
   double resolution_m = 0.0;  ///< voxel edge length = sphere radius
   std::vector<MapSphere> spheres;
   std::vector<MapPose> poses;
-  /// Optional: one joint solution per pose, dof x poses.size() (empty when not stored).
+  /// Optional: one joint solution per pose, dof x poses.size() (empty when not stored). For a
+  /// map built here it is the valid solution of highest manipulability.
   Eigen::MatrixXd joint_solutions;
+  /// Optional: every valid solution of every pose, dof x total (empty when not stored). Pose p's
+  /// solutions are columns [all_solution_first[p], all_solution_first[p + 1]);
+  /// all_solution_first has poses.size() + 1 entries when present.
+  Eigen::MatrixXd all_solutions;
+  std::vector<std::uint64_t> all_solution_first;
   MapMetadata metadata;
 };
 

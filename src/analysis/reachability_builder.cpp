@@ -1,0 +1,272 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#include "reuleaux/analysis/reachability_builder.hpp"
+
+#include "reuleaux/core/error.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <condition_variable>
+#include <exception>
+#include <limits>
+#include <mutex>
+#include <string>
+#include <thread>
+
+namespace reuleaux {
+
+PoseEvaluator::PoseEvaluator(const KinematicChain& chain, const IkSolver& solver,
+                             const StateValidator* validator)
+    : chain_(&chain),
+      solver_(&solver),
+      validator_(validator),
+      ik_ws_(solver.make_workspace()),
+      validity_ws_(validator != nullptr ? validator->make_workspace() : nullptr),
+      fk_ws_(chain),
+      J_(6, static_cast<Eigen::Index>(chain.dof())) {
+  result_.reset(chain.dof());
+  valid_.reserve(16);
+}
+
+std::size_t PoseEvaluator::evaluate(const Pose& T_base_tool) {
+  result_.reset(chain_->dof());
+  solver_->solve(T_base_tool, *ik_ws_, result_);
+  valid_.clear();
+  best_ = 0;
+  best_manipulability_ = 0.0;
+  for (std::size_t k = 0; k < result_.count; ++k) {
+    const auto q = result_.solution(k);
+    if (validator_ != nullptr && !validator_->is_valid(q, *validity_ws_)) {
+      continue;
+    }
+    forward_kinematics(*chain_, q, fk_ws_);
+    jacobian(*chain_, fk_ws_, J_);
+    const double m = manipulability(J_);
+    if (valid_.empty() || m > best_manipulability_) {
+      best_ = valid_.size();
+      best_manipulability_ = m;
+    }
+    valid_.push_back(k);
+  }
+  return valid_.size();
+}
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+double seconds_since(Clock::time_point t0) {
+  return std::chrono::duration<double>(Clock::now() - t0).count();
+}
+
+bool cancelled(const BuildOptions& options) {
+  return options.cancel != nullptr && options.cancel->load(std::memory_order_relaxed);
+}
+
+/// Computes chunk c into `out`; false when cancelled midway (out is then incomplete).
+bool compute_chunk(const KinematicChain& chain, const BuildPlan& plan, std::size_t c,
+                   const BuildOptions& options, PoseEvaluator& evaluator, ChunkResult& out,
+                   std::atomic<std::uint64_t>& poses) {
+  const std::size_t begin = plan.chunk_begin(c);
+  const std::size_t end = plan.chunk_end(c);
+  const std::size_t samples = plan.offsets.rotation.size();
+  const std::size_t dof = chain.dof();
+  const double r = plan.sphere_radius_m;
+  // The reach radius bounds the tool's distance from the base origin, so a sphere farther out
+  // than that holds no reachable pose (the slack covers rounding in the bound).
+  const double beyond = chain.reach_radius() * (1.0 + 1e-12) + 1e-9 + r;
+  out.clear();
+  out.reachable.assign(end - begin, 0);
+  Pose T = Pose::Identity();
+  for (std::size_t v = begin; v < end; ++v) {
+    if (cancelled(options)) {
+      return false;
+    }
+    const Vector3& centre = plan.centres[v];
+    if (centre.norm() > beyond) {
+      poses.fetch_add(samples, std::memory_order_relaxed);
+      continue;
+    }
+    std::uint32_t reachable = 0;
+    for (std::size_t k = 0; k < samples; ++k) {
+      T.linear() = plan.offsets.rotation[k];
+      T.translation() = centre + r * plan.offsets.direction[k];
+      const std::size_t n = evaluator.evaluate(T);
+      if (n == 0) {
+        continue;
+      }
+      const auto stored = std::min<std::size_t>(n, std::numeric_limits<std::uint16_t>::max());
+      out.poses.push_back({static_cast<std::uint32_t>(v), static_cast<std::uint32_t>(k),
+                           static_cast<std::uint16_t>(stored),
+                           static_cast<float>(evaluator.best_manipulability())});
+      const auto best = evaluator.valid_solution(evaluator.best_index());
+      for (std::size_t j = 0; j < dof; ++j) {
+        out.joints.push_back(best[static_cast<Eigen::Index>(j)]);
+      }
+      if (options.store_all_solutions) {
+        for (std::size_t s = 0; s < stored; ++s) {
+          const auto q = evaluator.valid_solution(s);
+          for (std::size_t j = 0; j < dof; ++j) {
+            out.all_joints.push_back(q[static_cast<Eigen::Index>(j)]);
+          }
+        }
+      }
+      ++reachable;
+    }
+    out.reachable[v - begin] = reachable;
+    poses.fetch_add(samples, std::memory_order_relaxed);
+  }
+  return true;
+}
+
+}  // namespace
+
+BuildStatus run_build(const KinematicChain& chain, const IkSolver& solver, const BuildPlan& plan,
+                      BuildState& state, const BuildOptions& options) {
+  const std::size_t chunks = plan.chunk_count();
+  if (state.chunks.size() != chunks || state.done.size() != chunks) {
+    throw Error("build state has " + std::to_string(state.chunks.size()) +
+                " chunks but the plan has " + std::to_string(chunks));
+  }
+  if (solver.dof() != chain.dof()) {
+    throw Error("IK solver '" + std::string(solver.name()) + "' has " +
+                std::to_string(solver.dof()) + " joints but the chain has " +
+                std::to_string(chain.dof()));
+  }
+  const Clock::time_point t0 = Clock::now();
+  std::vector<std::size_t> pending;
+  std::vector<std::size_t> done_list;
+  BuildProgress progress;
+  progress.chunks_total = chunks;
+  progress.voxels_total = plan.centres.size();
+  for (std::size_t c = 0; c < chunks; ++c) {
+    if (state.done[c] != 0) {
+      done_list.push_back(c);
+      progress.voxels_done += plan.chunk_end(c) - plan.chunk_begin(c);
+    } else {
+      pending.push_back(c);
+    }
+  }
+  progress.chunks_done = done_list.size();
+
+  std::size_t threads =
+      options.threads != 0 ? options.threads : std::thread::hardware_concurrency();
+  threads = std::clamp<std::size_t>(threads, 1, std::max<std::size_t>(pending.size(), 1));
+
+  std::atomic<std::size_t> next{0};
+  std::atomic<std::uint64_t> poses{0};
+  std::atomic<bool> stop{false};
+  std::mutex mutex;
+  std::condition_variable wake;
+  std::size_t finished = 0;
+  std::exception_ptr error;
+
+  auto worker = [&] {
+    try {
+      PoseEvaluator evaluator(chain, solver, options.validator);
+      ChunkResult result;
+      while (!stop.load(std::memory_order_relaxed) && !cancelled(options)) {
+        const std::size_t i = next.fetch_add(1);
+        if (i >= pending.size()) {
+          break;
+        }
+        const std::size_t c = pending[i];
+        if (!compute_chunk(chain, plan, c, options, evaluator, result, poses)) {
+          break;
+        }
+        // Slot c belongs to this worker until it is marked done below.
+        state.chunks[c] = std::move(result);
+        result = ChunkResult{};
+        {
+          const std::lock_guard lock(mutex);
+          state.done[c] = 1;
+          done_list.push_back(c);
+        }
+        wake.notify_one();
+      }
+    } catch (...) {
+      const std::lock_guard lock(mutex);
+      if (!error) {
+        error = std::current_exception();
+      }
+      stop = true;
+    }
+    {
+      const std::lock_guard lock(mutex);
+      ++finished;
+    }
+    wake.notify_one();
+  };
+
+  std::vector<std::thread> pool;
+  pool.reserve(threads);
+  if (!pending.empty()) {
+    for (std::size_t t = 0; t < threads; ++t) {
+      pool.emplace_back(worker);
+    }
+  }
+
+  // The calling thread reports progress and checkpoints while the workers run.
+  std::size_t reported = done_list.size();
+  Clock::time_point last_progress = t0;
+  Clock::time_point last_checkpoint = t0;
+  const auto tick = std::chrono::duration<double>(
+      std::clamp(std::min(options.progress_interval_s, options.checkpoint_interval_s), 0.005, 1.0));
+  std::vector<std::size_t> snapshot;
+  bool running = !pool.empty();
+  auto stop_workers = [&] {
+    stop = true;
+    for (std::thread& t : pool) {
+      t.join();
+    }
+  };
+  try {
+    while (running) {
+      {
+        std::unique_lock lock(mutex);
+        wake.wait_for(lock, tick, [&] { return finished == pool.size(); });
+        running = finished != pool.size();
+        for (; reported < done_list.size(); ++reported) {
+          const std::size_t c = done_list[reported];
+          progress.voxels_done += plan.chunk_end(c) - plan.chunk_begin(c);
+        }
+        progress.chunks_done = done_list.size();
+        if (options.on_checkpoint && running &&
+            seconds_since(last_checkpoint) >= options.checkpoint_interval_s) {
+          snapshot = done_list;
+        } else {
+          snapshot.clear();
+        }
+      }
+      progress.poses_this_run = poses.load(std::memory_order_relaxed);
+      progress.elapsed_s = seconds_since(t0);
+      if (options.on_progress && running &&
+          seconds_since(last_progress) >= options.progress_interval_s) {
+        options.on_progress(progress);
+        last_progress = Clock::now();
+      }
+      if (!snapshot.empty()) {
+        options.on_checkpoint(snapshot);
+        last_checkpoint = Clock::now();
+      }
+    }
+  } catch (...) {
+    // A throwing callback: stop the workers before leaving.
+    stop_workers();
+    throw;
+  }
+  for (std::thread& t : pool) {
+    t.join();
+  }
+  if (error) {
+    std::rethrow_exception(error);
+  }
+  progress.chunks_done = done_list.size();
+  progress.poses_this_run = poses.load();
+  progress.elapsed_s = seconds_since(t0);
+  if (options.on_progress) {
+    options.on_progress(progress);
+  }
+  return state.complete() ? BuildStatus::Complete : BuildStatus::Cancelled;
+}
+
+}  // namespace reuleaux
