@@ -29,6 +29,8 @@ find_package(urdfdom REQUIRED)
 find_package(tinyxml2 REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(Threads REQUIRED)
+enable_language(C)  # FindHDF5 probes the C compiler
+find_package(HDF5 REQUIRED COMPONENTS C)
 
 if(REULEAUX_ENABLE_CLANG_TIDY)
   find_program(CLANG_TIDY_EXE NAMES clang-tidy REQUIRED)
@@ -50,6 +52,10 @@ target_include_directories(reuleaux PUBLIC
 target_link_libraries(reuleaux
   PUBLIC Eigen3::Eigen
   PRIVATE urdfdom::urdfdom_model tinyxml2::tinyxml2 Threads::Threads)
+# HDF5 by its library paths, so that installed static builds need no HDF5 target downstream.
+target_include_directories(reuleaux SYSTEM PRIVATE ${HDF5_C_INCLUDE_DIRS})
+target_compile_definitions(reuleaux PRIVATE ${HDF5_C_DEFINITIONS})
+target_link_libraries(reuleaux PRIVATE ${HDF5_C_LIBRARIES})
 set_target_properties(reuleaux PROPERTIES POSITION_INDEPENDENT_CODE ON)
 reuleaux_target_warnings(reuleaux)
 reuleaux_target_sanitizers(reuleaux)

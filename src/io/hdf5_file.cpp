@@ -1,0 +1,281 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#include "hdf5_file.hpp"
+
+#include "reuleaux/core/error.hpp"
+
+#include <algorithm>
+#include <array>
+
+namespace reuleaux::io::detail {
+namespace {
+
+hid_t native(Element e) {
+  switch (e) {
+    case Element::Float32:
+      return H5T_NATIVE_FLOAT;
+    case Element::Float64:
+      return H5T_NATIVE_DOUBLE;
+    case Element::UInt16:
+      return H5T_NATIVE_UINT16;
+    case Element::UInt32:
+      return H5T_NATIVE_UINT32;
+    case Element::UInt64:
+      return H5T_NATIVE_UINT64;
+  }
+  return H5T_NATIVE_DOUBLE;
+}
+
+std::size_t element_size(Element e) {
+  switch (e) {
+    case Element::Float32:
+    case Element::UInt32:
+      return 4;
+    case Element::UInt16:
+      return 2;
+    case Element::Float64:
+    case Element::UInt64:
+      return 8;
+  }
+  return 8;
+}
+
+}  // namespace
+
+Handle& Handle::operator=(Handle&& other) noexcept {
+  if (this != &other) {
+    if (valid() && closer_ != nullptr) {
+      closer_(id_);
+    }
+    id_ = other.id_;
+    closer_ = other.closer_;
+    other.id_ = -1;
+  }
+  return *this;
+}
+
+Handle::~Handle() {
+  if (valid() && closer_ != nullptr) {
+    closer_(id_);
+  }
+}
+
+ErrorSilencer::ErrorSilencer() noexcept {
+  H5Eget_auto2(H5E_DEFAULT, &func_, &data_);
+  H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr);
+}
+
+ErrorSilencer::~ErrorSilencer() { H5Eset_auto2(H5E_DEFAULT, func_, data_); }
+
+File::File(const std::filesystem::path& path, Mode mode, const std::string& shown) : name_(shown) {
+  if (mode == Mode::Create) {
+    file_ = Handle(H5Fcreate(path.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT), H5Fclose);
+    if (!file_.valid()) {
+      throw Error(shown + ": cannot create the file (does its folder exist and is it writable?)");
+    }
+    return;
+  }
+  std::error_code ec;
+  if (!std::filesystem::exists(path, ec)) {
+    throw Error(shown + ": file does not exist");
+  }
+  if (!std::filesystem::is_regular_file(path, ec)) {
+    throw Error(shown + ": not a regular file");
+  }
+  const htri_t is_hdf5 = H5Fis_hdf5(path.c_str());
+  if (is_hdf5 <= 0) {
+    throw Error(shown + ": not an HDF5 file (or its header is damaged)");
+  }
+  file_ = Handle(H5Fopen(path.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT), H5Fclose);
+  if (!file_.valid()) {
+    throw Error(shown + ": cannot open the HDF5 file (corrupt or truncated?)");
+  }
+}
+
+void File::fail(const std::string& what) const {
+  throw Error(name_ + ": " + what + " (corrupt or truncated file?)");
+}
+
+bool File::exists(const std::string& object) const {
+  // H5Lexists fails on a missing intermediate group, so test each level.
+  std::size_t pos = 0;
+  while (pos != std::string::npos) {
+    pos = object.find('/', pos + 1);
+    const std::string prefix = object.substr(0, pos);
+    if (prefix.empty() || prefix == "/") {
+      continue;
+    }
+    if (H5Lexists(file_.get(), prefix.c_str(), H5P_DEFAULT) <= 0) {
+      return false;
+    }
+  }
+  return true;
+}
+
+void File::create_group(const std::string& group) {
+  const Handle g(H5Gcreate2(file_.get(), group.c_str(), H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT),
+                 H5Gclose);
+  if (!g.valid()) {
+    throw Error(name_ + ": cannot create group " + group);
+  }
+}
+
+void File::write(const std::string& dataset, Element element, std::size_t rows, std::size_t cols,
+                 const void* data, Storage storage) {
+  const int rank = cols == 1 ? 1 : 2;
+  const std::array<hsize_t, 2> dims{rows, cols};
+  std::array<hsize_t, 2> max_dims = dims;
+  const Handle dcpl(H5Pcreate(H5P_DATASET_CREATE), H5Pclose);
+  bool ok = dcpl.valid();
+  if (storage != Storage::Contiguous) {
+    max_dims[0] = H5S_UNLIMITED;
+    std::array<hsize_t, 2> chunk{1, cols};
+    if (storage == Storage::ChunkedHalf) {
+      chunk[0] = std::max<hsize_t>(1, (rows + 1) / 2);
+    } else {
+      const std::size_t row_bytes = cols * element_size(element);
+      chunk[0] = std::clamp<hsize_t>(rows, 1, std::max<std::size_t>(1, (1U << 20U) / row_bytes));
+    }
+    ok = ok && H5Pset_chunk(dcpl.get(), rank, chunk.data()) >= 0;
+    if (storage == Storage::Compressed) {
+      ok = ok && H5Pset_shuffle(dcpl.get()) >= 0 && H5Pset_deflate(dcpl.get(), 4) >= 0;
+    }
+  }
+  const Handle space(H5Screate_simple(rank, dims.data(), max_dims.data()), H5Sclose);
+  ok = ok && space.valid();
+  const Handle ds(ok ? H5Dcreate2(file_.get(), dataset.c_str(), native(element), space.get(),
+                                  H5P_DEFAULT, dcpl.get(), H5P_DEFAULT)
+                     : -1,
+                  H5Dclose);
+  if (!ds.valid()) {
+    throw Error(name_ + ": cannot create dataset " + dataset);
+  }
+  if (rows * cols > 0 &&
+      H5Dwrite(ds.get(), native(element), H5S_ALL, H5S_ALL, H5P_DEFAULT, data) < 0) {
+    throw Error(name_ + ": cannot write dataset " + dataset + " (disk full?)");
+  }
+}
+
+std::pair<std::size_t, std::size_t> File::shape(const std::string& dataset) const {
+  if (!exists(dataset)) {
+    throw Error(name_ + ": dataset " + dataset + " is missing");
+  }
+  const Handle ds(H5Dopen2(file_.get(), dataset.c_str(), H5P_DEFAULT), H5Dclose);
+  if (!ds.valid()) {
+    fail("cannot open dataset " + dataset);
+  }
+  const Handle space(H5Dget_space(ds.get()), H5Sclose);
+  const int rank = space.valid() ? H5Sget_simple_extent_ndims(space.get()) : -1;
+  if (rank < 1 || rank > 2) {
+    fail("dataset " + dataset + " is not a 1-D or 2-D table");
+  }
+  std::array<hsize_t, 2> dims{0, 1};
+  if (H5Sget_simple_extent_dims(space.get(), dims.data(), nullptr) < 0) {
+    fail("cannot read the dimensions of " + dataset);
+  }
+  return {static_cast<std::size_t>(dims[0]), static_cast<std::size_t>(dims[1])};
+}
+
+void File::read_raw(const std::string& dataset, Element element, void* data,
+                    std::size_t count) const {
+  const Handle ds(H5Dopen2(file_.get(), dataset.c_str(), H5P_DEFAULT), H5Dclose);
+  if (!ds.valid()) {
+    fail("cannot open dataset " + dataset);
+  }
+  if (count > 0 && H5Dread(ds.get(), native(element), H5S_ALL, H5S_ALL, H5P_DEFAULT, data) < 0) {
+    fail("cannot read dataset " + dataset);
+  }
+}
+
+void File::write_attribute(const std::string& object, const std::string& name,
+                           const std::string& value) {
+  const Handle type(H5Tcopy(H5T_C_S1), H5Tclose);
+  const Handle space(H5Screate(H5S_SCALAR), H5Sclose);
+  bool ok = type.valid() && space.valid() &&
+            H5Tset_size(type.get(), std::max<std::size_t>(1, value.size())) >= 0 &&
+            H5Tset_strpad(type.get(), H5T_STR_NULLPAD) >= 0;
+  const Handle attr(ok ? H5Acreate_by_name(file_.get(), object.c_str(), name.c_str(), type.get(),
+                                           space.get(), H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT)
+                       : -1,
+                    H5Aclose);
+  const char empty = '\0';
+  ok = attr.valid() && H5Awrite(attr.get(), type.get(), value.empty() ? &empty : value.data()) >= 0;
+  if (!ok) {
+    throw Error(name_ + ": cannot write attribute " + name + " of " + object);
+  }
+}
+
+void File::write_attribute(const std::string& object, const std::string& name, Element element,
+                           const void* values, std::size_t count) {
+  const hsize_t dims = count;
+  const Handle space(H5Screate_simple(1, &dims, nullptr), H5Sclose);
+  const Handle attr(
+      space.valid() ? H5Acreate_by_name(file_.get(), object.c_str(), name.c_str(), native(element),
+                                        space.get(), H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT)
+                    : -1,
+      H5Aclose);
+  if (!attr.valid() || H5Awrite(attr.get(), native(element), values) < 0) {
+    throw Error(name_ + ": cannot write attribute " + name + " of " + object);
+  }
+}
+
+bool File::has_attribute(const std::string& object, const std::string& name) const {
+  return exists(object) &&
+         H5Aexists_by_name(file_.get(), object.c_str(), name.c_str(), H5P_DEFAULT) > 0;
+}
+
+std::string File::read_string_attribute(const std::string& object, const std::string& name) const {
+  if (!has_attribute(object, name)) {
+    throw Error(name_ + ": attribute " + name + " of " + object + " is missing");
+  }
+  const Handle attr(
+      H5Aopen_by_name(file_.get(), object.c_str(), name.c_str(), H5P_DEFAULT, H5P_DEFAULT),
+      H5Aclose);
+  const Handle type(attr.valid() ? H5Aget_type(attr.get()) : -1, H5Tclose);
+  if (!type.valid() || H5Tget_class(type.get()) != H5T_STRING) {
+    fail("attribute " + name + " of " + object + " is not a string");
+  }
+  if (H5Tis_variable_str(type.get()) > 0) {
+    char* text = nullptr;
+    if (H5Aread(attr.get(), type.get(), static_cast<void*>(&text)) < 0) {
+      fail("cannot read attribute " + name + " of " + object);
+    }
+    std::string out = text != nullptr ? text : "";
+    H5free_memory(text);
+    return out;
+  }
+  const std::size_t size = H5Tget_size(type.get());
+  std::string out(size, '\0');
+  if (size > 0 && H5Aread(attr.get(), type.get(), out.data()) < 0) {
+    fail("cannot read attribute " + name + " of " + object);
+  }
+  out.resize(out.find('\0') == std::string::npos ? out.size() : out.find('\0'));
+  return out;
+}
+
+void File::read_attribute(const std::string& object, const std::string& name, Element element,
+                          void* values, std::size_t count) const {
+  if (!has_attribute(object, name)) {
+    throw Error(name_ + ": attribute " + name + " of " + object + " is missing");
+  }
+  const Handle attr(
+      H5Aopen_by_name(file_.get(), object.c_str(), name.c_str(), H5P_DEFAULT, H5P_DEFAULT),
+      H5Aclose);
+  const Handle space(attr.valid() ? H5Aget_space(attr.get()) : -1, H5Sclose);
+  const hssize_t points = space.valid() ? H5Sget_simple_extent_npoints(space.get()) : -1;
+  if (points != static_cast<hssize_t>(count) || H5Aread(attr.get(), native(element), values) < 0) {
+    fail("cannot read attribute " + name + " of " + object + " (" + std::to_string(count) +
+         " values expected)");
+  }
+}
+
+void File::close() {
+  if (!file_.valid()) {
+    return;
+  }
+  const hid_t id = file_.release();
+  if (H5Fclose(id) < 0) {
+    throw Error(name_ + ": cannot finish writing the file (disk full?)");
+  }
+}
+
+}  // namespace reuleaux::io::detail

@@ -1,0 +1,123 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#pragma once
+
+// Private RAII wrappers around the HDF5 C API, used by the map and checkpoint file formats.
+// Every failing HDF5 call becomes a reuleaux::Error naming the file and the object; HDF5's own
+// error-stack printing is silenced while a File is open.
+
+#include <hdf5.h>
+
+#include <cstdint>
+#include <filesystem>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace reuleaux::io::detail {
+
+/// An owned HDF5 identifier closed by the matching H5?close function.
+class Handle {
+ public:
+  using Closer = herr_t (*)(hid_t);
+  Handle() = default;
+  Handle(hid_t id, Closer closer) noexcept : id_(id), closer_(closer) {}
+  Handle(const Handle&) = delete;
+  Handle& operator=(const Handle&) = delete;
+  Handle(Handle&& other) noexcept : id_(other.id_), closer_(other.closer_) { other.id_ = -1; }
+  Handle& operator=(Handle&& other) noexcept;
+  ~Handle();
+  [[nodiscard]] hid_t get() const noexcept { return id_; }
+  [[nodiscard]] bool valid() const noexcept { return id_ >= 0; }
+  /// Gives up ownership (the caller closes the identifier).
+  [[nodiscard]] hid_t release() noexcept {
+    const hid_t id = id_;
+    id_ = -1;
+    return id;
+  }
+
+ private:
+  hid_t id_ = -1;
+  Closer closer_ = nullptr;
+};
+
+/// Silences HDF5's automatic error printing for its lifetime, restoring the previous handler.
+class ErrorSilencer {
+ public:
+  ErrorSilencer() noexcept;
+  ErrorSilencer(const ErrorSilencer&) = delete;
+  ErrorSilencer& operator=(const ErrorSilencer&) = delete;
+  ErrorSilencer(ErrorSilencer&&) = delete;
+  ErrorSilencer& operator=(ErrorSilencer&&) = delete;
+  ~ErrorSilencer();
+
+ private:
+  H5E_auto2_t func_ = nullptr;
+  void* data_ = nullptr;
+};
+
+/// Element types of the datasets we read and write.
+enum class Element { Float32, Float64, UInt16, UInt32, UInt64 };
+
+/// Storage of a written dataset.
+enum class Storage {
+  Contiguous,   ///< as the original tool's sphere dataset
+  ChunkedHalf,  ///< chunked (ceil(rows/2) rows), max rows unlimited: the original pose dataset
+  Compressed,   ///< chunked, shuffle + deflate: our own data
+};
+
+enum class Mode { Create, Read };
+
+/// An open HDF5 file: created (truncating) or opened read-only.
+class File {
+ public:
+  /// Create: creates `path`, throwing reuleaux::Error naming `shown` (the path users know) on
+  /// failure. Read: opens `path` read-only, throwing reuleaux::Error for a missing, non-HDF5,
+  /// corrupt or truncated file.
+  File(const std::filesystem::path& path, Mode mode, const std::string& shown);
+  File(const File&) = delete;
+  File& operator=(const File&) = delete;
+  File(File&&) = delete;
+  File& operator=(File&&) = delete;
+  ~File() = default;
+
+  [[nodiscard]] const std::string& name() const noexcept { return name_; }
+  [[nodiscard]] bool exists(const std::string& object) const;
+
+  void create_group(const std::string& group);
+  /// Writes a rows x cols dataset of `element`s from row-major `data` (rows * cols values).
+  void write(const std::string& dataset, Element element, std::size_t rows, std::size_t cols,
+             const void* data, Storage storage);
+  /// Dimensions (rows, cols) of a 1- or 2-D dataset (cols = 1 for 1-D).
+  [[nodiscard]] std::pair<std::size_t, std::size_t> shape(const std::string& dataset) const;
+  /// Reads a whole dataset converted to `element` into `out` (rows * cols values, resized).
+  template <typename T>
+  void read(const std::string& dataset, Element element, std::vector<T>& out) const {
+    const auto [rows, cols] = shape(dataset);
+    out.resize(rows * cols);
+    read_raw(dataset, element, out.data(), rows * cols);
+  }
+
+  void write_attribute(const std::string& object, const std::string& name,
+                       const std::string& value);
+  void write_attribute(const std::string& object, const std::string& name, Element element,
+                       const void* values, std::size_t count);
+  [[nodiscard]] bool has_attribute(const std::string& object, const std::string& name) const;
+  [[nodiscard]] std::string read_string_attribute(const std::string& object,
+                                                  const std::string& name) const;
+  /// Reads a numeric attribute of `count` values converted to `element`.
+  void read_attribute(const std::string& object, const std::string& name, Element element,
+                      void* values, std::size_t count) const;
+
+  /// Flushes and closes; throws reuleaux::Error when that fails.
+  void close();
+
+ private:
+  void read_raw(const std::string& dataset, Element element, void* data, std::size_t count) const;
+  [[noreturn]] void fail(const std::string& what) const;
+
+  ErrorSilencer silencer_;  // first member: silences HDF5 until the file is closed
+  Handle file_;
+  std::string name_;
+};
+
+}  // namespace reuleaux::io::detail

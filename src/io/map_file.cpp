@@ -1,0 +1,591 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#include "reuleaux/io/map_file.hpp"
+
+#include "reuleaux/core/error.hpp"
+#include "reuleaux/core/sphere_sampling.hpp"
+
+#include "hdf5_file.hpp"
+
+#include <algorithm>
+#include <array>
+#include <cctype>
+#include <cmath>
+#include <map>
+#include <numbers>
+#include <numeric>
+#include <sstream>
+
+namespace reuleaux::io {
+namespace {
+
+using detail::Element;
+using detail::File;
+using detail::Storage;
+
+constexpr const char* kPoses = "/Poses/poses_dataset";
+constexpr const char* kSpheres = "/Spheres/sphere_dataset";
+constexpr const char* kCapability = "/Capability/capability_dataset";
+constexpr const char* kOurs = "/Reuleaux";
+constexpr std::uint32_t kFormatVersion = 1;
+
+std::string kind_name(MapKind kind) {
+  return kind == MapKind::Reachability ? "reachability" : "inverse_reachability";
+}
+
+std::string join_lines(const std::vector<std::string>& items) {
+  std::string out;
+  for (std::size_t i = 0; i < items.size(); ++i) {
+    out += (i == 0 ? "" : "\n") + items[i];
+  }
+  return out;
+}
+
+std::vector<std::string> split_lines(const std::string& text) {
+  std::vector<std::string> out;
+  if (text.empty()) {
+    return out;
+  }
+  std::istringstream s(text);
+  for (std::string line; std::getline(s, line);) {
+    out.push_back(line);
+  }
+  return out;
+}
+
+/// Writes into the partial file, then renames it onto `path`; removes the partial file when
+/// anything fails.
+template <typename Write>
+void atomic_write(const std::filesystem::path& path, Write&& write) {
+  const std::filesystem::path tmp = partial_path(path);
+  try {
+    {
+      File f(tmp, detail::Mode::Create, path.string());
+      write(f);
+      f.close();
+    }
+    std::error_code ec;
+    std::filesystem::rename(tmp, path, ec);
+    if (ec) {
+      throw Error(path.string() + ": cannot move the finished file into place: " + ec.message());
+    }
+  } catch (...) {
+    std::error_code ec;
+    std::filesystem::remove(tmp, ec);
+    throw;
+  }
+}
+
+void write_metadata(File& f, const MapMetadata& m, const std::string& kind, double resolution) {
+  f.write_attribute(kOurs, "format", "reuleaux");
+  f.write_attribute(kOurs, "format_version", Element::UInt32, &kFormatVersion, 1);
+  f.write_attribute(kOurs, "kind", kind);
+  f.write_attribute(kOurs, "resolution", Element::Float64, &resolution, 1);
+  f.write_attribute(kOurs, "robot_name", m.robot_name);
+  f.write_attribute(kOurs, "urdf_sha256", m.urdf_sha256);
+  f.write_attribute(kOurs, "base_link", m.base_link);
+  f.write_attribute(kOurs, "tip_link", m.tip_link);
+  const Eigen::Quaterniond q(m.T_tip_tool.linear());
+  const Vector3 t = m.T_tip_tool.translation();
+  const std::array<double, 7> tool{t.x(), t.y(), t.z(), q.x(), q.y(), q.z(), q.w()};
+  f.write_attribute(kOurs, "tool_pose", Element::Float64, tool.data(), tool.size());
+  f.write_attribute(kOurs, "joint_names", join_lines(m.joint_names));
+  f.write_attribute(kOurs, "sampling", m.sampling);
+  f.write_attribute(kOurs, "solver", m.solver);
+  f.write_attribute(kOurs, "collision", m.collision);
+  f.write_attribute(kOurs, "tool_version", m.tool_version);
+  f.write_attribute(kOurs, "region", m.region);
+  f.write_attribute(kOurs, "voxels_sampled", Element::UInt64, &m.voxels_sampled, 1);
+}
+
+MapMetadata read_metadata(const File& f) {
+  MapMetadata m;
+  m.robot_name = f.read_string_attribute(kOurs, "robot_name");
+  m.urdf_sha256 = f.read_string_attribute(kOurs, "urdf_sha256");
+  m.base_link = f.read_string_attribute(kOurs, "base_link");
+  m.tip_link = f.read_string_attribute(kOurs, "tip_link");
+  std::array<double, 7> tool{};
+  f.read_attribute(kOurs, "tool_pose", Element::Float64, tool.data(), tool.size());
+  m.T_tip_tool = Pose::Identity();
+  m.T_tip_tool.translation() = Vector3(tool[0], tool[1], tool[2]);
+  m.T_tip_tool.linear() =
+      Eigen::Quaterniond(tool[6], tool[3], tool[4], tool[5]).normalized().toRotationMatrix();
+  m.joint_names = split_lines(f.read_string_attribute(kOurs, "joint_names"));
+  m.sampling = f.read_string_attribute(kOurs, "sampling");
+  m.solver = f.read_string_attribute(kOurs, "solver");
+  m.collision = f.read_string_attribute(kOurs, "collision");
+  m.tool_version = f.read_string_attribute(kOurs, "tool_version");
+  m.region = f.read_string_attribute(kOurs, "region");
+  f.read_attribute(kOurs, "voxels_sampled", Element::UInt64, &m.voxels_sampled, 1);
+  return m;
+}
+
+void check_consistent(const ReachabilityMap& map, const std::string& file) {
+  std::uint64_t next = 0;
+  for (std::size_t s = 0; s < map.spheres.size(); ++s) {
+    const MapSphere& sphere = map.spheres[s];
+    bool ok = sphere.first_pose == next && next + sphere.pose_count <= map.poses.size();
+    for (std::uint64_t p = next; ok && p < next + sphere.pose_count; ++p) {
+      ok = map.poses[p].sphere == s;
+    }
+    if (!ok) {
+      throw Error(file + ": cannot save the map: the poses of sphere " + std::to_string(s) +
+                  " are not stored contiguously in sphere order");
+    }
+    next += sphere.pose_count;
+  }
+  if (next != map.poses.size()) {
+    throw Error(file + ": cannot save the map: " + std::to_string(map.poses.size() - next) +
+                " poses belong to no sphere");
+  }
+  const auto n = static_cast<Eigen::Index>(map.poses.size());
+  if (map.joint_solutions.cols() != 0 && map.joint_solutions.cols() != n) {
+    throw Error(file + ": cannot save the map: " + std::to_string(map.joint_solutions.cols()) +
+                " joint solutions for " + std::to_string(n) + " poses");
+  }
+  if (!map.all_solution_first.empty() &&
+      (map.all_solution_first.size() != map.poses.size() + 1 ||
+       map.all_solution_first.back() != static_cast<std::uint64_t>(map.all_solutions.cols()))) {
+    throw Error(file + ": cannot save the map: all-solution offsets do not match the poses");
+  }
+}
+
+/// Column-major dof x n matrix -> row-major n x dof table (the same bytes, as Eigen stores
+/// columns contiguously).
+std::vector<double> columns(const Eigen::MatrixXd& m) { return {m.data(), m.data() + m.size()}; }
+
+void write_map(File& f, const ReachabilityMap& map) {
+  const std::size_t n = map.poses.size();
+  const std::size_t m = map.spheres.size();
+  // The original layout. Centres are written as float in both datasets so that readers can
+  // match a pose to its sphere by exact comparison.
+  std::vector<float> pose_rows(n * 10);
+  for (std::size_t p = 0; p < n; ++p) {
+    const MapPose& pose = map.poses[p];
+    const Vector3& c = map.spheres[pose.sphere].centre;
+    const Eigen::Quaterniond& q = pose.orientation;
+    const std::array<double, 10> row{
+        c.x(), c.y(), c.z(), pose.position.x(), pose.position.y(), pose.position.z(), q.x(),
+        q.y(), q.z(), q.w()};
+    std::transform(row.begin(), row.end(), pose_rows.begin() + static_cast<std::ptrdiff_t>(p * 10),
+                   [](double v) { return static_cast<float>(v); });
+  }
+  std::vector<double> sphere_rows(m * 4);
+  for (std::size_t s = 0; s < m; ++s) {
+    const MapSphere& sphere = map.spheres[s];
+    for (int a = 0; a < 3; ++a) {
+      sphere_rows[s * 4 + static_cast<std::size_t>(a)] =
+          static_cast<double>(static_cast<float>(sphere.centre[a]));
+    }
+    sphere_rows[s * 4 + 3] = sphere.reachability_index();
+  }
+  f.create_group("/Poses");
+  f.write(kPoses, Element::Float32, n, 10, pose_rows.data(), Storage::ChunkedHalf);
+  f.create_group("/Spheres");
+  f.write(kSpheres, Element::Float64, m, 4, sphere_rows.data(), Storage::Contiguous);
+  const auto resolution = static_cast<float>(map.resolution_m);
+  f.write_attribute(kSpheres, "Resolution", Element::Float32, &resolution, 1);
+
+  // Our data, full precision.
+  f.create_group(kOurs);
+  write_metadata(f, map.metadata, kind_name(map.kind), map.resolution_m);
+  std::vector<double> centres(m * 3);
+  std::vector<std::uint32_t> counts(m * 3);
+  for (std::size_t s = 0; s < m; ++s) {
+    const MapSphere& sphere = map.spheres[s];
+    for (int a = 0; a < 3; ++a) {
+      centres[s * 3 + static_cast<std::size_t>(a)] = sphere.centre[a];
+    }
+    counts[s * 3] = sphere.sampled;
+    counts[s * 3 + 1] = sphere.reachable;
+    counts[s * 3 + 2] = sphere.pose_count;
+  }
+  f.write("/Reuleaux/sphere_centre", Element::Float64, m, 3, centres.data(), Storage::Compressed);
+  f.write("/Reuleaux/sphere_counts", Element::UInt32, m, 3, counts.data(), Storage::Compressed);
+  std::vector<std::uint32_t> sphere_of(n);
+  std::vector<std::uint32_t> sample(n);
+  std::vector<std::uint16_t> solutions(n);
+  std::vector<float> manipulability(n);
+  std::vector<double> position(n * 3);
+  std::vector<double> orientation(n * 4);
+  for (std::size_t p = 0; p < n; ++p) {
+    const MapPose& pose = map.poses[p];
+    sphere_of[p] = pose.sphere;
+    sample[p] = pose.sample;
+    solutions[p] = pose.solution_count;
+    manipulability[p] = pose.manipulability;
+    for (int a = 0; a < 3; ++a) {
+      position[p * 3 + static_cast<std::size_t>(a)] = pose.position[a];
+    }
+    const auto& q = pose.orientation.coeffs();  // x, y, z, w
+    for (int a = 0; a < 4; ++a) {
+      orientation[p * 4 + static_cast<std::size_t>(a)] = q[a];
+    }
+  }
+  f.write("/Reuleaux/pose_sphere", Element::UInt32, n, 1, sphere_of.data(), Storage::Compressed);
+  f.write("/Reuleaux/pose_sample", Element::UInt32, n, 1, sample.data(), Storage::Compressed);
+  f.write("/Reuleaux/pose_solution_count", Element::UInt16, n, 1, solutions.data(),
+          Storage::Compressed);
+  f.write("/Reuleaux/pose_manipulability", Element::Float32, n, 1, manipulability.data(),
+          Storage::Compressed);
+  f.write("/Reuleaux/pose_position", Element::Float64, n, 3, position.data(), Storage::Compressed);
+  f.write("/Reuleaux/pose_orientation", Element::Float64, n, 4, orientation.data(),
+          Storage::Compressed);
+  if (map.joint_solutions.cols() > 0 && map.joint_solutions.rows() > 0) {
+    const std::vector<double> q = columns(map.joint_solutions);
+    f.write("/Reuleaux/joint_solution", Element::Float64, n,
+            static_cast<std::size_t>(map.joint_solutions.rows()), q.data(), Storage::Compressed);
+  }
+  if (!map.all_solution_first.empty() && map.all_solutions.rows() > 0) {
+    const std::vector<double> q = columns(map.all_solutions);
+    f.write("/Reuleaux/all_solutions", Element::Float64,
+            static_cast<std::size_t>(map.all_solutions.cols()),
+            static_cast<std::size_t>(map.all_solutions.rows()), q.data(), Storage::Compressed);
+    f.write("/Reuleaux/all_solutions_first", Element::UInt64, map.all_solution_first.size(), 1,
+            map.all_solution_first.data(), Storage::Compressed);
+  }
+}
+
+/// Reads a dataset that must have `rows` rows and `cols` columns.
+template <typename T>
+std::vector<T> read_table(const File& f, const std::string& name, Element e, std::size_t rows,
+                          std::size_t cols) {
+  const auto [r, c] = f.shape(name);
+  if (r != rows || c != cols) {
+    throw Error(f.name() + ": dataset " + name + " is " + std::to_string(r) + " x " +
+                std::to_string(c) + ", expected " + std::to_string(rows) + " x " +
+                std::to_string(cols));
+  }
+  std::vector<T> out;
+  f.read(name, e, out);
+  return out;
+}
+
+Eigen::MatrixXd matrix_of(const std::vector<double>& v, std::size_t rows, std::size_t cols) {
+  Eigen::MatrixXd m(static_cast<Eigen::Index>(rows), static_cast<Eigen::Index>(cols));
+  std::copy(v.begin(), v.end(), m.data());
+  return m;
+}
+
+ReachabilityMap read_ours(const File& f, std::size_t n, std::size_t m) {
+  ReachabilityMap map;
+  const std::string kind = f.read_string_attribute(kOurs, "kind");
+  if (kind != "reachability" && kind != "inverse_reachability") {
+    throw Error(f.name() + ": holds a " + kind + " map, not a (inverse) reachability map");
+  }
+  map.kind = kind == "reachability" ? MapKind::Reachability : MapKind::InverseReachability;
+  f.read_attribute(kOurs, "resolution", Element::Float64, &map.resolution_m, 1);
+  map.metadata = read_metadata(f);
+  const auto centres = read_table<double>(f, "/Reuleaux/sphere_centre", Element::Float64, m, 3);
+  const auto counts =
+      read_table<std::uint32_t>(f, "/Reuleaux/sphere_counts", Element::UInt32, m, 3);
+  map.spheres.resize(m);
+  std::uint64_t first = 0;
+  for (std::size_t s = 0; s < m; ++s) {
+    MapSphere& sphere = map.spheres[s];
+    sphere.centre = Vector3(centres[s * 3], centres[s * 3 + 1], centres[s * 3 + 2]);
+    sphere.sampled = counts[s * 3];
+    sphere.reachable = counts[s * 3 + 1];
+    sphere.pose_count = counts[s * 3 + 2];
+    sphere.first_pose = first;
+    first += sphere.pose_count;
+  }
+  if (first != n) {
+    throw Error(f.name() + ": sphere pose counts add up to " + std::to_string(first) + ", but " +
+                kPoses + " has " + std::to_string(n) + " rows");
+  }
+  const auto sphere_of =
+      read_table<std::uint32_t>(f, "/Reuleaux/pose_sphere", Element::UInt32, n, 1);
+  const auto sample = read_table<std::uint32_t>(f, "/Reuleaux/pose_sample", Element::UInt32, n, 1);
+  const auto solutions =
+      read_table<std::uint16_t>(f, "/Reuleaux/pose_solution_count", Element::UInt16, n, 1);
+  const auto manipulability =
+      read_table<float>(f, "/Reuleaux/pose_manipulability", Element::Float32, n, 1);
+  const auto position = read_table<double>(f, "/Reuleaux/pose_position", Element::Float64, n, 3);
+  const auto orientation =
+      read_table<double>(f, "/Reuleaux/pose_orientation", Element::Float64, n, 4);
+  map.poses.resize(n);
+  for (std::size_t s = 0; s < m; ++s) {
+    const MapSphere& sphere = map.spheres[s];
+    for (std::uint64_t p = sphere.first_pose; p < sphere.first_pose + sphere.pose_count; ++p) {
+      if (sphere_of[p] != s) {
+        throw Error(f.name() + ": pose " + std::to_string(p) + " names sphere " +
+                    std::to_string(sphere_of[p]) + " but is stored with sphere " +
+                    std::to_string(s));
+      }
+    }
+  }
+  for (std::size_t p = 0; p < n; ++p) {
+    MapPose& pose = map.poses[p];
+    pose.sphere = sphere_of[p];
+    pose.sample = sample[p];
+    pose.solution_count = solutions[p];
+    pose.manipulability = manipulability[p];
+    pose.position = Vector3(position[p * 3], position[p * 3 + 1], position[p * 3 + 2]);
+    pose.orientation = Eigen::Quaterniond(orientation[p * 4 + 3], orientation[p * 4],
+                                          orientation[p * 4 + 1], orientation[p * 4 + 2]);
+  }
+  const std::size_t dof = map.metadata.joint_names.size();
+  if (f.exists("/Reuleaux/joint_solution")) {
+    const auto [rows, cols] = f.shape("/Reuleaux/joint_solution");
+    const auto q = read_table<double>(f, "/Reuleaux/joint_solution", Element::Float64, n, cols);
+    (void)rows;
+    map.joint_solutions = matrix_of(q, cols, n);
+  } else {
+    map.joint_solutions.resize(static_cast<Eigen::Index>(dof), 0);
+  }
+  if (f.exists("/Reuleaux/all_solutions")) {
+    const auto [rows, cols] = f.shape("/Reuleaux/all_solutions");
+    const auto q = read_table<double>(f, "/Reuleaux/all_solutions", Element::Float64, rows, cols);
+    map.all_solutions = matrix_of(q, cols, rows);
+    map.all_solution_first =
+        read_table<std::uint64_t>(f, "/Reuleaux/all_solutions_first", Element::UInt64, n + 1, 1);
+    if (map.all_solution_first.back() != rows) {
+      throw Error(f.name() + ": /Reuleaux/all_solutions_first does not match all_solutions");
+    }
+  }
+  return map;
+}
+
+bool name_says_inverse(const std::filesystem::path& path) {
+  std::string name = path.filename().string();
+  std::transform(name.begin(), name.end(), name.begin(),
+                 [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+  return name.find("inv") != std::string::npos;
+}
+
+ReachabilityMap read_original(const File& f, const std::filesystem::path& path, std::size_t n,
+                              std::size_t m) {
+  ReachabilityMap map;
+  map.kind = name_says_inverse(path) ? MapKind::InverseReachability : MapKind::Reachability;
+  float resolution = 0.0F;
+  f.read_attribute(kSpheres, "Resolution", Element::Float32, &resolution, 1);
+  map.resolution_m = static_cast<double>(resolution);
+  // Poses may be float (the original creator) or double (its sampled maps); read as double,
+  // match centres in float as the original readers do.
+  const auto pose_rows = read_table<double>(f, kPoses, Element::Float64, n, 10);
+  const auto sphere_rows = read_table<double>(f, kSpheres, Element::Float64, m, 4);
+  std::map<std::array<float, 3>, std::uint32_t> sphere_index;
+  map.spheres.resize(m);
+  for (std::size_t s = 0; s < m; ++s) {
+    const std::array<float, 3> key{static_cast<float>(sphere_rows[s * 4]),
+                                   static_cast<float>(sphere_rows[s * 4 + 1]),
+                                   static_cast<float>(sphere_rows[s * 4 + 2])};
+    if (!sphere_index.emplace(key, static_cast<std::uint32_t>(s)).second) {
+      throw Error(f.name() + ": sphere " + std::to_string(s) +
+                  " repeats the centre of an earlier " + "sphere in " + kSpheres);
+    }
+    map.spheres[s].centre =
+        Vector3(sphere_rows[s * 4], sphere_rows[s * 4 + 1], sphere_rows[s * 4 + 2]);
+  }
+  std::vector<std::uint32_t> sphere_of(n);
+  for (std::size_t p = 0; p < n; ++p) {
+    const std::array<float, 3> key{static_cast<float>(pose_rows[p * 10]),
+                                   static_cast<float>(pose_rows[p * 10 + 1]),
+                                   static_cast<float>(pose_rows[p * 10 + 2])};
+    const auto it = sphere_index.find(key);
+    if (it == sphere_index.end()) {
+      throw Error(f.name() + ": pose row " + std::to_string(p) + " has centre (" +
+                  std::to_string(key[0]) + ", " + std::to_string(key[1]) + ", " +
+                  std::to_string(key[2]) + ") that matches no row of " + kSpheres);
+    }
+    sphere_of[p] = it->second;
+  }
+  std::vector<std::size_t> order(n);
+  std::iota(order.begin(), order.end(), std::size_t{0});
+  std::stable_sort(order.begin(), order.end(),
+                   [&](std::size_t a, std::size_t b) { return sphere_of[a] < sphere_of[b]; });
+
+  const SphereOffsets reuleaux50 = sphere_offsets(SphereSampling{});
+  bool all_match = map.kind == MapKind::Reachability && n > 0;
+  map.poses.resize(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    const std::size_t p = order[i];
+    const double* row = &pose_rows[p * 10];
+    MapPose& pose = map.poses[i];
+    pose.sphere = sphere_of[p];
+    pose.position = Vector3(row[3], row[4], row[5]);
+    Eigen::Quaterniond q(row[9], row[6], row[7], row[8]);
+    pose.orientation = q.norm() > 1e-12 ? q.normalized() : Eigen::Quaterniond::Identity();
+    // Recover the sample index when the pose is one of the 50 original samples.
+    double best = -1.0;
+    for (std::size_t k = 0; k < reuleaux50.orientation.size(); ++k) {
+      const double dot = std::abs(reuleaux50.orientation[k].dot(pose.orientation));
+      if (dot > best) {
+        best = dot;
+        pose.sample = static_cast<std::uint32_t>(k);
+      }
+    }
+    all_match = all_match && best > std::cos(1e-3);
+    map.spheres[pose.sphere].pose_count++;
+  }
+  std::uint64_t first = 0;
+  for (std::size_t s = 0; s < m; ++s) {
+    MapSphere& sphere = map.spheres[s];
+    sphere.first_pose = first;
+    first += sphere.pose_count;
+    sphere.reachable = sphere.pose_count;
+    const double ri = sphere_rows[s * 4 + 3];
+    sphere.sampled = ri > 0.0
+                         ? static_cast<std::uint32_t>(std::lround(100.0 * sphere.pose_count / ri))
+                         : sphere.pose_count;
+  }
+  if (!all_match) {
+    for (MapPose& pose : map.poses) {
+      pose.sample = 0;
+    }
+  } else {
+    map.metadata.sampling = "reuleaux50";
+  }
+  map.metadata.tool_version = "original Reuleaux file";
+  return map;
+}
+
+}  // namespace
+
+std::filesystem::path partial_path(const std::filesystem::path& path) {
+  std::filesystem::path p = path;
+  p += ".partial";
+  return p;
+}
+
+void check_writable(const std::filesystem::path& path) {
+  const std::filesystem::path tmp = partial_path(path);
+  { const File f(tmp, detail::Mode::Create, path.string()); }
+  std::error_code ec;
+  std::filesystem::remove(tmp, ec);
+  if (std::filesystem::is_directory(path, ec)) {
+    throw Error(path.string() + ": is a folder; give a file name");
+  }
+}
+
+void save_map(const ReachabilityMap& map, const std::filesystem::path& path) {
+  check_consistent(map, path.string());
+  atomic_write(path, [&](File& f) { write_map(f, map); });
+}
+
+ReachabilityMap load_map(const std::filesystem::path& path) {
+  const File f(path, detail::Mode::Read, path.string());
+  if (!f.exists(kSpheres) || !f.exists(kPoses)) {
+    if (f.exists(kCapability)) {
+      throw Error(path.string() + ": is a capability map, not a reachability map");
+    }
+    throw Error(path.string() + ": not a Reuleaux map file (no " + std::string(kSpheres) + " and " +
+                kPoses + ")");
+  }
+  const auto [n, pose_cols] = f.shape(kPoses);
+  const auto [m, sphere_cols] = f.shape(kSpheres);
+  if (pose_cols != 10 || sphere_cols != 4) {
+    throw Error(path.string() + ": " + kPoses + " must have 10 columns and " + kSpheres +
+                " 4, got " + std::to_string(pose_cols) + " and " + std::to_string(sphere_cols));
+  }
+  if (f.has_attribute(kOurs, "kind")) {
+    return read_ours(f, n, m);
+  }
+  return read_original(f, path, n, m);
+}
+
+void save_capability_map(const CapabilityMap& map, const std::filesystem::path& path) {
+  atomic_write(path, [&](File& f) {
+    const std::size_t k = map.shapes.size();
+    std::vector<double> rows(k * 10);
+    std::vector<double> axis(k * 3);
+    std::vector<double> angle(k);
+    std::vector<std::uint32_t> counts(k * 3);
+    for (std::size_t i = 0; i < k; ++i) {
+      const CapabilityShape& s = map.shapes[i];
+      const bool cone = s.type == CapabilityType::Cone;
+      const Eigen::Quaterniond q =
+          cone ? Eigen::Quaterniond::FromTwoVectors(Vector3::UnitX(), s.axis)
+               : Eigen::Quaterniond::Identity();
+      const std::array<double, 10> row{static_cast<double>(s.type),
+                                       s.reachability_index,
+                                       cone ? original_cone_alpha(s.half_angle_rad) : 0.0,
+                                       s.centre.x(),
+                                       s.centre.y(),
+                                       s.centre.z(),
+                                       q.x(),
+                                       q.y(),
+                                       q.z(),
+                                       q.w()};
+      std::copy(row.begin(), row.end(), rows.begin() + static_cast<std::ptrdiff_t>(i * 10));
+      for (int a = 0; a < 3; ++a) {
+        axis[i * 3 + static_cast<std::size_t>(a)] = s.axis[a];
+      }
+      angle[i] = s.half_angle_rad;
+      counts[i * 3] = s.directions;
+      counts[i * 3 + 1] = s.reachable_directions;
+      counts[i * 3 + 2] = s.misclassified;
+    }
+    f.create_group("/Capability");
+    f.write(kCapability, Element::Float64, k, 10, rows.data(), Storage::Contiguous);
+    const auto resolution = static_cast<float>(map.resolution_m);
+    f.write_attribute(kCapability, "Resolution", Element::Float32, &resolution, 1);
+    f.create_group(kOurs);
+    write_metadata(f, map.metadata, "capability", map.resolution_m);
+    f.write("/Reuleaux/capability_axis", Element::Float64, k, 3, axis.data(), Storage::Compressed);
+    f.write("/Reuleaux/capability_half_angle", Element::Float64, k, 1, angle.data(),
+            Storage::Compressed);
+    f.write("/Reuleaux/capability_counts", Element::UInt32, k, 3, counts.data(),
+            Storage::Compressed);
+  });
+}
+
+bool is_capability_file(const std::filesystem::path& path) {
+  const File f(path, detail::Mode::Read, path.string());
+  return f.exists(kCapability);
+}
+
+CapabilityMap load_capability_map(const std::filesystem::path& path) {
+  const File f(path, detail::Mode::Read, path.string());
+  if (!f.exists(kCapability)) {
+    throw Error(path.string() + ": not a capability map (no " + std::string(kCapability) + ")");
+  }
+  const auto [k, cols] = f.shape(kCapability);
+  const auto rows = read_table<double>(f, kCapability, Element::Float64, k, 10);
+  (void)cols;
+  CapabilityMap map;
+  float resolution = 0.0F;
+  f.read_attribute(kCapability, "Resolution", Element::Float32, &resolution, 1);
+  map.resolution_m = static_cast<double>(resolution);
+  const bool ours = f.has_attribute(kOurs, "kind");
+  std::vector<double> axis;
+  std::vector<double> angle;
+  std::vector<std::uint32_t> counts;
+  if (ours) {
+    f.read_attribute(kOurs, "resolution", Element::Float64, &map.resolution_m, 1);
+    map.metadata = read_metadata(f);
+    axis = read_table<double>(f, "/Reuleaux/capability_axis", Element::Float64, k, 3);
+    angle = read_table<double>(f, "/Reuleaux/capability_half_angle", Element::Float64, k, 1);
+    counts = read_table<std::uint32_t>(f, "/Reuleaux/capability_counts", Element::UInt32, k, 3);
+  }
+  map.shapes.resize(k);
+  for (std::size_t i = 0; i < k; ++i) {
+    const double* row = &rows[i * 10];
+    CapabilityShape& s = map.shapes[i];
+    const int type = static_cast<int>(std::lround(row[0]));
+    if (type != 1 && type != 2) {
+      throw Error(path.string() + ": capability row " + std::to_string(i) + " has type " +
+                  std::to_string(row[0]) + " (expected 1 = cone or 2 = sphere)");
+    }
+    s.type = type == 1 ? CapabilityType::Cone : CapabilityType::Sphere;
+    s.reachability_index = row[1];
+    s.centre = Vector3(row[3], row[4], row[5]);
+    if (ours) {
+      s.axis = Vector3(axis[i * 3], axis[i * 3 + 1], axis[i * 3 + 2]);
+      s.half_angle_rad = angle[i];
+      s.directions = counts[i * 3];
+      s.reachable_directions = counts[i * 3 + 1];
+      s.misclassified = counts[i * 3 + 2];
+    } else if (s.type == CapabilityType::Cone) {
+      const Eigen::Quaterniond q(row[9], row[6], row[7], row[8]);
+      s.axis =
+          (q.norm() > 1e-12 ? q.normalized() : Eigen::Quaterniond::Identity()) * Vector3::UnitX();
+      s.half_angle_rad = half_angle_from_alpha(row[2]);
+    } else {
+      s.half_angle_rad = std::numbers::pi;
+    }
+  }
+  return map;
+}
+
+}  // namespace reuleaux::io
