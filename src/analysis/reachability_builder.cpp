@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <condition_variable>
 #include <exception>
 #include <limits>
@@ -40,7 +41,11 @@ std::size_t PoseEvaluator::evaluate(const Pose& T_base_tool) {
     }
     forward_kinematics(*chain_, q, fk_ws_);
     jacobian(*chain_, fk_ws_, J_);
-    const double m = manipulability(J_);
+    // sqrt(det(J J^T)) vanishes identically for fewer than 6 joints; there the measure of the
+    // joint-space volume, sqrt(det(J^T J)), is the meaningful one.
+    const double m = chain_->dof() >= 6
+                         ? manipulability(J_)
+                         : std::sqrt(std::max(0.0, (J_.transpose() * J_).determinant()));
     if (valid_.empty() || m > best_manipulability_) {
       best_ = valid_.size();
       best_manipulability_ = m;

@@ -7,20 +7,27 @@
 #include <cassert>
 #include <cmath>
 #include <limits>
+#include <sstream>
 #include <string>
 
 namespace reuleaux {
 namespace {
 
+std::string format_number(double v) {
+  std::ostringstream s;
+  s << v;
+  return s.str();
+}
+
 void check_resolution(double resolution_m) {
   if (!std::isfinite(resolution_m) || resolution_m <= 0.0) {
-    throw Error("voxel resolution must be > 0, got " + std::to_string(resolution_m));
+    throw Error("voxel resolution must be > 0, got " + format_number(resolution_m));
   }
 }
 
 std::int32_t checked_dim(double count, const char* what) {
   if (!(count >= 1.0) || count > static_cast<double>(std::numeric_limits<std::int32_t>::max())) {
-    throw Error(std::string("voxel grid: ") + what + " gives " + std::to_string(count) +
+    throw Error(std::string("voxel grid: ") + what + " gives " + format_number(count) +
                 " voxels per axis (expected 1 to 2^31 - 1)");
   }
   return static_cast<std::int32_t>(count);
@@ -52,7 +59,7 @@ VoxelGrid::VoxelGrid(const Vector3& origin, double resolution_m, const VoxelInde
 VoxelGrid VoxelGrid::centred_cube(const Vector3& centre, double half_width_m, double resolution_m) {
   check_resolution(resolution_m);
   if (!std::isfinite(half_width_m) || half_width_m <= 0.0) {
-    throw Error("workspace radius must be > 0, got " + std::to_string(half_width_m));
+    throw Error("workspace radius must be > 0, got " + format_number(half_width_m));
   }
   // Centres k * res with |k res| <= half width; the small slack keeps e.g. 1.0 / 0.08 = 12.5
   // and 0.24 / 0.08 = 3 (rounding to 2.9999999) on the intended side.
@@ -65,8 +72,8 @@ VoxelGrid VoxelGrid::centred_cube(const Vector3& centre, double half_width_m, do
 VoxelGrid VoxelGrid::lattice(double lo_m, double hi_m, double resolution_m) {
   check_resolution(resolution_m);
   if (!std::isfinite(lo_m) || !std::isfinite(hi_m) || hi_m < lo_m) {
-    throw Error("lattice bounds must be finite with lo <= hi, got [" + std::to_string(lo_m) + ", " +
-                std::to_string(hi_m) + "]");
+    throw Error("lattice bounds must be finite with lo <= hi, got [" + format_number(lo_m) + ", " +
+                format_number(hi_m) + "]");
   }
   const double k_max = std::floor((hi_m - lo_m) / resolution_m + 1e-9);
   const std::int32_t n = checked_dim(k_max + 1.0, "the lattice bounds and resolution");
@@ -132,7 +139,7 @@ std::vector<std::size_t> region_voxels(const VoxelGrid& grid, RegionShape shape,
     return out;
   }
   if (!std::isfinite(radius_m) || radius_m <= 0.0) {
-    throw Error("workspace radius must be > 0, got " + std::to_string(radius_m));
+    throw Error("workspace radius must be > 0, got " + format_number(radius_m));
   }
   const double r2 = (radius_m + 1e-9) * (radius_m + 1e-9);
   for (std::size_t n = 0; n < grid.size(); ++n) {

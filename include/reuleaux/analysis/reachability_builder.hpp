@@ -6,7 +6,8 @@
 /// pose sampled on its sphere, all IK solutions within the joint limits, filtered by an optional
 /// StateValidator (e.g. self-collision); a pose is reachable when at least one solution remains.
 /// Each reachable pose records its number of valid solutions and the valid solution of highest
-/// manipulability (Yoshikawa) with that manipulability.
+/// manipulability (Yoshikawa's sqrt(det(J J^T)); sqrt(det(J^T J)) for chains of fewer than six
+/// joints, where the former is always 0) with that manipulability.
 ///
 /// Parallel and deterministic: worker threads take chunks of voxels from a shared counter and
 /// write each chunk's result into its own slot, so the result is bit-identical for any thread
