@@ -13,5 +13,6 @@ namespace reuleaux::cli {
 using Action = std::function<int()>;
 
 void add_info_command(CLI::App& app, Action& run);
+void add_map_command(CLI::App& app, Action& run);
 
 }  // namespace reuleaux::cli

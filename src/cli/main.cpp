@@ -15,6 +15,7 @@ int main(int argc, char** argv) {
   app.set_version_flag("--version", "reuleaux 0.1.0");
   reuleaux::cli::Action run;
   reuleaux::cli::add_info_command(app, run);
+  reuleaux::cli::add_map_command(app, run);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

@@ -11,6 +11,10 @@ namespace reuleaux::cli {
 
 void add_robot_options(CLI::App& app, RobotArgs& args) {
   app.add_option("robot", args.urdf, "Robot description (URDF)")->required();
+  add_chain_options(app, args);
+}
+
+void add_chain_options(CLI::App& app, RobotArgs& args) {
   app.add_option("--srdf", args.srdf, "Semantic description (SRDF): groups, collision pairs");
   app.add_option("--group", args.group, "SRDF planning group naming the chain");
   app.add_option("--base", args.base, "Base link of the chain (default: the root link)");

@@ -29,6 +29,10 @@ struct RobotArgs {
 /// Adds ROBOT.urdf and --srdf/--group/--base/--tip/--tool/--package-path/--joint to `app`.
 void add_robot_options(CLI::App& app, RobotArgs& args);
 
+/// The same options without the ROBOT.urdf positional (for commands that take the robot
+/// elsewhere, e.g. `map query FILE --robot ROBOT.urdf`).
+void add_chain_options(CLI::App& app, RobotArgs& args);
+
 /// The loaded robot and the chain the options select.
 struct LoadedRobot {
   RobotModel model;
