@@ -43,9 +43,15 @@ std::size_t PoseEvaluator::evaluate(const Pose& T_base_tool) {
     jacobian(*chain_, fk_ws_, J_);
     // sqrt(det(J J^T)) vanishes identically for fewer than 6 joints; there the measure of the
     // joint-space volume, sqrt(det(J^T J)), is the meaningful one.
-    const double m = chain_->dof() >= 6
-                         ? manipulability(J_)
-                         : std::sqrt(std::max(0.0, (J_.transpose() * J_).determinant()));
+    double m = 0.0;
+    if (chain_->dof() >= 6) {
+      m = manipulability(J_);
+    } else {
+      // Fixed capacity: no allocation per pose.
+      const Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, 0, 6, 6> JtJ =
+          J_.transpose() * J_;
+      m = std::sqrt(std::max(0.0, JtJ.determinant()));
+    }
     if (valid_.empty() || m > best_manipulability_) {
       best_ = valid_.size();
       best_manipulability_ = m;

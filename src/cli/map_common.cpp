@@ -264,7 +264,7 @@ std::optional<ReachabilityMap> build_map(const MapBuildArgs& args, RobotSetup& s
             << std::setprecision(0) << sampled / std::max(seconds, 1e-9)
             << " poses/s): " << map.spheres.size() << " reachable spheres, " << map.poses.size()
             << " reachable poses of " << sampled << '\n'
-            << std::defaultfloat;
+            << std::defaultfloat << std::setprecision(6);
   return map;
 }
 
@@ -301,7 +301,7 @@ std::string histogram_text(const ReachabilityMap& map) {
     s << "  " << std::left << std::setw(24) << kClassNames[c] << std::right << std::setw(9)
       << counts[c] << "  " << std::fixed << std::setprecision(1)
       << 100.0 * static_cast<double>(counts[c]) / total << "%\n"
-      << std::defaultfloat;
+      << std::defaultfloat << std::setprecision(6);
   }
   return s.str();
 }

@@ -83,7 +83,8 @@ int run_info(const std::string& file) {
   if (map.kind == MapKind::Reachability && sampled > 0) {
     std::cout << " (" << std::fixed << std::setprecision(1)
               << 100.0 * static_cast<double>(map.poses.size()) / static_cast<double>(sampled)
-              << "% of the " << sampled << " sampled on these spheres)" << std::defaultfloat;
+              << "% of the " << sampled << " sampled on these spheres)" << std::defaultfloat
+              << std::setprecision(6);
   }
   std::cout << "\nsolutions:    "
             << (map.all_solution_first.empty()
