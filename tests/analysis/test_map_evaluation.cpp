@@ -21,8 +21,9 @@ struct Fixture {
 
   Fixture() {
     PlanOptions o;
-    o.resolution_m = 0.1;
+    o.resolution_m = test::scaled(100) >= 100 ? 0.1 : 0.15;
     o.radius_m = 0.9;
+    o.sampling = {SamplingScheme::Fibonacci, 12, 1};
     const BuildPlan plan = make_build_plan(o, chain.reach_radius(), 3);
     BuildState state = make_build_state(plan);
     (void)run_build(chain, ik, plan, state);
@@ -33,10 +34,10 @@ struct Fixture {
 TEST(MapLookup, SampledPosesArePredictedAsTheMapRecordsThem) {
   const Fixture f;
   const MapLookup lookup(f.map);
-  const SphereOffsets offsets = sphere_offsets(SphereSampling{});
+  const SphereOffsets offsets = sphere_offsets(parse_sampling(f.map.metadata.sampling));
   // A stored pose moved back onto its sphere centre: its voxel is its sphere and its own
   // orientation is the nearest sample.
-  for (std::size_t p = 0; p < f.map.poses.size(); p += 13) {
+  for (std::size_t p = 0; p < f.map.poses.size(); p += 7) {
     const MapPose& pose = f.map.poses[p];
     Pose T = pose.pose();
     T.translation() = f.map.spheres[pose.sphere].centre;
@@ -64,6 +65,7 @@ TEST(MapEvaluation, PredictionsAgreeWithExactIkAwayFromTheShellBoundary) {
   const Fixture f;
   EvaluationOptions options;
   options.samples = static_cast<std::size_t>(test::scaled(4000));
+  ASSERT_GE(options.samples, 200U);
   options.threads = 1;
   const EvaluationResult one = evaluate_map(f.map, f.chain, f.ik, options);
   options.threads = 2;

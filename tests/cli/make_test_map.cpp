@@ -22,8 +22,9 @@ int main(int argc, char** argv) {
     const KinematicChain chain(model, {"base_link", "tip", Pose::Identity(), {}});
     const test::PositionerIk ik(chain, 0.5, 0.3);
     PlanOptions options;
-    options.resolution_m = 0.15;
+    options.resolution_m = 0.2;
     options.radius_m = 0.9;
+    options.sampling = {SamplingScheme::Fibonacci, 16, 1};
     const BuildPlan plan = make_build_plan(options, chain.reach_radius(), chain.dof());
     BuildState state = make_build_state(plan);
     (void)run_build(chain, ik, plan, state);

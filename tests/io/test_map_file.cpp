@@ -33,6 +33,7 @@ ReachabilityMap positioner_map() {
   PlanOptions o;
   o.resolution_m = 0.2;
   o.radius_m = 0.9;
+  o.sampling = {SamplingScheme::Fibonacci, 12, 1};
   const BuildPlan plan = make_build_plan(o, chain.reach_radius(), 3);
   BuildState state = make_build_state(plan);
   BuildOptions options;
