@@ -64,7 +64,7 @@ struct MapMetadata {
   std::string solver;     ///< IK solver name
   std::string collision;  ///< e.g. "self", "none"
   std::string tool_version;
-  /// The sampled workspace, e.g. "cube:half_width=1,centre=0 0 0" (empty when unknown).
+  /// The sampled workspace, e.g. "cube:half_width=1,lattice=centred" (empty when unknown).
   std::string region;
   std::uint64_t voxels_sampled = 0;  ///< voxels whose spheres were sampled (0 when unknown)
 };
