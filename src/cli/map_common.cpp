@@ -8,8 +8,11 @@
 #include "reuleaux/io/checkpoint_file.hpp"
 #include "reuleaux/io/map_file.hpp"
 #include "reuleaux/io/sha256.hpp"
+#include "reuleaux/robot/body_filter.hpp"
 #include "reuleaux/robot/ik_factory.hpp"
+#include "reuleaux/robot/self_collision.hpp"
 
+#include "collision_setup.hpp"
 #include "progress.hpp"
 
 #include <array>
@@ -56,16 +59,47 @@ void add_solver_options(CLI::App& app, std::string& ik, bool& no_collision) {
   app.add_flag("--no-collision", no_collision, "Do not check self-collision");
 }
 
-std::unique_ptr<StateValidator> make_collision_validator(const LoadedRobot& /*robot*/,
-                                                         const KinematicChain& /*chain*/) {
-  // The self-collision checker (SRDF-aware) plugs in here; this build has none.
-  return nullptr;
+namespace {
+
+/// The self-collision checker together with the collision model it refers to.
+class OwningSelfCollision final : public StateValidator {
+ public:
+  OwningSelfCollision(CollisionSetup setup, const KinematicChain& chain)
+      : setup_(std::move(setup)), checker_(*setup_.model, chain, setup_.acm) {}
+
+  [[nodiscard]] std::unique_ptr<ValidityWorkspace> make_workspace() const override {
+    return checker_.make_workspace();
+  }
+  [[nodiscard]] bool is_valid(const Eigen::Ref<const JointVector>& q,
+                              ValidityWorkspace& ws) const override {
+    return checker_.is_valid(q, ws);
+  }
+
+ private:
+  CollisionSetup setup_;
+  SelfCollisionChecker checker_;
+};
+
+}  // namespace
+
+std::unique_ptr<StateValidator> make_collision_validator(const LoadedRobot& robot,
+                                                         const KinematicChain& chain) {
+  return std::make_unique<OwningSelfCollision>(make_collision_setup(robot, robot.acm_file), chain);
 }
 
-std::function<bool(const Vector3&)> make_body_voxel_filter(const LoadedRobot& /*robot*/,
-                                                           const KinematicChain& /*chain*/) {
-  // The robot-body voxel filter of the collision checker plugs in here; this build has none.
-  return {};
+std::function<bool(const Vector3&)> make_body_voxel_filter(const LoadedRobot& robot,
+                                                           const KinematicChain& chain) {
+  struct Holder {
+    CollisionSetup setup;
+    std::unique_ptr<RobotBodyFilter> filter;
+  };
+  auto holder = std::make_shared<Holder>();
+  holder->setup = make_collision_setup(robot, robot.acm_file);
+  holder->filter = std::make_unique<RobotBodyFilter>(robot.model, *holder->setup.model, chain);
+  if (holder->filter->links().empty()) {
+    return {};  // nothing outside the arm to filter
+  }
+  return [holder](const Vector3& p_base) { return holder->filter->contains(p_base); };
 }
 
 RobotSetup load_robot_setup(const RobotArgs& args) {
@@ -91,12 +125,7 @@ void add_solver(RobotSetup& s, const std::string& ik, bool no_collision) {
   s.collision = "none";
   if (!no_collision) {
     s.validator = make_collision_validator(*s.robot, *s.chain);
-    if (s.validator) {
-      s.collision = "self";
-    } else {
-      std::cerr << "warning: self-collision checking is not available in this build; "
-                   "poses are checked against IK and joint limits only\n";
-    }
+    s.collision = "self";
   }
 }
 

@@ -4,11 +4,14 @@
 #include "place_adapters.hpp"
 
 #include "reuleaux/core/error.hpp"
+#include "reuleaux/core/inverse_reachability.hpp"
+#include "reuleaux/io/map_file.hpp"
 #include "reuleaux/io/scene_loader.hpp"
 #include "reuleaux/robot/environment_collision.hpp"
 #include "reuleaux/robot/self_collision.hpp"
 
 #include <filesystem>
+#include <iostream>
 
 namespace reuleaux::cli {
 
@@ -17,9 +20,16 @@ ReachabilityMap load_inverse_map(const std::string& path) {
   if (!std::filesystem::is_regular_file(path, ec)) {
     throw Error(path + ": inverse reachability map file does not exist");
   }
-  throw Error(path +
-              ": reading map files needs the HDF5 map reader, which is not part of this "
-              "build");
+  ReachabilityMap map = io::load_map(path);
+  if (map.kind == MapKind::Reachability) {
+    // A forward map serves as well: invert it here (what `reuleaux map inverse` writes).
+    std::cerr << "note: " << path << " is a reachability map; using its inverse\n";
+    map = invert_map(map);
+  }
+  if (map.poses.empty()) {
+    throw Error(path + ": the map holds no reachable pose");
+  }
+  return map;
 }
 
 namespace {

@@ -27,6 +27,9 @@ void add_chain_options(CLI::App& app, RobotArgs& args) {
                  "Folder searched for package:// URIs (repeatable; ROS_PACKAGE_PATH is appended)");
   app.add_option("--joint", args.fixed_joints,
                  "Position of a joint outside the chain, NAME=VALUE (rad or m; repeatable)");
+  app.add_option("--acm", args.acm,
+                 "Allowed-collision matrix from 'reuleaux collision analyse' (default: adjacent "
+                 "links and the SRDF's pairs)");
 }
 
 LoadedRobot load_robot(const RobotArgs& args) {
@@ -40,7 +43,8 @@ LoadedRobot load_robot(const RobotArgs& args) {
     }
   }
   io::UrdfLoadResult loaded = io::load_urdf(args.urdf, options);
-  LoadedRobot robot{std::move(loaded.model), std::nullopt, {}, std::move(loaded.warnings), ""};
+  LoadedRobot robot{std::move(loaded.model),    std::nullopt, {},
+                    std::move(loaded.warnings), "",           args.acm};
   if (!args.srdf.empty()) {
     robot.srdf = io::load_srdf(args.srdf, robot.model);
   }

@@ -24,6 +24,7 @@ struct RobotArgs {
   std::vector<double> tool;  ///< x y z roll pitch yaw (m, rad)
   std::vector<std::string> package_paths;
   std::vector<std::string> fixed_joints;  ///< NAME=VALUE
+  std::string acm;                        ///< allowed-collision matrix file
 };
 
 /// Adds ROBOT.urdf and --srdf/--group/--base/--tip/--tool/--package-path/--joint to `app`.
@@ -40,6 +41,7 @@ struct LoadedRobot {
   ChainOptions chain_options;
   std::vector<std::string> warnings;
   std::string chain_origin;  ///< how the chain was chosen ("--base/--tip", "SRDF group 'arm'")
+  std::string acm_file;      ///< --acm, empty when not given
 };
 
 /// Loads the URDF (and SRDF) and resolves the chain. Throws reuleaux::Error on bad input. The
