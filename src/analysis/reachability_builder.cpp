@@ -10,6 +10,7 @@
 #include <exception>
 #include <limits>
 #include <mutex>
+#include <numbers>
 #include <string>
 #include <thread>
 
@@ -26,39 +27,79 @@ PoseEvaluator::PoseEvaluator(const KinematicChain& chain, const IkSolver& solver
       J_(6, static_cast<Eigen::Index>(chain.dof())) {
   result_.reset(chain.dof());
   valid_.reserve(16);
+  classes_.reserve(16);
 }
+
+namespace {
+
+/// True when a and b are the same physical configuration: revolute joints equal modulo 2 pi.
+bool same_configuration(const KinematicChain& chain, const Eigen::Ref<const JointVector>& a,
+                        const Eigen::Ref<const JointVector>& b) noexcept {
+  constexpr double kTol = 1e-9;
+  for (Eigen::Index i = 0; i < a.size(); ++i) {
+    const double d = a[i] - b[i];
+    const bool prismatic = chain.joints()[static_cast<std::size_t>(i)].type == JointType::Prismatic;
+    if (std::abs(prismatic ? d : std::remainder(d, 2.0 * std::numbers::pi)) > kTol) {
+      return false;
+    }
+  }
+  return true;
+}
+
+}  // namespace
 
 std::size_t PoseEvaluator::evaluate(const Pose& T_base_tool) {
   result_.reset(chain_->dof());
   solver_->solve(T_base_tool, *ik_ws_, result_);
   valid_.clear();
+  classes_.clear();
+  std::size_t valid_count = 0;
   best_ = 0;
   best_manipulability_ = 0.0;
   for (std::size_t k = 0; k < result_.count; ++k) {
     const auto q = result_.solution(k);
-    if (validator_ != nullptr && !validator_->is_valid(q, *validity_ws_)) {
+    // Solutions q + 2 pi k of wide-range joints are one physical configuration: collision and
+    // manipulability are computed once per configuration, every equivalent still counts.
+    const SolutionClass* known = nullptr;
+    for (const SolutionClass& c : classes_) {
+      if (same_configuration(*chain_, q, result_.solution(c.representative))) {
+        known = &c;
+        break;
+      }
+    }
+    if (known == nullptr) {
+      SolutionClass c{k, true, 0.0};
+      if (validator_ != nullptr && !validator_->is_valid(q, *validity_ws_)) {
+        c.valid = false;
+      } else {
+        forward_kinematics(*chain_, q, fk_ws_);
+        jacobian(*chain_, fk_ws_, J_);
+        // sqrt(det(J J^T)) vanishes identically for fewer than 6 joints; there the measure of
+        // the joint-space volume, sqrt(det(J^T J)), is the meaningful one.
+        if (chain_->dof() >= 6) {
+          c.manipulability = manipulability(J_);
+        } else {
+          // Fixed capacity: no allocation per pose.
+          const Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, 0, 6, 6> JtJ =
+              J_.transpose() * J_;
+          c.manipulability = std::sqrt(std::max(0.0, JtJ.determinant()));
+        }
+      }
+      classes_.push_back(c);
+      known = &classes_.back();
+    }
+    if (!known->valid) {
       continue;
     }
-    forward_kinematics(*chain_, q, fk_ws_);
-    jacobian(*chain_, fk_ws_, J_);
-    // sqrt(det(J J^T)) vanishes identically for fewer than 6 joints; there the measure of the
-    // joint-space volume, sqrt(det(J^T J)), is the meaningful one.
-    double m = 0.0;
-    if (chain_->dof() >= 6) {
-      m = manipulability(J_);
-    } else {
-      // Fixed capacity: no allocation per pose.
-      const Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, 0, 6, 6> JtJ =
-          J_.transpose() * J_;
-      m = std::sqrt(std::max(0.0, JtJ.determinant()));
-    }
-    if (valid_.empty() || m > best_manipulability_) {
+    if (valid_.empty() || known->manipulability > best_manipulability_) {
       best_ = valid_.size();
-      best_manipulability_ = m;
+      best_manipulability_ = known->manipulability;
     }
     valid_.push_back(k);
+    // Without expansion, each returned configuration stands for all its 2 pi equivalents.
+    valid_count += result_.expand_equivalents ? 1U : count_equivalents(*chain_, q);
   }
-  return valid_.size();
+  return valid_count;
 }
 
 namespace {
@@ -106,6 +147,7 @@ bool compute_chunk(const KinematicChain& chain, const BuildPlan& plan, std::size
         continue;
       }
       const auto stored = std::min<std::size_t>(n, std::numeric_limits<std::uint16_t>::max());
+      const auto held = std::min(stored, evaluator.valid_configurations());
       out.poses.push_back({static_cast<std::uint32_t>(v), static_cast<std::uint32_t>(k),
                            static_cast<std::uint16_t>(stored),
                            static_cast<float>(evaluator.best_manipulability())});
@@ -114,7 +156,7 @@ bool compute_chunk(const KinematicChain& chain, const BuildPlan& plan, std::size
         out.joints.push_back(best[static_cast<Eigen::Index>(j)]);
       }
       if (options.store_all_solutions) {
-        for (std::size_t s = 0; s < stored; ++s) {
+        for (std::size_t s = 0; s < held; ++s) {
           const auto q = evaluator.valid_solution(s);
           for (std::size_t j = 0; j < dof; ++j) {
             out.all_joints.push_back(q[static_cast<Eigen::Index>(j)]);
@@ -174,6 +216,8 @@ BuildStatus run_build(const KinematicChain& chain, const IkSolver& solver, const
   auto worker = [&] {
     try {
       PoseEvaluator evaluator(chain, solver, options.validator);
+      // Storing every solution needs them enumerated; otherwise count 2 pi equivalents only.
+      evaluator.set_expand_equivalents(options.store_all_solutions);
       ChunkResult result;
       while (!stop.load(std::memory_order_relaxed) && !cancelled(options)) {
         const std::size_t i = next.fetch_add(1);

@@ -51,6 +51,28 @@ bool same_solution(const Eigen::Ref<const JointVector>& a, const Eigen::Ref<cons
 
 }  // namespace
 
+std::size_t count_equivalents(const KinematicChain& chain, const Eigen::Ref<const JointVector>& q,
+                              double tol) noexcept {
+  constexpr double kTwoPi = 2.0 * std::numbers::pi;
+  std::size_t total = 1;
+  for (Eigen::Index i = 0; i < q.size(); ++i) {
+    const double lo = chain.lower_limits()[i];
+    const double hi = chain.upper_limits()[i];
+    if (chain.joints()[static_cast<std::size_t>(i)].type == JointType::Prismatic) {
+      if (q[i] < lo - tol || q[i] > hi + tol) {
+        return 0;
+      }
+      continue;
+    }
+    const double first = q[i] + kTwoPi * std::ceil((lo - tol - q[i]) / kTwoPi);
+    if (first > hi + tol) {
+      return 0;
+    }
+    total *= static_cast<std::size_t>(std::floor((hi + tol - first) / kTwoPi)) + 1U;
+  }
+  return total;
+}
+
 std::size_t append_solution(const KinematicChain& chain, const Eigen::Ref<const JointVector>& q,
                             IkResult& result, double tol) {
   const auto n = static_cast<Eigen::Index>(chain.dof());
@@ -83,7 +105,7 @@ std::size_t append_solution(const KinematicChain& chain, const Eigen::Ref<const 
         v += kTwoPi;
         ++count;
       }
-      variants[i] = count;
+      variants[i] = result.expand_equivalents ? count : 1;
     }
     digit[i] = 0;
   }

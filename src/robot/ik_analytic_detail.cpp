@@ -194,7 +194,7 @@ std::size_t append_equivalents(const std::array<double, 6>& lower,
       v += kTwoPi;
       ++n;
     }
-    variants[i] = n;
+    variants[i] = result.expand_equivalents ? n : 1;
   }
   std::size_t total = 1;
   for (const int v : variants) {

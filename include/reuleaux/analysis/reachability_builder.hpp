@@ -84,6 +84,12 @@ class PoseEvaluator {
   /// Solves for the tool pose `T_base_tool` (chain base frame) and returns the number of valid
   /// solutions. Deterministic.
   std::size_t evaluate(const Pose& T_base_tool);
+  /// When false (faster), the solver returns one joint vector per physical configuration and
+  /// evaluate() counts each one's 2 pi equivalents within the limits; valid_solution() then
+  /// ranges over valid_configurations() representatives. Default true.
+  void set_expand_equivalents(bool expand) noexcept { result_.expand_equivalents = expand; }
+  /// Valid joint vectors held after evaluate() (all solutions, or one per configuration).
+  [[nodiscard]] std::size_t valid_configurations() const noexcept { return valid_.size(); }
 
   /// Valid solution k < the last evaluate()'s count.
   [[nodiscard]] auto valid_solution(std::size_t k) const { return result_.solution(valid_[k]); }
@@ -103,6 +109,13 @@ class PoseEvaluator {
   IkResult result_;
   Jacobian J_;
   std::vector<std::size_t> valid_;
+  /// Distinct physical configurations among the solutions of the current pose.
+  struct SolutionClass {
+    std::size_t representative;  ///< index into result_
+    bool valid;
+    double manipulability;
+  };
+  std::vector<SolutionClass> classes_;
   std::size_t best_ = 0;
   double best_manipulability_ = 0.0;
 };

@@ -35,6 +35,10 @@ struct IkResult {
   /// dof x capacity; columns [0, count) are the solutions.
   Eigen::MatrixXd solutions;
   std::size_t count = 0;
+  /// Input to the solver: when false, each physical configuration is returned once (its first
+  /// equivalent within the limits) instead of once per 2 pi equivalent; count_equivalents()
+  /// tells how many each stands for. reset() keeps this setting.
+  bool expand_equivalents = true;
 
   /// Empties the result for a chain of `dof` joints (keeps the storage).
   void reset(std::size_t dof) noexcept;
@@ -76,9 +80,17 @@ class IkSolver {
   virtual void solve(const Pose& T_base_tool, IkWorkspace& ws, IkResult& result) const = 0;
 };
 
+/// How many joint vectors q + 2 pi k (revolute joints) lie within the chain's limits (to `tol`):
+/// the number of solutions one physical configuration stands for. 0 when q itself cannot be
+/// brought within the limits.
+[[nodiscard]] std::size_t count_equivalents(const KinematicChain& chain,
+                                            const Eigen::Ref<const JointVector>& q,
+                                            double tol = 1e-9) noexcept;
+
 /// Adds q and every equivalent q_i + 2 pi k of its revolute joints that lies within the chain's
 /// limits (to `tol`) to `result`, skipping any already present (max-norm distance <= tol).
-/// Values within `tol` outside a limit are clamped onto it. Sets status Solved when the result
+/// Values within `tol` outside a limit are clamped onto it. With result.expand_equivalents false,
+/// only the first equivalent within the limits is added. Sets status Solved when the result
 /// holds a solution. Returns how many solutions were added (0 when q is outside the limits).
 std::size_t append_solution(const KinematicChain& chain, const Eigen::Ref<const JointVector>& q,
                             IkResult& result, double tol = 1e-9);
