@@ -35,6 +35,7 @@ struct PlaceArgs {
   std::vector<double> region;     // xmin xmax ymin ymax zmin zmax
   std::vector<double> yaw_range;  // rad
   double floor = 0.0;
+  double tilt = 0.35;
   std::size_t yaw_samples = 36;
   double resolution = 0.0;
   double step = 0.05;
@@ -58,6 +59,7 @@ PlacementOptions placement_options(const PlaceArgs& a) {
   o.keep_voxels = a.m;
   o.resolution_m = a.resolution;
   o.floor_z_m = a.floor;
+  o.tilt_tolerance_rad = a.tilt;
   o.yaw_samples = a.yaw_samples;
   o.cover = a.cover;
   o.refine = !a.no_refine;
@@ -200,6 +202,9 @@ void add_place_command(CLI::App& app, Action& run) {
       ->expected(6);
   sub->add_option("--yaw-range", a->yaw_range, "Allowed base yaw: min max (rad)")->expected(2);
   sub->add_option("--floor", a->floor, "Floor height for the vertical method (m, default 0)");
+  sub->add_option("--tilt-tolerance", a->tilt,
+                  "Vertical: how far union-map candidates may tilt from upright (rad, default "
+                  "0.35); returned bases are upright");
   sub->add_option("--yaw-samples", a->yaw_samples, "Yaws tried per voxel (vertical, default 36)");
   sub->add_option("--resolution", a->resolution, "Union map voxel edge (m; default the map's)");
   sub->add_option("--step", a->step, "Path sampling step (m, default 0.05)");

@@ -43,7 +43,7 @@ struct PlacementOptions {
   /// Vertical: the floor height (m, world frame) and how upright candidates must be.
   double floor_z_m = 0.0;
   double floor_tolerance_m = 0.0;  ///< 0 = half the union map resolution
-  double tilt_tolerance_rad = 0.1;
+  double tilt_tolerance_rad = 0.35;
   std::size_t yaw_samples = 36;  ///< Vertical: yaws tried per voxel, uniform over the yaw range
   /// Pca: place the base at the mean of the voxel's candidate positions (default), or at the
   /// voxel centre as the paper does (false). The mean lies where the candidates are, while the

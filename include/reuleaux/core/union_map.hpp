@@ -57,8 +57,10 @@ struct FloorConstraint {
   double z_m = 0.0;  ///< floor height in the world frame, m
   /// How far a candidate base may lie from the floor, m; 0 means half the union map resolution.
   double tolerance_m = 0.0;
-  /// How far the candidate's z axis may tilt from the world z axis, rad.
-  double tilt_tolerance_rad = 0.1;
+  /// How far the candidate's z axis may tilt from the world z axis, rad. The default (about
+  /// 20 deg) exceeds half the 36 deg spacing of the 50-pose sampling, so that a sampled map
+  /// still yields floor candidates; the bases returned are upright and validated exactly.
+  double tilt_tolerance_rad = 0.35;
 };
 
 struct UnionMapOptions {
