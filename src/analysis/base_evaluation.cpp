@@ -84,6 +84,9 @@ BaseEvaluation evaluate_base(const PlacementProblem& problem, const Pose& T_worl
   const Pose T_chainbase_world = (T_world_base * problem.T_base_chainbase).inverse();
   const double reach = chain.reach_radius() + 1e-9;
   double total = 0.0;
+  const bool needs_equivalents = std::any_of(
+      options.quality.terms.begin(), options.quality.terms.end(),
+      [](const ScoreTerm& t) { return t.metric == SolutionMetric::JointLimitDistance; });
 
   for (std::size_t i = 0; i < problem.T_world_tasks.size(); ++i) {
     TaskReach& task = out.tasks[i];
@@ -91,7 +94,12 @@ BaseEvaluation evaluate_base(const PlacementProblem& problem, const Pose& T_worl
     if (T_base_tool.translation().norm() > reach) {
       continue;  // beyond any configuration: no need to ask the solver
     }
+    // Equivalents q + 2 pi k are one physical configuration (same pose, same collisions, same
+    // manipulability): unless a joint-limit score tells them apart, each is checked once and
+    // counted with its equivalents.
+    ws.result.expand_equivalents = needs_equivalents;
     problem.ik->solve(T_base_tool, *ws.ik, ws.result);
+    std::size_t equivalents = 0;
     ws.branches.clear();
     ws.ranked.clear();
     for (std::size_t k = 0; k < ws.result.count; ++k) {
@@ -125,6 +133,7 @@ BaseEvaluation evaluate_base(const PlacementProblem& problem, const Pose& T_worl
       }
       ws.ranked.emplace_back(combine_scores(ws.term_values, options.quality),
                              static_cast<Eigen::Index>(k));
+      equivalents += needs_equivalents ? 1U : count_equivalents(chain, q);
       JointVector w = q;
       for (Eigen::Index j = 0; j < dof; ++j) {
         if (chain.joints()[static_cast<std::size_t>(j)].type != JointType::Prismatic) {
@@ -148,7 +157,7 @@ BaseEvaluation evaluate_base(const PlacementProblem& problem, const Pose& T_worl
     std::stable_sort(ws.ranked.begin(), ws.ranked.end(),
                      [](const auto& a, const auto& b) { return a.first > b.first; });
     task.reached = true;
-    task.solution_count = ws.ranked.size();
+    task.solution_count = equivalents;
     task.branch_count = ws.branches.size();
     task.quality = ws.ranked.front().first;
     if (keep_solutions) {
