@@ -54,16 +54,19 @@ add_test(NAME layering.core_includes_nothing_outside
 
 add_subdirectory(cli)
 
-# Allocation counting replaces the global operator new, so it lives in its own binary.
-file(GLOB REULEAUX_ALLOC_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/alloc/*.cpp)
-add_executable(reuleaux_alloc_tests ${REULEAUX_ALLOC_TEST_SOURCES}
-               ${CMAKE_CURRENT_SOURCE_DIR}/support/test_support.cpp
-               ${CMAKE_CURRENT_SOURCE_DIR}/support/planar.cpp)
-target_include_directories(reuleaux_alloc_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(reuleaux_alloc_tests PRIVATE reuleaux::reuleaux GTest::gtest GTest::gtest_main)
-target_compile_definitions(reuleaux_alloc_tests PRIVATE
-  REULEAUX_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data"
-  REULEAUX_DATA_DIR="${PROJECT_SOURCE_DIR}/data"
-  REULEAUX_SHARED_DIR="${REULEAUX_SHARED_DIR}")
-reuleaux_target_warnings(reuleaux_alloc_tests)
-gtest_discover_tests(reuleaux_alloc_tests DISCOVERY_TIMEOUT 60)
+# Allocation counting replaces the global operator new, so it lives in its own binary; the
+# sanitizers replace it too, so it is built only without them.
+if(NOT REULEAUX_SANITIZERS)
+  file(GLOB REULEAUX_ALLOC_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/alloc/*.cpp)
+  add_executable(reuleaux_alloc_tests ${REULEAUX_ALLOC_TEST_SOURCES}
+                 ${CMAKE_CURRENT_SOURCE_DIR}/support/test_support.cpp
+                 ${CMAKE_CURRENT_SOURCE_DIR}/support/planar.cpp)
+  target_include_directories(reuleaux_alloc_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+  target_link_libraries(reuleaux_alloc_tests PRIVATE reuleaux::reuleaux GTest::gtest GTest::gtest_main)
+  target_compile_definitions(reuleaux_alloc_tests PRIVATE
+    REULEAUX_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data"
+    REULEAUX_DATA_DIR="${PROJECT_SOURCE_DIR}/data"
+    REULEAUX_SHARED_DIR="${REULEAUX_SHARED_DIR}")
+  reuleaux_target_warnings(reuleaux_alloc_tests)
+  gtest_discover_tests(reuleaux_alloc_tests DISCOVERY_TIMEOUT 60)
+endif()
