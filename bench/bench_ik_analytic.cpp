@@ -31,6 +31,9 @@ struct Case {
   /// Narrow every joint to [-pi, pi] (as UR's "limited" description does), so that only the
   /// closed-form solutions are listed, not their 2 pi equivalents.
   bool limit_to_pi = false;
+  /// List each solution once with the number of its 2 pi equivalents (what map building uses)
+  /// instead of writing every equivalent out.
+  bool count_equivalents = false;
 };
 
 RobotModel with_limits_pi(const RobotModel& model) {
@@ -67,6 +70,7 @@ void bench_solve(benchmark::State& state, const Case& c) {
   }
   const std::unique_ptr<IkWorkspace> ws = solver->make_workspace();
   IkResult result;
+  result.expand_equivalents = !c.count_equivalents;
   std::size_t k = 0;
   std::size_t solutions = 0;
   for (auto _ : state) {
@@ -84,6 +88,8 @@ const std::filesystem::path kShared = std::filesystem::path(REULEAUX_SHARED_DIR)
 const std::filesystem::path kData = std::filesystem::path(REULEAUX_DATA_DIR) / "robots";
 
 BENCHMARK_CAPTURE(bench_solve, ur5, Case{kShared / "ur5/ur5.urdf", "base_link", "tool0", false});
+BENCHMARK_CAPTURE(bench_solve, ur5_counted,
+                  Case{kShared / "ur5/ur5.urdf", "base_link", "tool0", false, false, true});
 BENCHMARK_CAPTURE(bench_solve, ur5_limits_pi,
                   Case{kShared / "ur5/ur5.urdf", "base_link", "tool0", false, true});
 BENCHMARK_CAPTURE(bench_solve, ur5_like,

@@ -16,6 +16,7 @@ namespace reuleaux::detail {
 namespace {
 
 constexpr double kTwoPi = 2.0 * std::numbers::pi;
+constexpr double kInvTwoPi = 0.5 * std::numbers::inv_pi;
 constexpr double kDegree = 180.0 / std::numbers::pi;
 
 std::string joint_label(const KinematicChain& chain, std::size_t i) {
@@ -102,9 +103,9 @@ std::string parallel_reason(const KinematicChain& chain, const ZeroGeometry& g, 
 }
 
 std::string perpendicular_reason(const KinematicChain& chain, const ZeroGeometry& g, std::size_t i,
-                                 std::size_t j) {
+                                 std::size_t j, double tolerance) {
   const double angle = line_angle(g.axes[i].direction, g.axes[j].direction);
-  if (std::numbers::pi / 2 - angle <= kAxisTolerance) {
+  if (std::numbers::pi / 2 - angle <= tolerance) {
     return {};
   }
   return joint_label(chain, j) + " axis is not perpendicular to " + joint_label(chain, i) +
@@ -152,13 +153,13 @@ double fit_error(const KinematicChain& chain,
   return worst;
 }
 
-Eigen::Matrix3d rot_x(double t) noexcept {
-  const double c = std::cos(t);
-  const double s = std::sin(t);
+Eigen::Matrix3d rot_x(double c, double s) noexcept {
   Eigen::Matrix3d R;
   R << 1, 0, 0, 0, c, -s, 0, s, c;
   return R;
 }
+
+Eigen::Matrix3d rot_x(double t) noexcept { return rot_x(std::cos(t), std::sin(t)); }
 
 Eigen::Matrix3d rot_y(double c, double s) noexcept {
   Eigen::Matrix3d R;
@@ -184,7 +185,7 @@ std::size_t append_equivalents(const std::array<double, 6>& lower,
   std::array<int, 6> digit{};
   for (std::size_t i = 0; i < 6; ++i) {
     const auto qi = q[static_cast<Eigen::Index>(i)];
-    double v = qi + kTwoPi * std::ceil((lower[i] - tol - qi) / kTwoPi);
+    double v = qi + kTwoPi * std::ceil((lower[i] - tol - qi) * kInvTwoPi);
     if (v > upper[i] + tol) {
       return 0;
     }
@@ -260,7 +261,7 @@ bool is_rigid(const Pose& T) noexcept {
 }
 
 // Into [-pi, pi] (up to rounding); std::remainder is several times slower.
-double wrap(double a) noexcept { return a - kTwoPi * std::floor(a / kTwoPi + 0.5); }
+double wrap(double a) noexcept { return a - kTwoPi * std::floor(a * kInvTwoPi + 0.5); }
 
 // Two wrapped joint vectors equal modulo 2 pi per joint.
 bool same_modulo_two_pi(const Vector6& a, const Vector6& b, double tol) noexcept {

@@ -22,6 +22,10 @@ namespace reuleaux::detail {
 
 /// Tolerance on the angle between axes for "parallel" / "perpendicular" (rad).
 inline constexpr double kAxisTolerance = 1e-9;
+/// Tolerance on the deviation from a right angle for the right angles a model represents
+/// exactly, with its tilt parameters (UR: axes 1-2, 4-5, 5-6). Covers descriptions that round
+/// pi/2 to a few digits (1.5708 deviates by 3.7e-6 rad).
+inline constexpr double kTiltTolerance = 1e-4;
 /// Tolerance on distances between axes for "intersect" / "coincide" (m).
 inline constexpr double kLengthTolerance = 1e-9;
 /// Largest accepted difference between the model's and the chain's forward kinematics.
@@ -71,7 +75,8 @@ struct ZeroGeometry {
 [[nodiscard]] std::string parallel_reason(const KinematicChain& chain, const ZeroGeometry& g,
                                           std::size_t i, std::size_t j);
 [[nodiscard]] std::string perpendicular_reason(const KinematicChain& chain, const ZeroGeometry& g,
-                                               std::size_t i, std::size_t j);
+                                               std::size_t i, std::size_t j,
+                                               double tolerance = kAxisTolerance);
 [[nodiscard]] std::string intersect_reason(const KinematicChain& chain, const ZeroGeometry& g,
                                            std::size_t i, std::size_t j);
 
@@ -95,6 +100,7 @@ struct ZeroGeometry {
 [[nodiscard]] Eigen::Matrix3d rot_y(double t) noexcept;
 [[nodiscard]] Eigen::Matrix3d rot_z(double t) noexcept;
 /// The same from the angle's cosine and sine.
+[[nodiscard]] Eigen::Matrix3d rot_x(double c, double s) noexcept;
 [[nodiscard]] Eigen::Matrix3d rot_y(double c, double s) noexcept;
 [[nodiscard]] Eigen::Matrix3d rot_z(double c, double s) noexcept;
 

@@ -210,26 +210,26 @@ TEST(BasePlacementQuality, Ur5FloatingBaseMatchesAnExhaustiveGridSearch) {
   tally.print("UR5, grasp-reachability");
 }
 
-TEST(BasePlacementQuality, MobileManipulatorOnTheFloorMatchesAnExhaustiveGridSearch) {
-  REULEAUX_REQUIRE_QUALITY_RUN();
-  const auto loaded =
-      io::load_urdf(test::bundled("robots/mobile_manipulator/mobile_manipulator.urdf"));
-  const KinematicChain chain(loaded.model,
-                             ChainOptions{"arm_base_link", "arm_tool0", Pose::Identity(), {}});
+// The vertical method on a ground robot against every floor pose of a 5 cm x 10 degree grid
+// around the tasks. `chain` is the arm; T_base_chainbase places its base on the robot's floor
+// frame (eq. 5).
+void compare_on_the_floor(const KinematicChain& chain, const Pose& T_base_chainbase,
+                          const Vector3& task_centre, std::uint64_t seed,
+                          const std::string& label) {
   const std::unique_ptr<IkSolver> ik = solver_or_null(chain);
   if (!ik) {
-    GTEST_SKIP() << "no IK solver for the mobile manipulator's arm in this build";
+    GTEST_SKIP() << "no IK solver for " << label << " in this build";
   }
   const ReachabilityMap irm = test::fk_sampled_irm(chain, 100000, 0.08, 6);
   Tally tally;
   for (int s = 0; s < quality_sets(); ++s) {
-    std::mt19937_64 rng(static_cast<std::uint64_t>(3000 + s));
+    std::mt19937_64 rng(seed + static_cast<std::uint64_t>(s));
     PlacementProblem problem;
     problem.chain = &chain;
     problem.ik = ik.get();
-    problem.T_base_chainbase = chain.T_root_base();
+    problem.T_base_chainbase = T_base_chainbase;
     for (int t = 0; t < 4; ++t) {
-      problem.T_world_tasks.push_back(random_task(rng, Vector3(2.0, 1.0, 0.9), 0.3));
+      problem.T_world_tasks.push_back(random_task(rng, task_centre, 0.3));
     }
     Grid g = around(problem.T_world_tasks, 1.3, 0.05, 36);
     g.floor = true;
@@ -239,7 +239,29 @@ TEST(BasePlacementQuality, MobileManipulatorOnTheFloorMatchesAnExhaustiveGridSea
     opt.method = PlacementMethod::Vertical;
     tally.add(place_base(problem, irm, opt).bases.front(), grid);
   }
-  tally.print("mobile manipulator, vertical");
+  tally.print(label + ", vertical");
+}
+
+TEST(BasePlacementQuality, MobileManipulatorOnTheFloorMatchesAnExhaustiveGridSearch) {
+  REULEAUX_REQUIRE_QUALITY_RUN();
+  // The bundled robot's root link is its floor frame; the arm chain starts at the arm's base.
+  const auto loaded =
+      io::load_urdf(test::bundled("robots/mobile_manipulator/mobile_manipulator.urdf"));
+  const KinematicChain chain(loaded.model,
+                             ChainOptions{"arm_base_link", "arm_tool0", Pose::Identity(), {}});
+  compare_on_the_floor(chain, chain.T_root_base(), Vector3(2.0, 1.0, 0.9), 3000,
+                       "mobile manipulator");
+}
+
+TEST(BasePlacementQuality, HuskyUr5OnTheFloorMatchesAnExhaustiveGridSearch) {
+  REULEAUX_REQUIRE_QUALITY_RUN();
+  REULEAUX_REQUIRE_SHARED_ROBOTS();
+  // A chain from the Husky's floor frame (base_footprint, 0.13 m below its root base_link) up
+  // through the mount to the UR5's tool: the floor frame is the chain's own base.
+  const auto loaded = io::load_urdf(test::shared_robot("husky_ur5/husky_ur5.urdf"));
+  const KinematicChain chain(loaded.model,
+                             ChainOptions{"base_footprint", "ur5_arm_tool0", Pose::Identity(), {}});
+  compare_on_the_floor(chain, Pose::Identity(), Vector3(2.0, 1.0, 0.8), 4000, "Husky + UR5");
 }
 
 }  // namespace

@@ -7,7 +7,12 @@
 /// axis 4, axis 6 perpendicular to and intersecting axis 5 (UR3/5/10/16, e-Series and clones).
 ///
 /// The model ("UR model frame" m, flange frame f), with model angles t_i = s_i q_i - o_i:
-///   T_m_f = Rz(t1) Tz(d1) Ry(t2) Tx(a2) Ry(t3) Tx(a3) Ry(t4) Ty(d4) Rz(t5) Tz(d5) Ry(t6) Ty(d6)
+///   T_m_f = Rz(t1) Tz(d1) Rx(e1) Ry(t2) Tx(a2) Ry(t3) Tx(a3) Ry(t4) Ty(d4) Rx(e4) Rz(t5) Tz(d5)
+///           Rx(e5) Ry(t6) Ty(d6)
+/// The tilts e1, e4, e5 are the deviations of the three right angles from pi/2: zero on an ideal
+/// UR, about 1e-10 rad in descriptions that round pi/2 to 1.570796327, 3.7e-6 rad with 1.5708.
+/// The closed form includes them, so such descriptions are solved exactly, without iterative
+/// refinement; the extraction accepts tilts up to 1e-4 rad.
 /// The lengths have the meaning of the published UR DH parameters (d1 shoulder height, a2 upper
 /// arm, a3 forearm, d4 shoulder-to-wrist lateral offset, d5 and d6 the wrist offsets); the
 /// extraction below makes a2, a3 >= 0 and d1, d4, d5, d6 >= 0 where the geometry allows, so
@@ -32,6 +37,12 @@ struct UrParameters {
   double d4 = 0.0;
   double d5 = 0.0;
   double d6 = 0.0;
+  /// Deviation (rad) from a right angle between axis 1 and the parallel axes 2-4.
+  double tilt1 = 0.0;
+  /// Deviation (rad) from a right angle between the parallel axes and axis 5.
+  double tilt4 = 0.0;
+  /// Deviation (rad) from a right angle between axes 5 and 6.
+  double tilt5 = 0.0;
   std::array<double, 6> offsets{};
   std::array<int, 6> sign_corrections{1, 1, 1, 1, 1, 1};
 };
