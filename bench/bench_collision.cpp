@@ -72,7 +72,11 @@ std::vector<JointVector> configurations(const KinematicChain& chain, std::size_t
   return out;
 }
 
-void run(benchmark::State& state, const RobotCase& rc, const SelfCollisionOptions& options) {
+/// Which of the random configurations a benchmark checks, by the exact answer.
+enum class Subset { All, Free, Colliding };
+
+void run(benchmark::State& state, const RobotCase& rc, const SelfCollisionOptions& options,
+         Subset subset = Subset::All) {
   const std::optional<Loaded> robot = load(rc);
   if (!robot) {
     state.SkipWithError("../shared/robots not found");
@@ -80,7 +84,14 @@ void run(benchmark::State& state, const RobotCase& rc, const SelfCollisionOption
   }
   const SelfCollisionChecker checker(robot->collision, robot->chain, robot->acm, options);
   const std::unique_ptr<ValidityWorkspace> ws = checker.make_workspace();
-  const std::vector<JointVector> qs = configurations(robot->chain, 4096);
+  std::vector<JointVector> qs = configurations(robot->chain, 4096);
+  if (subset != Subset::All) {
+    const SelfCollisionChecker exact(robot->collision, robot->chain, robot->acm, {});
+    const std::unique_ptr<ValidityWorkspace> exact_ws = exact.make_workspace();
+    std::erase_if(qs, [&](const JointVector& q) {
+      return exact.in_collision(q, *exact_ws) != (subset == Subset::Colliding);
+    });
+  }
   std::size_t k = 0;
   std::size_t colliding = 0;
   for (auto _ : state) {
@@ -103,6 +114,10 @@ constexpr SelfCollisionOptions kBaseline{
 void BM_SelfCollision_UR5_Pieces(benchmark::State& s) { run(s, kUr5, kPieces); }
 void BM_SelfCollision_UR5_Exact(benchmark::State& s) { run(s, kUr5, kExact); }
 void BM_SelfCollision_UR5_Baseline(benchmark::State& s) { run(s, kUr5, kBaseline); }
+void BM_SelfCollision_UR5_Exact_Free(benchmark::State& s) { run(s, kUr5, kExact, Subset::Free); }
+void BM_SelfCollision_UR5_Exact_Colliding(benchmark::State& s) {
+  run(s, kUr5, kExact, Subset::Colliding);
+}
 void BM_SelfCollision_Panda_Pieces(benchmark::State& s) { run(s, kPanda, kPieces); }
 void BM_SelfCollision_Panda_Exact(benchmark::State& s) { run(s, kPanda, kExact); }
 void BM_SelfCollision_Panda_Baseline(benchmark::State& s) { run(s, kPanda, kBaseline); }
@@ -113,6 +128,8 @@ void BM_SelfCollision_Fetch_Baseline(benchmark::State& s) { run(s, kFetch, kBase
 BENCHMARK(BM_SelfCollision_UR5_Pieces);
 BENCHMARK(BM_SelfCollision_UR5_Exact);
 BENCHMARK(BM_SelfCollision_UR5_Baseline);
+BENCHMARK(BM_SelfCollision_UR5_Exact_Free);
+BENCHMARK(BM_SelfCollision_UR5_Exact_Colliding);
 BENCHMARK(BM_SelfCollision_Panda_Pieces);
 BENCHMARK(BM_SelfCollision_Panda_Exact);
 BENCHMARK(BM_SelfCollision_Panda_Baseline);

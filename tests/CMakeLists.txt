@@ -10,7 +10,8 @@ file(GLOB_RECURSE REULEAUX_TEST_SOURCES CONFIGURE_DEPENDS
 # Stand-in IKFast solver libraries for the IKFast plugin tests (built below, not into the tests).
 list(FILTER REULEAUX_TEST_SOURCES EXCLUDE REGEX "ikfast_test_solver\\.cpp$")
 add_executable(reuleaux_tests ${REULEAUX_TEST_SOURCES} ${CMAKE_CURRENT_SOURCE_DIR}/support/test_support.cpp ${CMAKE_CURRENT_SOURCE_DIR}/support/planar.cpp ${CMAKE_CURRENT_SOURCE_DIR}/support/positioner.cpp)
-target_include_directories(reuleaux_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+# The library's own sources for tests of internal algorithms (src/robot/mesh_interior.hpp).
+target_include_directories(reuleaux_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(reuleaux_tests PRIVATE reuleaux::reuleaux yaml-cpp GTest::gtest GTest::gmock GTest::gtest_main)
 target_compile_definitions(reuleaux_tests PRIVATE
   REULEAUX_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data"

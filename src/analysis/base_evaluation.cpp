@@ -75,7 +75,7 @@ EvaluationWorkspace::EvaluationWorkspace(const PlacementProblem& problem)
 
 BaseEvaluation evaluate_base(const PlacementProblem& problem, const Pose& T_world_base,
                              const EvaluationOptions& options, EvaluationWorkspace& ws,
-                             bool keep_solutions) {
+                             bool keep_solutions, std::size_t stop_below_reached) {
   const KinematicChain& chain = *problem.chain;
   const auto dof = static_cast<Eigen::Index>(chain.dof());
   BaseEvaluation out;
@@ -88,7 +88,12 @@ BaseEvaluation evaluate_base(const PlacementProblem& problem, const Pose& T_worl
       options.quality.terms.begin(), options.quality.terms.end(),
       [](const ScoreTerm& t) { return t.metric == SolutionMetric::JointLimitDistance; });
 
-  for (std::size_t i = 0; i < problem.T_world_tasks.size(); ++i) {
+  const std::size_t task_count = problem.T_world_tasks.size();
+  for (std::size_t i = 0; i < task_count; ++i) {
+    // i - reached tasks have failed: the rest cannot make up for them.
+    if (task_count - (i - out.reached) < stop_below_reached) {
+      break;
+    }
     TaskReach& task = out.tasks[i];
     const Pose T_base_tool = T_chainbase_world * problem.T_world_tasks[i];
     if (T_base_tool.translation().norm() > reach) {

@@ -192,16 +192,18 @@ bool allowed(const Pose& T, const PlacementOptions& opt) {
 }
 
 // Local pattern search around one base: x, y, z (not on the floor) and yaw about the world z
-// axis, steps halving from half a voxel; a move is taken only when it ranks better.
+// axis, steps halving from half a voxel (levels first..last-1 of 3); a move is taken only when
+// it ranks better.
 BaseEvaluation refine(const PlacementProblem& problem, BaseEvaluation best, const Search& s,
-                      EvaluationWorkspace& ws, std::size_t& evaluated) {
+                      EvaluationWorkspace& ws, std::size_t& evaluated, int first, int last) {
   const PlacementOptions& opt = *s.options;
   const bool floor = opt.method == PlacementMethod::Vertical;
-  double step_p = 0.5 * s.resolution;
+  const double shrink = std::ldexp(1.0, -first);
+  double step_p = 0.5 * s.resolution * shrink;
   double step_yaw =
-      std::numbers::pi / static_cast<double>(std::max<std::size_t>(4, opt.yaw_samples));
+      shrink * std::numbers::pi / static_cast<double>(std::max<std::size_t>(4, opt.yaw_samples));
   const int dims = floor ? 3 : 4;  // x, y, [z,] yaw
-  for (int level = 0; level < 3; ++level) {
+  for (int level = first; level < last; ++level) {
     for (int iter = 0; iter < 8; ++iter) {
       bool improved = false;
       for (int d = 0; d < dims; ++d) {
@@ -217,7 +219,11 @@ BaseEvaluation refine(const PlacementProblem& problem, BaseEvaluation best, cons
           if (!allowed(T, opt)) {
             continue;
           }
-          BaseEvaluation e = evaluate_base(problem, T, s.evaluation, ws);
+          // Only a base that ranks before the current one is kept: stop evaluating a move as
+          // soon as it cannot reach as many tasks.
+          const std::size_t stop_below =
+              s.evaluation.kind == TaskScoreKind::IkSolutions ? 0 : best.reached;
+          BaseEvaluation e = evaluate_base(problem, T, s.evaluation, ws, false, stop_below);
           ++evaluated;
           if (better_base(e, best, s.evaluation.kind)) {
             e.place_base_index = best.place_base_index;
@@ -240,17 +246,31 @@ BaseEvaluation refine(const PlacementProblem& problem, BaseEvaluation best, cons
 std::vector<BaseEvaluation> best_bases(const PlacementProblem& problem, const ReachabilityMap& irm,
                                        Search& s, std::size_t n, UnionMapSummary* summary) {
   std::vector<BaseEvaluation> pool = search(problem, irm, s, summary);
-  pool.resize(std::min(n, pool.size()));
   const PlacementOptions& opt = *s.options;
   if (opt.refine && opt.method != PlacementMethod::User && s.resolution > 0.0) {
-    std::vector<std::size_t> counts(pool.size(), 0);
-    detail::parallel_for(pool.size(), s.workers->count, 1, [&](std::size_t w, std::size_t i) {
-      pool[i] = refine(problem, std::move(pool[i]), s, *s.workers->ws[w], counts[i]);
-    });
-    for (const std::size_t c : counts) {
-      s.evaluated += c;
-    }
+    const auto refine_all = [&](int first, int last) {
+      std::vector<std::size_t> counts(pool.size(), 0);
+      detail::parallel_for(pool.size(), s.workers->count, 1, [&](std::size_t w, std::size_t i) {
+        pool[i] = refine(problem, std::move(pool[i]), s, *s.workers->ws[w], counts[i], first, last);
+      });
+      for (const std::size_t c : counts) {
+        s.evaluated += c;
+      }
+    };
+    // The coarsest step on a wider pool, then the finer ones on the n best.
+    const std::size_t tasks = std::max<std::size_t>(1, problem.T_world_tasks.size());
+    const std::size_t wide =
+        std::max(n, std::min(opt.refine_candidates, opt.refine_task_budget / tasks));
+    pool.resize(std::min(wide, pool.size()));
+    refine_all(0, 1);
+    std::stable_sort(pool.begin(), pool.end(),
+                     [&](const BaseEvaluation& a, const BaseEvaluation& b) {
+                       return better_base(a, b, s.evaluation.kind);
+                     });
+    pool.resize(std::min(n, pool.size()));
+    refine_all(1, 3);
   }
+  pool.resize(std::min(n, pool.size()));
   std::vector<Pose> poses;
   std::vector<double> pbi;
   for (const BaseEvaluation& b : pool) {

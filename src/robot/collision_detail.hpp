@@ -8,6 +8,7 @@
 #include "reuleaux/robot/mesh.hpp"
 #include "reuleaux/robot/robot_model.hpp"
 
+#include "mesh_interior.hpp"
 #include <fcl/geometry/collision_geometry.h>
 #include <fcl/narrowphase/collision_request.h>
 #include <fcl/narrowphase/collision_result.h>
@@ -45,6 +46,14 @@ struct CollisionPart {
   /// Convex volumes covering the part: the primitive itself, or the convex pieces of a mesh
   /// (empty for a mesh when they were not built).
   std::vector<ConvexPiece> pieces;
+  /// Spheres inside the part's solid (part frame): the largest inscribed sphere of a primitive,
+  /// several for a closed mesh (built with the pieces), none for an open mesh.
+  std::vector<InnerSphere> inner;
+  /// Cells entirely inside a closed mesh's solid (part frame; empty for primitives and open
+  /// meshes), and points of the part (mesh vertices, a primitive's corners) that probe the
+  /// other part's cells.
+  InteriorGrid interior;
+  std::vector<Vector3> probes;
 };
 
 /// All parts of one link (or scene object), with a sphere enclosing them in the owner's frame.
@@ -67,6 +76,10 @@ struct PieceOptions {
   bool build = true;
   int max_split_levels = 3;
   double split_volume_fraction = 0.97;
+  std::size_t inner_spheres = 12;
+  std::size_t inner_sphere_grid = 500;
+  std::size_t interior_cells = 32768;
+  std::size_t probes = 64;
 };
 
 /// Builds a part from a geometry description; `mesh` must be given for meshes (its index
@@ -82,8 +95,15 @@ struct PairTest {
   /// The convex pieces decide (conservative); otherwise they only rule pairs out and the
   /// meshes decide.
   bool pieces_decide = false;
-  /// Bounding spheres, boxes and convex pieces before the exact test.
+  /// Bounding spheres, boxes, convex pieces and inner spheres before the exact test.
   bool use_prefilters = true;
+};
+
+/// What the cheap tests tell about a pair.
+enum class Contact {
+  Apart,    ///< bounding volumes or convex pieces are disjoint
+  Certain,  ///< the solids overlap (inner spheres meet, or primitives' exact shapes touch)
+  Unsure,   ///< only the exact test can tell
 };
 
 [[nodiscard]] inline PairTest pair_test(MeshTest mesh_test, bool bounding_volumes) noexcept {
@@ -101,11 +121,24 @@ struct NarrowPhase {
 [[nodiscard]] bool boxes_overlap(const Pose& T_a, const Vector3& half_a, const Pose& T_b,
                                  const Vector3& half_b) noexcept;
 
+/// The cheap tests alone, with T_a and T_b the parts' own frames in a common frame.
+[[nodiscard]] Contact screen_parts(const CollisionPart& a, const Pose& T_a, const CollisionPart& b,
+                                   const Pose& T_b, const PairTest& test, NarrowPhase& np);
+
+/// The cheap tests alone, over every pair of parts of the two bodies (owners' frames).
+[[nodiscard]] Contact screen_bodies(const CollisionBody& a, const Pose& T_a, const CollisionBody& b,
+                                    const Pose& T_b, const PairTest& test, NarrowPhase& np);
+
 /// True when the parts collide, with T_a and T_b the parts' own frames in a common frame.
 [[nodiscard]] bool parts_collide(const CollisionPart& a, const Pose& T_a, const CollisionPart& b,
                                  const Pose& T_b, const PairTest& test, NarrowPhase& np);
 
 /// True when the bodies collide, with T_a and T_b the owners' frames in a common frame.
+/// bodies_collide_unsure is the same for bodies that screen_bodies found Unsure: single-part
+/// bodies go straight to the exact test.
+[[nodiscard]] bool bodies_collide_unsure(const CollisionBody& a, const Pose& T_a,
+                                         const CollisionBody& b, const Pose& T_b,
+                                         const PairTest& test, NarrowPhase& np);
 [[nodiscard]] bool bodies_collide(const CollisionBody& a, const Pose& T_a, const CollisionBody& b,
                                   const Pose& T_b, const PairTest& test, NarrowPhase& np);
 

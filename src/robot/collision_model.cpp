@@ -16,6 +16,7 @@
 #include <cassert>
 #include <cmath>
 #include <limits>
+#include <numbers>
 
 namespace reuleaux {
 namespace detail {
@@ -68,6 +69,39 @@ ConvexPiece piece_of(const TriangleMesh& hull) {
     piece.sphere_radius = std::max(piece.sphere_radius, (v - centre).norm());
   }
   return piece;
+}
+
+// Corners of a box; eight points on each rim of a cylinder; the six poles of a sphere.
+std::vector<Vector3> primitive_probes(ShapeType type, const Vector3& half) {
+  std::vector<Vector3> out;
+  switch (type) {
+    case ShapeType::Box:
+      for (int k = 0; k < 8; ++k) {
+        out.emplace_back((k & 1) != 0 ? half.x() : -half.x(), (k & 2) != 0 ? half.y() : -half.y(),
+                         (k & 4) != 0 ? half.z() : -half.z());
+      }
+      break;
+    case ShapeType::Cylinder:
+      for (int k = 0; k < 8; ++k) {
+        const double a = 2.0 * std::numbers::pi * k / 8.0;
+        for (const double z : {-half.z(), half.z()}) {
+          out.emplace_back(half.x() * std::cos(a), half.x() * std::sin(a), z);
+        }
+      }
+      break;
+    case ShapeType::Sphere:
+      for (int a = 0; a < 3; ++a) {
+        for (const double sign : {-1.0, 1.0}) {
+          Vector3 p = Vector3::Zero();
+          p[a] = sign * half.x();
+          out.push_back(p);
+        }
+      }
+      break;
+    case ShapeType::Mesh:
+      break;
+  }
+  return out;
 }
 
 }  // namespace
@@ -124,10 +158,16 @@ CollisionPart make_part(const Geometry& geometry, const TriangleMesh* mesh, std:
              convex_pieces(*mesh, pieces.max_split_levels, pieces.split_volume_fraction)) {
           part.pieces.push_back(piece_of(hull));
         }
+        part.inner = inner_spheres(*mesh, pieces.inner_spheres, pieces.inner_sphere_grid);
+        part.interior = interior_grid(*mesh, pieces.interior_cells);
+        part.probes = probe_points(*mesh, pieces.probes);
       }
       return part;
     }
   }
+  // The largest sphere inside the primitive, about its centre, and points on its boundary.
+  part.inner.push_back({Vector3::Zero(), part.box_half.minCoeff()});
+  part.probes = primitive_probes(geometry.type, part.box_half);
   // A primitive is its own convex piece.
   part.pieces.push_back(
       {part.exact, part.sphere_centre, part.sphere_radius, part.T_part_box, part.box_half});

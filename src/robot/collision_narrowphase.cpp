@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <optional>
 
 namespace reuleaux::detail {
 
@@ -85,32 +86,102 @@ bool pieces_collide(const CollisionPart& a, const Pose& T_a, const CollisionPart
 
 }  // namespace
 
-bool parts_collide(const CollisionPart& a, const Pose& T_a, const CollisionPart& b, const Pose& T_b,
-                   const PairTest& test, NarrowPhase& np) {
+namespace {
+
+bool inner_spheres_meet(const CollisionPart& a, const Pose& T_a, const CollisionPart& b,
+                        const Pose& T_b) noexcept {
+  for (const InnerSphere& sa : a.inner) {
+    const Vector3 ca = T_a * sa.centre;
+    for (const InnerSphere& sb : b.inner) {
+      const double reach = sa.radius + sb.radius;
+      if ((ca - T_b * sb.centre).squaredNorm() < reach * reach) {
+        return true;
+      }
+    }
+  }
+  return false;
+}
+
+// The answer when the cheap tests settled it.
+std::optional<bool> settled(Contact c) noexcept {
+  if (c == Contact::Unsure) {
+    return std::nullopt;
+  }
+  return c == Contact::Certain;
+}
+
+// True when a point of a lies in an interior cell of b.
+bool probes_inside(const CollisionPart& a, const Pose& T_a, const CollisionPart& b,
+                   const Pose& T_b) noexcept {
+  if (b.interior.empty() || a.probes.empty()) {
+    return false;
+  }
+  const Pose T_b_a = T_b.inverse(Eigen::Isometry) * T_a;
+  return std::any_of(a.probes.begin(), a.probes.end(),
+                     [&](const Vector3& p) { return b.interior.contains(T_b_a * p); });
+}
+
+}  // namespace
+
+Contact screen_parts(const CollisionPart& a, const Pose& T_a, const CollisionPart& b,
+                     const Pose& T_b, const PairTest& test, NarrowPhase& np) {
   if (test.use_prefilters &&
       (spheres_apart(T_a, a.sphere_centre, a.sphere_radius, T_b, b.sphere_centre,
                      b.sphere_radius) ||
        !boxes_overlap(T_a * a.T_part_box, a.box_half, T_b * b.T_part_box, b.box_half))) {
-    return false;
+    return Contact::Apart;
   }
   const bool have_pieces = !a.pieces.empty() && !b.pieces.empty();
   if (have_pieces && (test.use_prefilters || test.pieces_decide)) {
     if (!pieces_collide(a, T_a, b, T_b, test.use_prefilters, np)) {
-      return false;  // the pieces cover the shapes: nothing can touch
+      return Contact::Apart;  // the pieces cover the shapes: nothing can touch
     }
     const bool both_primitive = a.type != ShapeType::Mesh && b.type != ShapeType::Mesh;
     if (test.pieces_decide || both_primitive) {
-      return true;
+      return Contact::Certain;
     }
+  }
+  if (test.use_prefilters && (inner_spheres_meet(a, T_a, b, T_b) || probes_inside(a, T_a, b, T_b) ||
+                              probes_inside(b, T_b, a, T_a))) {
+    return Contact::Certain;
+  }
+  return Contact::Unsure;
+}
+
+bool parts_collide(const CollisionPart& a, const Pose& T_a, const CollisionPart& b, const Pose& T_b,
+                   const PairTest& test, NarrowPhase& np) {
+  if (const std::optional<bool> s = settled(screen_parts(a, T_a, b, T_b, test, np))) {
+    return *s;
   }
   return exact_collide(a, T_a, b, T_b, np);
 }
 
-bool bodies_collide(const CollisionBody& a, const Pose& T_a, const CollisionBody& b,
-                    const Pose& T_b, const PairTest& test, NarrowPhase& np) {
+Contact screen_bodies(const CollisionBody& a, const Pose& T_a, const CollisionBody& b,
+                      const Pose& T_b, const PairTest& test, NarrowPhase& np) {
   if (test.use_prefilters &&
       spheres_apart(T_a, a.sphere_centre, a.sphere_radius, T_b, b.sphere_centre, b.sphere_radius)) {
-    return false;
+    return Contact::Apart;
+  }
+  Contact out = Contact::Apart;
+  for (const CollisionPart& pa : a.parts) {
+    const Pose T_pa = T_a * pa.T_owner_part;
+    for (const CollisionPart& pb : b.parts) {
+      const Contact c = screen_parts(pa, T_pa, pb, T_b * pb.T_owner_part, test, np);
+      if (c == Contact::Certain) {
+        return c;
+      }
+      if (c == Contact::Unsure) {
+        out = c;
+      }
+    }
+  }
+  return out;
+}
+
+bool bodies_collide(const CollisionBody& a, const Pose& T_a, const CollisionBody& b,
+                    const Pose& T_b, const PairTest& test, NarrowPhase& np) {
+  if (const std::optional<bool> s = settled(screen_bodies(a, T_a, b, T_b, test, np))) {
+    return *s;
   }
   for (const CollisionPart& pa : a.parts) {
     const Pose T_pa = T_a * pa.T_owner_part;
@@ -121,6 +192,15 @@ bool bodies_collide(const CollisionBody& a, const Pose& T_a, const CollisionBody
     }
   }
   return false;
+}
+
+bool bodies_collide_unsure(const CollisionBody& a, const Pose& T_a, const CollisionBody& b,
+                           const Pose& T_b, const PairTest& test, NarrowPhase& np) {
+  if (a.parts.size() == 1 && b.parts.size() == 1) {
+    return exact_collide(a.parts.front(), T_a * a.parts.front().T_owner_part, b.parts.front(),
+                         T_b * b.parts.front().T_owner_part, np);
+  }
+  return bodies_collide(a, T_a, b, T_b, test, np);
 }
 
 double parts_distance(const CollisionPart& a, const Pose& T_a, const CollisionPart& b,

@@ -16,6 +16,7 @@ struct SelfCollisionWorkspace final : ValidityWorkspace {
       : kinematics(chain), T_base_link(chain.link_anchors().size(), Pose::Identity()) {}
   KinematicsWorkspace kinematics;
   std::vector<Pose> T_base_link;
+  std::vector<std::size_t> unsure;  ///< pairs left to the exact test
   detail::NarrowPhase narrow_phase;
 };
 
@@ -73,9 +74,26 @@ bool SelfCollisionChecker::in_collision(const Eigen::Ref<const JointVector>& q,
   const detail::CollisionModelData& d = model_.data();
   const detail::PairTest test =
       detail::pair_test(options_.mesh_test, options_.use_bounding_volumes);
-  for (const auto& [a, b] : pairs_) {
-    if (detail::bodies_collide(d.links[a], w.T_base_link[a], d.links[b], w.T_base_link[b], test,
-                               w.narrow_phase)) {
+  // Cheap tests on every pair first, so that a certain contact anywhere spares the exact
+  // (triangle-level) tests of the pairs that only might touch.
+  w.unsure.clear();
+  for (std::size_t k = 0; k < pairs_.size(); ++k) {
+    const auto& [a, b] = pairs_[k];
+    switch (detail::screen_bodies(d.links[a], w.T_base_link[a], d.links[b], w.T_base_link[b], test,
+                                  w.narrow_phase)) {
+      case detail::Contact::Certain:
+        return true;
+      case detail::Contact::Unsure:
+        w.unsure.push_back(k);
+        break;
+      case detail::Contact::Apart:
+        break;
+    }
+  }
+  for (const std::size_t k : w.unsure) {
+    const auto& [a, b] = pairs_[k];
+    if (detail::bodies_collide_unsure(d.links[a], w.T_base_link[a], d.links[b], w.T_base_link[b],
+                                      test, w.narrow_phase)) {
       return true;
     }
   }

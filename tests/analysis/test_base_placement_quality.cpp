@@ -173,6 +173,14 @@ int quality_sets() {
   return env ? std::atoi(env) : 0;
 }
 
+/// The real-robot comparisons score each reached task by the manipulability of its best
+/// solution, so that the score ratio measures more than the reach count.
+EvaluationOptions manipulability() {
+  EvaluationOptions eval;
+  eval.quality.terms = {{SolutionMetric::Manipulability, 1.0}};
+  return eval;
+}
+
 #define REULEAUX_REQUIRE_QUALITY_RUN()                                                      \
   do {                                                                                      \
     if (quality_sets() <= 0) {                                                              \
@@ -194,6 +202,7 @@ TEST(BasePlacementQuality, Ur5FloatingBaseMatchesAnExhaustiveGridSearch) {
   const ReachabilityMap irm = test::fk_sampled_irm(chain, 100000, 0.08, 5);
   Tally tally;
   for (int s = 0; s < quality_sets(); ++s) {
+    SCOPED_TRACE("task set " + std::to_string(s));
     std::mt19937_64 rng(static_cast<std::uint64_t>(2000 + s));
     PlacementProblem problem;
     problem.chain = &chain;
@@ -202,8 +211,9 @@ TEST(BasePlacementQuality, Ur5FloatingBaseMatchesAnExhaustiveGridSearch) {
       problem.T_world_tasks.push_back(random_task(rng, Vector3(0.0, 0.0, 0.5), 0.3));
     }
     const BaseEvaluation grid =
-        brute_force(problem, around(problem.T_world_tasks, 0.9, 0.1, 12), EvaluationOptions{});
+        brute_force(problem, around(problem.T_world_tasks, 0.9, 0.05, 24), manipulability());
     PlacementOptions opt;
+    opt.evaluation = manipulability();
     opt.method = PlacementMethod::GraspReachability;
     tally.add(place_base(problem, irm, opt).bases.front(), grid);
   }
@@ -223,6 +233,7 @@ void compare_on_the_floor(const KinematicChain& chain, const Pose& T_base_chainb
   const ReachabilityMap irm = test::fk_sampled_irm(chain, 100000, 0.08, 6);
   Tally tally;
   for (int s = 0; s < quality_sets(); ++s) {
+    SCOPED_TRACE("task set " + std::to_string(s));
     std::mt19937_64 rng(seed + static_cast<std::uint64_t>(s));
     PlacementProblem problem;
     problem.chain = &chain;
@@ -234,8 +245,9 @@ void compare_on_the_floor(const KinematicChain& chain, const Pose& T_base_chainb
     Grid g = around(problem.T_world_tasks, 1.3, 0.05, 36);
     g.floor = true;
     g.lower.z() = 0.0;
-    const BaseEvaluation grid = brute_force(problem, g, EvaluationOptions{});
+    const BaseEvaluation grid = brute_force(problem, g, manipulability());
     PlacementOptions opt;
+    opt.evaluation = manipulability();
     opt.method = PlacementMethod::Vertical;
     tally.add(place_base(problem, irm, opt).bases.front(), grid);
   }

@@ -8,6 +8,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <numbers>
 #include <random>
 #include <thread>
 
@@ -180,6 +181,32 @@ TEST(SelfCollision, MatrixOfAnotherRobotIsRejected) {
   const AllowedCollisionMatrix wrong{3, {}};
   EXPECT_THAT([&] { SelfCollisionChecker c(r->collision, r->chain, wrong); },
               ::testing::ThrowsMessage<Error>(::testing::HasSubstr("3 links, this one has 11")));
+}
+
+TEST(SelfCollision, ExactCheckFindsAPartBuriedInsideAnother) {
+  // A 5 cm box on a slide through a 30 cm box: at the centre their surfaces do not meet, so a
+  // triangle test alone calls it free; the solids overlap, and the exact check reports it.
+  const RobotModel model = io::load_urdf(test::test_data("nested_boxes.urdf")).model;
+  const KinematicChain chain(model, {"base_link", "inner", Pose::Identity(), {}});
+  const CollisionModel collision(model, io::load_collision_meshes(model));
+  AllowedCollisionMatrix acm;
+  acm.link_count = model.links().size();
+  const SelfCollisionChecker exact(collision, chain, acm);
+  const SelfCollisionChecker triangles(collision, chain, acm,
+                                       {.use_bounding_volumes = false, .skip_rigid_pairs = false});
+  const auto ws_exact = exact.make_workspace();
+  const auto ws_triangles = triangles.make_workspace();
+  for (const double turn : {0.0, std::numbers::pi / 2, -std::numbers::pi / 2}) {
+    const JointVector buried = joints({turn, 0.05});
+    EXPECT_TRUE(exact.in_collision(buried, *ws_exact));
+    EXPECT_FALSE(triangles.in_collision(buried, *ws_triangles));
+    const JointVector across = joints({turn, 0.15});  // straddles the large box's face
+    EXPECT_TRUE(exact.in_collision(across, *ws_exact));
+    EXPECT_TRUE(triangles.in_collision(across, *ws_triangles));
+    const JointVector apart = joints({turn, 0.2});  // 2.5 cm clear of it
+    EXPECT_FALSE(exact.in_collision(apart, *ws_exact));
+    EXPECT_FALSE(triangles.in_collision(apart, *ws_triangles));
+  }
 }
 
 }  // namespace

@@ -88,10 +88,15 @@ struct EvaluationWorkspace {
 
 /// Evaluates the placed frame at `T_world_base` against every task of `problem` (assumed
 /// valid: see validate_problem). Keeps the joint solutions when `keep_solutions`.
+/// With `stop_below_reached` > 0 the evaluation stops, leaving a partial result with fewer
+/// reached tasks, as soon as fewer than that many tasks remain reachable: for searches that
+/// only keep bases that rank before one already found (not with TaskScoreKind::IkSolutions,
+/// which ranks by score first).
 [[nodiscard]] BaseEvaluation evaluate_base(const PlacementProblem& problem,
                                            const Pose& T_world_base,
                                            const EvaluationOptions& options,
-                                           EvaluationWorkspace& ws, bool keep_solutions = false);
+                                           EvaluationWorkspace& ws, bool keep_solutions = false,
+                                           std::size_t stop_below_reached = 0);
 
 /// True when `a` ranks strictly before `b`: more tasks reached, then a higher score; for
 /// TaskScoreKind::IkSolutions the score comes first.

@@ -56,6 +56,13 @@ struct PlacementOptions {
   /// Improve each returned base by a local pattern search over x, y, (z unless Vertical) and
   /// yaw, within the region (not for User).
   bool refine = true;
+  /// With refine: up to this many of the best candidates first get the coarsest step of the
+  /// search, so that a candidate ranked a little lower that improves more is not lost; the
+  /// n_bases best of them then get the finer steps. The wider pool is limited to
+  /// refine_task_budget / (number of tasks) candidates (never fewer than n_bases), which keeps
+  /// its cost small for long task lists.
+  std::size_t refine_candidates = 20;
+  std::size_t refine_task_budget = 320;
   /// Also find a small set of bases that together reach every task (greedy set cover).
   bool cover = false;
   std::size_t max_cover_bases = 8;
