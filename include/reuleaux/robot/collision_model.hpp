@@ -23,8 +23,8 @@ struct CollisionModelData;
 }  // namespace detail
 
 struct CollisionModelOptions {
-  /// Also cover every mesh by convex pieces (hulls of parts of the mesh, qhull) for the fast
-  /// path of the checkers.
+  /// Also cover every mesh by convex pieces (hulls of parts of the mesh, qhull) and, for closed
+  /// meshes, find spheres and grid cells inside their solid, for the fast path of the checkers.
   bool convex_hulls = true;
   /// A mesh is split in two while that shrinks the summed hull volume to this fraction or
   /// less...
@@ -35,8 +35,10 @@ struct CollisionModelOptions {
 
 /// How a pair involving meshes is decided.
 enum class MeshTest {
-  /// By the meshes' triangles. The convex pieces (when built) only rule out pairs early, so the
-  /// answer is the exact one.
+  /// Whether the solids touch or overlap, exactly. The convex pieces (when built) rule pairs
+  /// out early; for closed meshes, overlapping inner spheres or a point of one part inside an
+  /// interior cell of the other settle deep contacts (also a part buried inside another, which
+  /// a test of triangles alone misses); everything else is decided by the meshes' triangles.
   Exact,
   /// By the convex pieces alone: faster, conservative (a pair may be reported in collision a
   /// little before its meshes touch).
