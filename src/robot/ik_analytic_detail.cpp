@@ -182,7 +182,6 @@ std::size_t append_equivalents(const std::array<double, 6>& lower,
                                IkResult& result, double tol) {
   std::array<double, 6> first{};
   std::array<int, 6> variants{};
-  std::array<int, 6> digit{};
   for (std::size_t i = 0; i < 6; ++i) {
     const auto qi = q[static_cast<Eigen::Index>(i)];
     double v = qi + kTwoPi * std::ceil((lower[i] - tol - qi) * kInvTwoPi);
@@ -210,18 +209,26 @@ std::size_t append_equivalents(const std::array<double, 6>& lower,
     result.solutions.conservativeResize(
         Eigen::NoChange, std::max<Eigen::Index>(needed, 2 * result.solutions.cols()));
   }
-  for (std::size_t added = 0; added < total; ++added) {
-    double* column = result.solutions.col(static_cast<Eigen::Index>(result.count)).data();
-    for (std::size_t i = 0; i < 6; ++i) {
-      column[i] = std::clamp(first[i] + kTwoPi * digit[i], lower[i], upper[i]);
-    }
-    ++result.count;
-    std::size_t i = 0;
-    while (i < 6 && ++digit[i] == variants[i]) {
-      digit[i] = 0;
-      ++i;
-    }
+  // The first solution, then for each joint in turn the block written so far copied once per
+  // further equivalent of that joint, with the joint's entry shifted (joint 1 varies fastest).
+  double* const first_column = result.solutions.col(static_cast<Eigen::Index>(result.count)).data();
+  for (std::size_t i = 0; i < 6; ++i) {
+    first_column[i] = std::clamp(first[i], lower[i], upper[i]);
   }
+  std::size_t block = 1;
+  for (std::size_t i = 0; i < 6; ++i) {
+    const auto n = static_cast<std::size_t>(variants[i]);
+    for (std::size_t k = 1; k < n; ++k) {
+      double* const copy = first_column + 6 * block * k;
+      std::copy(first_column, first_column + 6 * block, copy);
+      const double v = std::clamp(first[i] + kTwoPi * static_cast<double>(k), lower[i], upper[i]);
+      for (std::size_t b = 0; b < block; ++b) {
+        copy[6 * b + i] = v;
+      }
+    }
+    block *= n;
+  }
+  result.count += total;
   result.status = IkStatus::Solved;
   return total;
 }
