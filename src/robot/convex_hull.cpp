@@ -6,6 +6,7 @@ extern "C" {
 }
 
 #include <algorithm>
+#include <array>
 #include <cstdio>
 #include <map>
 #include <memory>
@@ -101,14 +102,24 @@ double enclosed_volume(const TriangleMesh& mesh) noexcept {
 
 namespace {
 
+// The distinct vertex positions of the triangles (meshes read from STL repeat each position
+// under several indices).
 std::vector<Vector3> vertices_of(const TriangleMesh& mesh,
                                  const std::vector<std::size_t>& triangles) {
-  std::vector<Vector3> out;
-  out.reserve(triangles.size() * 3);
+  std::vector<std::array<double, 3>> points;
+  points.reserve(triangles.size() * 3);
   for (std::size_t t : triangles) {
     for (std::uint32_t v : mesh.triangles[t]) {
-      out.push_back(mesh.vertices[v]);
+      const Vector3& p = mesh.vertices[v];
+      points.push_back({p.x(), p.y(), p.z()});
     }
+  }
+  std::sort(points.begin(), points.end());
+  points.erase(std::unique(points.begin(), points.end()), points.end());
+  std::vector<Vector3> out;
+  out.reserve(points.size());
+  for (const auto& p : points) {
+    out.emplace_back(p[0], p[1], p[2]);
   }
   return out;
 }
@@ -131,30 +142,40 @@ void split(const TriangleMesh& mesh, const std::vector<std::size_t>& triangles, 
       centroids.push_back((mesh.vertices[tri[0]] + mesh.vertices[tri[1]] + mesh.vertices[tri[2]]) /
                           3.0);
     }
+    // Cuts across each axis at the median triangle and at a quarter, half and three quarters
+    // of the centroids' extent; the cut leaving the least hull volume wins.
     for (int axis = 0; axis < 3; ++axis) {
-      std::vector<std::size_t> order(triangles.size());
-      for (std::size_t i = 0; i < order.size(); ++i) {
-        order[i] = i;
+      std::vector<double> along(triangles.size());
+      for (std::size_t i = 0; i < along.size(); ++i) {
+        along[i] = centroids[i][axis];
       }
-      const std::size_t mid = order.size() / 2;
-      std::nth_element(
-          order.begin(), order.begin() + static_cast<std::ptrdiff_t>(mid), order.end(),
-          [&](std::size_t a, std::size_t b) { return centroids[a][axis] < centroids[b][axis]; });
-      Candidate c;
-      for (std::size_t i = 0; i < order.size(); ++i) {
-        c.halves[i < mid ? 0 : 1].push_back(triangles[order[i]]);
-      }
-      bool ok = true;
-      for (int h = 0; h < 2 && ok; ++h) {
-        auto piece = convex_hull(vertices_of(mesh, c.halves[h]));
-        ok = piece.has_value();
-        if (ok) {
-          c.volume += enclosed_volume(*piece);
-          c.hulls[h] = std::move(*piece);
+      std::vector<double> sorted = along;
+      std::nth_element(sorted.begin(),
+                       sorted.begin() + static_cast<std::ptrdiff_t>(sorted.size() / 2),
+                       sorted.end());
+      const double median = sorted[sorted.size() / 2];
+      const auto [lo, hi] = std::minmax_element(along.begin(), along.end());
+      for (const double cut :
+           {median, *lo + 0.25 * (*hi - *lo), *lo + 0.5 * (*hi - *lo), *lo + 0.75 * (*hi - *lo)}) {
+        Candidate c;
+        for (std::size_t i = 0; i < along.size(); ++i) {
+          c.halves[along[i] < cut ? 0 : 1].push_back(triangles[i]);
         }
-      }
-      if (ok && (!best || c.volume < best->volume)) {
-        best = std::move(c);
+        if (c.halves[0].size() < kMinTriangles || c.halves[1].size() < kMinTriangles) {
+          continue;
+        }
+        bool ok = true;
+        for (int h = 0; h < 2 && ok; ++h) {
+          auto piece = convex_hull(vertices_of(mesh, c.halves[h]));
+          ok = piece.has_value();
+          if (ok) {
+            c.volume += enclosed_volume(*piece);
+            c.hulls[h] = std::move(*piece);
+          }
+        }
+        if (ok && (!best || c.volume < best->volume)) {
+          best = std::move(c);
+        }
       }
     }
   }
