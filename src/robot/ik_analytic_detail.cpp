@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "ik_analytic_detail.hpp"
 
+#include "reuleaux/core/error.hpp"
+
 #include <Eigen/LU>
 
 #include <algorithm>
@@ -151,6 +153,35 @@ double fit_error(const KinematicChain& chain,
     }
   }
   return worst;
+}
+
+ModelFit fit_model(const KinematicChain& chain, const ZeroGeometry& g, const Vector3& x,
+                   const Vector3& y, const Vector3& z, const Vector3& origin,
+                   const std::function<Pose(const std::array<double, 6>&)>& model_forward,
+                   std::string_view family) {
+  ModelFit out;
+  out.T_base_model.linear().col(0) = x;
+  out.T_base_model.linear().col(1) = y;
+  out.T_base_model.linear().col(2) = z;
+  out.T_base_model.translation() = origin;
+  out.T_flange_tool =
+      (out.T_base_model * model_forward(std::array<double, 6>{})).inverse() * g.T_base_tool;
+  out.fit_error = fit_error(chain, [&](const std::array<double, 6>& q) {
+    return out.T_base_model * model_forward(q) * out.T_flange_tool;
+  });
+  if (!(out.fit_error <= kFitTolerance)) {
+    out.reason = "the " + std::string(family) +
+                 " model reproduces the chain's forward kinematics only to " +
+                 format_number(out.fit_error) +
+                 " (m or rad); the joint axes are close to, but not in, the " +
+                 std::string(family) + " arrangement";
+  }
+  return out;
+}
+
+void throw_no_fit(const KinematicChain& chain, std::string_view family, const std::string& reason) {
+  throw Error(chain.source() + ": chain '" + chain.base_link() + "' -> '" + chain.tip_link() +
+              "' does not fit the " + std::string(family) + " solver: " + reason);
 }
 
 Eigen::Matrix3d rot_x(double c, double s) noexcept {

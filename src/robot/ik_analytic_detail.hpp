@@ -95,6 +95,26 @@ struct ZeroGeometry {
 [[nodiscard]] double fit_error(const KinematicChain& chain,
                                const std::function<Pose(const std::array<double, 6>&)>& model);
 
+/// The tool correction and fit of a model whose flange pose in the model frame is
+/// `model_forward(q)`, placed in the chain's base frame by the frame with axes x, y, z at
+/// `origin`.
+struct ModelFit {
+  Pose T_base_model = Pose::Identity();
+  Pose T_flange_tool = Pose::Identity();
+  double fit_error = 0.0;
+  /// Empty when the model reproduces the chain to kFitTolerance, else why not (names `family`).
+  std::string reason;
+};
+[[nodiscard]] ModelFit fit_model(
+    const KinematicChain& chain, const ZeroGeometry& g, const Vector3& x, const Vector3& y,
+    const Vector3& z, const Vector3& origin,
+    const std::function<Pose(const std::array<double, 6>&)>& model_forward,
+    std::string_view family);
+
+/// Throws reuleaux::Error: the chain does not fit the family's solver, and why.
+[[noreturn]] void throw_no_fit(const KinematicChain& chain, std::string_view family,
+                               const std::string& reason);
+
 /// Rotations about the coordinate axes.
 [[nodiscard]] Eigen::Matrix3d rot_x(double t) noexcept;
 [[nodiscard]] Eigen::Matrix3d rot_y(double t) noexcept;

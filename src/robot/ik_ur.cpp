@@ -1,8 +1,6 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "reuleaux/robot/ik_ur.hpp"
 
-#include "reuleaux/core/error.hpp"
-
 #include "ik_analytic_detail.hpp"
 
 #include <algorithm>
@@ -326,23 +324,14 @@ UrExtraction extract_ur_model(const KinematicChain& chain) {
                         sign_of(l3.direction.dot(y_a)), sign_of(l4.direction.dot(y_a)),
                         sign_of(l5.direction.dot(u5)),  sign_of(l6.direction.dot(u6))};
 
-  Pose& T_base_model = out.model.T_base_model;
-  T_base_model = Pose::Identity();
-  T_base_model.linear().col(0) = x;
-  T_base_model.linear().col(1) = y;
-  T_base_model.linear().col(2) = z;
-  T_base_model.translation() = origin;
-  out.model.T_flange_tool =
-      (T_base_model * ur_forward(p, std::array<double, 6>{})).inverse() * g.T_base_tool;
-
-  const UrModel& model = out.model;
-  out.model.fit_error = detail::fit_error(chain, [&model](const std::array<double, 6>& q) {
-    return model.T_base_model * ur_forward(model.parameters, q) * model.T_flange_tool;
-  });
-  if (!(out.model.fit_error <= detail::kFitTolerance)) {
-    return fail("the UR model reproduces the chain's forward kinematics only to " +
-                detail::format_number(out.model.fit_error) +
-                " (m or rad); the joint axes are close to, but not in, the UR arrangement");
+  const detail::ModelFit fit = detail::fit_model(
+      chain, g, x, y, z, origin, [&p](const std::array<double, 6>& q) { return ur_forward(p, q); },
+      "UR");
+  out.model.T_base_model = fit.T_base_model;
+  out.model.T_flange_tool = fit.T_flange_tool;
+  out.model.fit_error = fit.fit_error;
+  if (!fit.reason.empty()) {
+    return fail(fit.reason);
   }
   out.fit = {true, {}};
   return out;
@@ -353,8 +342,7 @@ AnalyticFit check_ur_fit(const KinematicChain& chain) { return extract_ur_model(
 std::unique_ptr<IkSolver> make_ur_solver(const KinematicChain& chain) {
   const UrExtraction e = extract_ur_model(chain);
   if (!e.fit.fits) {
-    throw Error(chain.source() + ": chain '" + chain.base_link() + "' -> '" + chain.tip_link() +
-                "' does not fit the UR solver: " + e.fit.reason);
+    detail::throw_no_fit(chain, "UR", e.fit.reason);
   }
   return std::make_unique<UrSolver>(chain, e.model);
 }
