@@ -16,6 +16,7 @@
 #include <cstddef>
 #include <memory>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace reuleaux::detail {
@@ -115,6 +116,7 @@ struct NarrowPhase {
   NarrowPhase();
   fcl::CollisionRequestd request;
   fcl::CollisionResultd result;
+  std::vector<std::pair<std::size_t, std::size_t>> unsure_parts;  ///< bodies_collide's scratch
 };
 
 /// True when the two oriented boxes (frames in a common frame, half edge lengths) overlap.
@@ -125,20 +127,14 @@ struct NarrowPhase {
 [[nodiscard]] Contact screen_parts(const CollisionPart& a, const Pose& T_a, const CollisionPart& b,
                                    const Pose& T_b, const PairTest& test, NarrowPhase& np);
 
-/// The cheap tests alone, over every pair of parts of the two bodies (owners' frames).
-[[nodiscard]] Contact screen_bodies(const CollisionBody& a, const Pose& T_a, const CollisionBody& b,
-                                    const Pose& T_b, const PairTest& test, NarrowPhase& np);
-
-/// True when the parts collide, with T_a and T_b the parts' own frames in a common frame.
-[[nodiscard]] bool parts_collide(const CollisionPart& a, const Pose& T_a, const CollisionPart& b,
-                                 const Pose& T_b, const PairTest& test, NarrowPhase& np);
+/// The cheap tests alone, over every pair of parts of the two bodies (owners' frames). When
+/// `unsure` is given, the part pairs (indices into a.parts, b.parts) left Unsure are appended.
+[[nodiscard]] Contact screen_bodies(
+    const CollisionBody& a, const Pose& T_a, const CollisionBody& b, const Pose& T_b,
+    const PairTest& test, NarrowPhase& np,
+    std::vector<std::pair<std::size_t, std::size_t>>* unsure = nullptr);
 
 /// True when the bodies collide, with T_a and T_b the owners' frames in a common frame.
-/// bodies_collide_unsure is the same for bodies that screen_bodies found Unsure: single-part
-/// bodies go straight to the exact test.
-[[nodiscard]] bool bodies_collide_unsure(const CollisionBody& a, const Pose& T_a,
-                                         const CollisionBody& b, const Pose& T_b,
-                                         const PairTest& test, NarrowPhase& np);
 [[nodiscard]] bool bodies_collide(const CollisionBody& a, const Pose& T_a, const CollisionBody& b,
                                   const Pose& T_b, const PairTest& test, NarrowPhase& np);
 

@@ -6,7 +6,6 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
-#include <optional>
 
 namespace reuleaux::detail {
 
@@ -102,14 +101,6 @@ bool inner_spheres_meet(const CollisionPart& a, const Pose& T_a, const Collision
   return false;
 }
 
-// The answer when the cheap tests settled it.
-std::optional<bool> settled(Contact c) noexcept {
-  if (c == Contact::Unsure) {
-    return std::nullopt;
-  }
-  return c == Contact::Certain;
-}
-
 // True when a point of a lies in an interior cell of b.
 bool probes_inside(const CollisionPart& a, const Pose& T_a, const CollisionPart& b,
                    const Pose& T_b) noexcept {
@@ -148,30 +139,28 @@ Contact screen_parts(const CollisionPart& a, const Pose& T_a, const CollisionPar
   return Contact::Unsure;
 }
 
-bool parts_collide(const CollisionPart& a, const Pose& T_a, const CollisionPart& b, const Pose& T_b,
-                   const PairTest& test, NarrowPhase& np) {
-  if (const std::optional<bool> s = settled(screen_parts(a, T_a, b, T_b, test, np))) {
-    return *s;
-  }
-  return exact_collide(a, T_a, b, T_b, np);
-}
-
 Contact screen_bodies(const CollisionBody& a, const Pose& T_a, const CollisionBody& b,
-                      const Pose& T_b, const PairTest& test, NarrowPhase& np) {
+                      const Pose& T_b, const PairTest& test, NarrowPhase& np,
+                      std::vector<std::pair<std::size_t, std::size_t>>* unsure) {
   if (test.use_prefilters &&
       spheres_apart(T_a, a.sphere_centre, a.sphere_radius, T_b, b.sphere_centre, b.sphere_radius)) {
     return Contact::Apart;
   }
   Contact out = Contact::Apart;
-  for (const CollisionPart& pa : a.parts) {
+  for (std::size_t i = 0; i < a.parts.size(); ++i) {
+    const CollisionPart& pa = a.parts[i];
     const Pose T_pa = T_a * pa.T_owner_part;
-    for (const CollisionPart& pb : b.parts) {
+    for (std::size_t j = 0; j < b.parts.size(); ++j) {
+      const CollisionPart& pb = b.parts[j];
       const Contact c = screen_parts(pa, T_pa, pb, T_b * pb.T_owner_part, test, np);
       if (c == Contact::Certain) {
         return c;
       }
       if (c == Contact::Unsure) {
         out = c;
+        if (unsure != nullptr) {
+          unsure->emplace_back(i, j);
+        }
       }
     }
   }
@@ -180,27 +169,17 @@ Contact screen_bodies(const CollisionBody& a, const Pose& T_a, const CollisionBo
 
 bool bodies_collide(const CollisionBody& a, const Pose& T_a, const CollisionBody& b,
                     const Pose& T_b, const PairTest& test, NarrowPhase& np) {
-  if (const std::optional<bool> s = settled(screen_bodies(a, T_a, b, T_b, test, np))) {
-    return *s;
+  np.unsure_parts.clear();
+  const Contact c = screen_bodies(a, T_a, b, T_b, test, np, &np.unsure_parts);
+  if (c != Contact::Unsure) {
+    return c == Contact::Certain;
   }
-  for (const CollisionPart& pa : a.parts) {
-    const Pose T_pa = T_a * pa.T_owner_part;
-    for (const CollisionPart& pb : b.parts) {
-      if (parts_collide(pa, T_pa, pb, T_b * pb.T_owner_part, test, np)) {
-        return true;
-      }
-    }
-  }
-  return false;
-}
-
-bool bodies_collide_unsure(const CollisionBody& a, const Pose& T_a, const CollisionBody& b,
-                           const Pose& T_b, const PairTest& test, NarrowPhase& np) {
-  if (a.parts.size() == 1 && b.parts.size() == 1) {
-    return exact_collide(a.parts.front(), T_a * a.parts.front().T_owner_part, b.parts.front(),
-                         T_b * b.parts.front().T_owner_part, np);
-  }
-  return bodies_collide(a, T_a, b, T_b, test, np);
+  // Only the part pairs the cheap tests left open get the exact test.
+  return std::any_of(np.unsure_parts.begin(), np.unsure_parts.end(), [&](const auto& ij) {
+    const CollisionPart& pa = a.parts[ij.first];
+    const CollisionPart& pb = b.parts[ij.second];
+    return exact_collide(pa, T_a * pa.T_owner_part, pb, T_b * pb.T_owner_part, np);
+  });
 }
 
 double parts_distance(const CollisionPart& a, const Pose& T_a, const CollisionPart& b,

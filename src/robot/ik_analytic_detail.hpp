@@ -115,6 +115,32 @@ struct ModelFit {
 [[noreturn]] void throw_no_fit(const KinematicChain& chain, std::string_view family,
                                const std::string& reason);
 
+/// Model angles t_i = s_i q_i - o_i of joint values q, for a family's parameters with
+/// `sign_corrections` s and `offsets` o.
+template <class Parameters>
+[[nodiscard]] std::array<double, 6> model_angles(const Parameters& p,
+                                                 const std::array<double, 6>& q) noexcept {
+  std::array<double, 6> t{};
+  for (std::size_t i = 0; i < 6; ++i) {
+    t[i] = p.sign_corrections[i] * q[i] - p.offsets[i];
+  }
+  return t;
+}
+
+/// Appends the joint values q_i = s_i (t_i + o_i) of model angles t to `out` (unless full).
+template <class Parameters>
+void store_solution(const Parameters& p, const std::array<double, 6>& t, bool degenerate,
+                    AnalyticSolutions& out) noexcept {
+  if (out.count == AnalyticSolutions::kMaxSolutions) {
+    return;
+  }
+  for (std::size_t i = 0; i < 6; ++i) {
+    out.q[out.count][i] = p.sign_corrections[i] * (t[i] + p.offsets[i]);
+  }
+  out.degenerate[out.count] = degenerate;
+  ++out.count;
+}
+
 /// Rotations about the coordinate axes.
 [[nodiscard]] Eigen::Matrix3d rot_x(double t) noexcept;
 [[nodiscard]] Eigen::Matrix3d rot_y(double t) noexcept;

@@ -15,31 +15,13 @@ namespace {
 using detail::AxisLine;
 using detail::kAxisTolerance;
 using detail::kLengthTolerance;
+using detail::model_angles;
 using detail::sign_of;
+using detail::store_solution;
 
 constexpr double kPi = std::numbers::pi;
 // Below this |sin t5| the wrist is singular (axes 4 and 6 coincide).
 constexpr double kWristSingular = 1e-12;
-
-std::array<double, 6> model_angles(const OpwParameters& p, const std::array<double, 6>& q) {
-  std::array<double, 6> t{};
-  for (std::size_t i = 0; i < 6; ++i) {
-    t[i] = p.sign_corrections[i] * q[i] - p.offsets[i];
-  }
-  return t;
-}
-
-void store(const OpwParameters& p, const std::array<double, 6>& t, bool degenerate,
-           AnalyticSolutions& out) noexcept {
-  if (out.count == AnalyticSolutions::kMaxSolutions) {
-    return;
-  }
-  for (std::size_t i = 0; i < 6; ++i) {
-    out.q[out.count][i] = p.sign_corrections[i] * (t[i] + p.offsets[i]);
-  }
-  out.degenerate[out.count] = degenerate;
-  ++out.count;
-}
 
 class OpwSolver final : public detail::AnalyticIkSolver {
  public:
@@ -145,10 +127,10 @@ void opw_inverse(const OpwParameters& p, const Pose& T_model_flange, AnalyticSol
       const double t6 = std::atan2(N(1, 0) - N(0, 1), N(0, 0) + N(1, 1));
       const bool degenerate =
           shoulder_degenerate || elbow_clamped || s_abs < kNearSingular || s5_abs < kNearSingular;
-      store(p, {t1, t2, t3, t4, t5, t6}, degenerate, out);
+      store_solution(p, {t1, t2, t3, t4, t5, t6}, degenerate, out);
       if (!wrist_singular) {
         // Rz(t4 + pi) Ry(-t5) Rz(t6 + pi) is the same rotation.
-        store(p, {t1, t2, t3, t4 + kPi, -t5, t6 + kPi}, degenerate, out);
+        store_solution(p, {t1, t2, t3, t4 + kPi, -t5, t6 + kPi}, degenerate, out);
       }
     }
   }

@@ -14,34 +14,16 @@ namespace {
 
 using detail::AxisLine;
 using detail::kLengthTolerance;
+using detail::model_angles;
 using detail::rot_x;
 using detail::rot_y;
 using detail::rot_z;
 using detail::sign_of;
+using detail::store_solution;
 
 constexpr double kPi = std::numbers::pi;
 // Below this |sin t5| the wrist is singular (axes 4 and 6 parallel).
 constexpr double kWristSingular = 1e-12;
-
-std::array<double, 6> model_angles(const UrParameters& p, const std::array<double, 6>& q) {
-  std::array<double, 6> t{};
-  for (std::size_t i = 0; i < 6; ++i) {
-    t[i] = p.sign_corrections[i] * q[i] - p.offsets[i];
-  }
-  return t;
-}
-
-void store(const UrParameters& p, const std::array<double, 6>& t, bool degenerate,
-           AnalyticSolutions& out) noexcept {
-  if (out.count == AnalyticSolutions::kMaxSolutions) {
-    return;
-  }
-  for (std::size_t i = 0; i < 6; ++i) {
-    out.q[out.count][i] = p.sign_corrections[i] * (t[i] + p.offsets[i]);
-  }
-  out.degenerate[out.count] = degenerate;
-  ++out.count;
-}
 
 // At the wrist singularity (axes 4 and 6 parallel) the arm has a one-parameter self-motion:
 // t2 + t3 + t4 (the direction of axis 5 in the arm plane) is free, and with it the point W1 on
@@ -213,7 +195,7 @@ void ur_inverse(const UrParameters& p, const Pose& T_model_flange, AnalyticSolut
         const double t3 = sign3 * t3_up;
         const double t2 = towards_w1 - sign3 * inner;
         const double t4 = t234 - t2 - t3;
-        store(p, {t1, t2, t3, t4, t5, t6}, degenerate, out);
+        store_solution(p, {t1, t2, t3, t4, t5, t6}, degenerate, out);
       }
     }
   }

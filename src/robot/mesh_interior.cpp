@@ -26,6 +26,36 @@ std::vector<std::uint32_t> welded_indices(const TriangleMesh& mesh) {
   return out;
 }
 
+// Where the line through p along coordinate `axis` crosses triangle abc.
+enum class Crossing { Miss, Hit, Ambiguous };
+
+Crossing line_crossing(const Vector3& a, const Vector3& b, const Vector3& c, const Vector3& p,
+                       int axis, double& at) noexcept {
+  const int u = (axis + 1) % 3;
+  const int v = (axis + 2) % 3;
+  // Signed areas of the projected sub-triangles around (p_u, p_v).
+  const auto area = [&](const Vector3& x, const Vector3& y) {
+    return (x[u] - p[u]) * (y[v] - p[v]) - (x[v] - p[v]) * (y[u] - p[u]);
+  };
+  const double wa = area(b, c);
+  const double wb = area(c, a);
+  const double wc = area(a, b);
+  const double scale = std::abs(wa) + std::abs(wb) + std::abs(wc);
+  if (scale == 0.0) {
+    return Crossing::Miss;  // the triangle projects to a point
+  }
+  const double eps = 1e-12 * scale;
+  const bool all_positive = wa > eps && wb > eps && wc > eps;
+  const bool all_negative = wa < -eps && wb < -eps && wc < -eps;
+  if (all_positive || all_negative) {
+    at = (wa * a[axis] + wb * b[axis] + wc * c[axis]) / (wa + wb + wc);
+    return Crossing::Hit;
+  }
+  const bool outside = (wa < -eps || wb < -eps || wc < -eps) && (wa > eps || wb > eps || wc > eps);
+  // Otherwise on an edge or a vertex, or the triangle is seen edge-on.
+  return outside ? Crossing::Miss : Crossing::Ambiguous;
+}
+
 // Parity of the crossings of the ray p + t e_axis (t > 0) with the triangles; `ambiguous` is set
 // when the ray passes within rounding of a triangle's edge.
 bool ray_parity(const TriangleMesh& mesh, const Vector3& p, int axis, bool& ambiguous) {
@@ -40,34 +70,20 @@ bool ray_parity(const TriangleMesh& mesh, const Vector3& p, int axis, bool& ambi
         p[v] < std::min({a[v], b[v], c[v]}) || p[v] > std::max({a[v], b[v], c[v]})) {
       continue;
     }
-    // Signed areas of the projected sub-triangles around (p_u, p_v).
-    const auto area = [&](const Vector3& x, const Vector3& y) {
-      return (x[u] - p[u]) * (y[v] - p[v]) - (x[v] - p[v]) * (y[u] - p[u]);
-    };
-    const double wa = area(b, c);
-    const double wb = area(c, a);
-    const double wc = area(a, b);
-    const double sum = wa + wb + wc;
-    const double scale = std::abs(wa) + std::abs(wb) + std::abs(wc);
-    if (scale == 0.0) {
-      continue;  // the triangle projects to a point
-    }
-    const double eps = 1e-12 * scale;
-    const bool all_positive = wa > eps && wb > eps && wc > eps;
-    const bool all_negative = wa < -eps && wb < -eps && wc < -eps;
-    if (!all_positive && !all_negative) {
-      const bool outside =
-          (wa < -eps || wb < -eps || wc < -eps) && (wa > eps || wb > eps || wc > eps);
-      if (!outside) {
-        ambiguous = true;  // on an edge or a vertex, or the triangle is seen edge-on
-      }
-      continue;
-    }
-    const double hit = (wa * a[axis] + wb * b[axis] + wc * c[axis]) / sum;
-    if (std::abs(hit - p[axis]) <= 1e-12) {
-      ambiguous = true;
-    } else if (hit > p[axis]) {
-      odd = !odd;
+    double hit = 0.0;
+    switch (line_crossing(a, b, c, p, axis, hit)) {
+      case Crossing::Miss:
+        break;
+      case Crossing::Ambiguous:
+        ambiguous = true;
+        break;
+      case Crossing::Hit:
+        if (std::abs(hit - p[axis]) <= 1e-12) {
+          ambiguous = true;
+        } else if (hit > p[axis]) {
+          odd = !odd;
+        }
+        break;
     }
   }
   return odd;
@@ -284,25 +300,12 @@ InteriorGrid interior_grid(const TriangleMesh& mesh, std::size_t max_cells) {
       bool ambiguous = false;
       for (const std::uint32_t t : columns[j * nx + i]) {
         const auto& tri = mesh.triangles[t];
-        const Vector3& a = mesh.vertices[tri[0]];
-        const Vector3& bb = mesh.vertices[tri[1]];
-        const Vector3& c = mesh.vertices[tri[2]];
-        const auto area = [&](const Vector3& x, const Vector3& y) {
-          return (x.x() - p.x()) * (y.y() - p.y()) - (x.y() - p.y()) * (y.x() - p.x());
-        };
-        const double wa = area(bb, c);
-        const double wb = area(c, a);
-        const double wc = area(a, bb);
-        const double scale = std::abs(wa) + std::abs(wb) + std::abs(wc);
-        if (scale == 0.0) {
-          continue;
-        }
-        const double eps = 1e-12 * scale;
-        const bool positive = wa > eps && wb > eps && wc > eps;
-        const bool negative = wa < -eps && wb < -eps && wc < -eps;
-        if (positive || negative) {
-          crossings.push_back((wa * a.z() + wb * bb.z() + wc * c.z()) / (wa + wb + wc));
-        } else if (!((wa < -eps || wb < -eps || wc < -eps) && (wa > eps || wb > eps || wc > eps))) {
+        double hit = 0.0;
+        const Crossing crossing = line_crossing(mesh.vertices[tri[0]], mesh.vertices[tri[1]],
+                                                mesh.vertices[tri[2]], p, 2, hit);
+        if (crossing == Crossing::Hit) {
+          crossings.push_back(hit);
+        } else if (crossing == Crossing::Ambiguous) {
           ambiguous = true;
         }
       }

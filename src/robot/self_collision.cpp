@@ -92,8 +92,8 @@ bool SelfCollisionChecker::in_collision(const Eigen::Ref<const JointVector>& q,
   }
   for (const std::size_t k : w.unsure) {
     const auto& [a, b] = pairs_[k];
-    if (detail::bodies_collide_unsure(d.links[a], w.T_base_link[a], d.links[b], w.T_base_link[b],
-                                      test, w.narrow_phase)) {
+    if (detail::bodies_collide(d.links[a], w.T_base_link[a], d.links[b], w.T_base_link[b], test,
+                               w.narrow_phase)) {
       return true;
     }
   }
