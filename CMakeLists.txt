@@ -39,45 +39,78 @@ find_package(yaml-cpp REQUIRED)
 find_package(Qhull REQUIRED)
 enable_language(C)  # FindHDF5 probes the C compiler
 find_package(HDF5 REQUIRED COMPONENTS C)
+find_package(nlohmann_json 3 REQUIRED)
 
 if(REULEAUX_ENABLE_CLANG_TIDY)
   find_program(CLANG_TIDY_EXE NAMES clang-tidy REQUIRED)
   set(CMAKE_CXX_CLANG_TIDY ${CLANG_TIDY_EXE})
 endif()
 
-# The library: core (std + Eigen), robot (kinematics, solvers), io (file formats).
-file(GLOB_RECURSE REULEAUX_LIB_SOURCES CONFIGURE_DEPENDS
-     ${PROJECT_SOURCE_DIR}/src/core/*.cpp
-     ${PROJECT_SOURCE_DIR}/src/robot/*.cpp
-     ${PROJECT_SOURCE_DIR}/src/io/*.cpp
-     ${PROJECT_SOURCE_DIR}/src/analysis/*.cpp)
-add_library(reuleaux ${REULEAUX_LIB_SOURCES})
-add_library(reuleaux::reuleaux ALIAS reuleaux)
-target_compile_features(reuleaux PUBLIC cxx_std_20)
-target_include_directories(reuleaux PUBLIC
-  $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>
-  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
-target_link_libraries(reuleaux
-  PUBLIC Eigen3::Eigen
-  PRIVATE urdfdom::urdfdom_model tinyxml2::tinyxml2 Threads::Threads ${CMAKE_DL_LIBS}
-          fcl assimp::assimp yaml-cpp Qhull::qhull_r)
-# HDF5 by its library paths, so that installed static builds need no HDF5 target downstream.
-target_include_directories(reuleaux SYSTEM PRIVATE ${HDF5_C_INCLUDE_DIRS})
-target_compile_definitions(reuleaux PRIVATE ${HDF5_C_DEFINITIONS})
-target_link_libraries(reuleaux PRIVATE ${HDF5_C_LIBRARIES})
-set_target_properties(reuleaux PROPERTIES POSITION_INDEPENDENT_CODE ON)
-reuleaux_target_warnings(reuleaux)
-reuleaux_target_sanitizers(reuleaux)
+# The library, one target per layer. Each layer links only the layers below it, and shared
+# libraries are linked with --no-undefined, so a call that runs the wrong way fails to link:
+#   core (std + Eigen) <- robot (kinematics, solvers, collision) <- io (file formats)
+#                                                                <- analysis (maps, placement)
+#   io + analysis <- pipeline (what the command line, Python and the viewer call) <- cli
+# reuleaux::reuleaux is all of them.
+function(reuleaux_add_layer layer)
+  file(GLOB_RECURSE sources CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/src/${layer}/*.cpp)
+  add_library(reuleaux_${layer} ${sources})
+  add_library(reuleaux::${layer} ALIAS reuleaux_${layer})
+  target_compile_features(reuleaux_${layer} PUBLIC cxx_std_20)
+  target_include_directories(reuleaux_${layer} PUBLIC
+    $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>
+    $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+  set_target_properties(reuleaux_${layer} PROPERTIES POSITION_INDEPENDENT_CODE ON
+                                                     EXPORT_NAME ${layer})
+  if(BUILD_SHARED_LIBS AND NOT REULEAUX_SANITIZERS)
+    target_link_options(reuleaux_${layer} PRIVATE LINKER:--no-undefined)
+  endif()
+  reuleaux_target_warnings(reuleaux_${layer})
+  reuleaux_target_sanitizers(reuleaux_${layer})
+endfunction()
 
-# The command-line tool.
+reuleaux_add_layer(core)
+target_link_libraries(reuleaux_core PUBLIC Eigen3::Eigen PRIVATE Threads::Threads)
+
+reuleaux_add_layer(robot)
+target_link_libraries(reuleaux_robot PUBLIC reuleaux_core
+                      PRIVATE Threads::Threads ${CMAKE_DL_LIBS} fcl Qhull::qhull_r)
+
+reuleaux_add_layer(io)
+target_link_libraries(reuleaux_io PUBLIC reuleaux_robot
+                      PRIVATE urdfdom::urdfdom_model tinyxml2::tinyxml2 assimp::assimp yaml-cpp)
+# HDF5 by its library paths, so that installed static builds need no HDF5 target downstream.
+target_include_directories(reuleaux_io SYSTEM PRIVATE ${HDF5_C_INCLUDE_DIRS})
+target_compile_definitions(reuleaux_io PRIVATE ${HDF5_C_DEFINITIONS})
+target_link_libraries(reuleaux_io PRIVATE ${HDF5_C_LIBRARIES})
+
+reuleaux_add_layer(analysis)
+target_link_libraries(reuleaux_analysis PUBLIC reuleaux_robot PRIVATE Threads::Threads)
+
+reuleaux_add_layer(pipeline)
+target_link_libraries(reuleaux_pipeline PUBLIC reuleaux_io reuleaux_analysis
+                      PRIVATE nlohmann_json::nlohmann_json)
+
+set(REULEAUX_LAYERS reuleaux_core reuleaux_robot reuleaux_io reuleaux_analysis reuleaux_pipeline)
+add_library(reuleaux INTERFACE)
+add_library(reuleaux::reuleaux ALIAS reuleaux)
+target_link_libraries(reuleaux INTERFACE ${REULEAUX_LAYERS})
+
+# The command-line tool: its subcommands as a static library (unit-tested), and main().
 file(GLOB REULEAUX_CLI_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/src/cli/*.cpp)
-add_executable(reuleaux_cli ${REULEAUX_CLI_SOURCES})
+list(FILTER REULEAUX_CLI_SOURCES EXCLUDE REGEX "/main\\.cpp$")
+add_library(reuleaux_cli_lib STATIC ${REULEAUX_CLI_SOURCES})
+target_link_libraries(reuleaux_cli_lib PUBLIC reuleaux::pipeline CLI11::CLI11
+                      nlohmann_json::nlohmann_json)
+reuleaux_target_warnings(reuleaux_cli_lib)
+reuleaux_target_sanitizers(reuleaux_cli_lib)
+add_executable(reuleaux_cli ${PROJECT_SOURCE_DIR}/src/cli/main.cpp)
 set_target_properties(reuleaux_cli PROPERTIES OUTPUT_NAME reuleaux)
-target_link_libraries(reuleaux_cli PRIVATE reuleaux::reuleaux CLI11::CLI11)
+target_link_libraries(reuleaux_cli PRIVATE reuleaux_cli_lib)
 reuleaux_target_warnings(reuleaux_cli)
 reuleaux_target_sanitizers(reuleaux_cli)
 
-install(TARGETS reuleaux EXPORT reuleauxTargets
+install(TARGETS reuleaux ${REULEAUX_LAYERS} EXPORT reuleauxTargets
         ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
         LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
         RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

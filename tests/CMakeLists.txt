@@ -6,7 +6,8 @@ file(GLOB_RECURSE REULEAUX_TEST_SOURCES CONFIGURE_DEPENDS
      ${CMAKE_CURRENT_SOURCE_DIR}/core/*.cpp
      ${CMAKE_CURRENT_SOURCE_DIR}/robot/*.cpp
      ${CMAKE_CURRENT_SOURCE_DIR}/io/*.cpp
-     ${CMAKE_CURRENT_SOURCE_DIR}/analysis/*.cpp)
+     ${CMAKE_CURRENT_SOURCE_DIR}/analysis/*.cpp
+     ${CMAKE_CURRENT_SOURCE_DIR}/pipeline/*.cpp)
 # Stand-in IKFast solver libraries for the IKFast plugin tests (built below, not into the tests).
 list(FILTER REULEAUX_TEST_SOURCES EXCLUDE REGEX "ikfast_test_solver\\.cpp$")
 add_executable(reuleaux_tests ${REULEAUX_TEST_SOURCES} ${CMAKE_CURRENT_SOURCE_DIR}/support/test_support.cpp ${CMAKE_CURRENT_SOURCE_DIR}/support/planar.cpp ${CMAKE_CURRENT_SOURCE_DIR}/support/positioner.cpp)
@@ -49,8 +50,8 @@ target_compile_definitions(ikfast_test_solver_broken PRIVATE REULEAUX_TEST_IKFAS
 reuleaux_target_sanitizers(reuleaux_tests)
 gtest_discover_tests(reuleaux_tests DISCOVERY_TIMEOUT 60)
 
-# The core layer must not depend on file formats, collision or parsing libraries.
-add_test(NAME layering.core_includes_nothing_outside
+# Each layer includes only the layers below it.
+add_test(NAME layering.includes_follow_the_layers
          COMMAND ${CMAKE_COMMAND} -DROOT=${PROJECT_SOURCE_DIR} -P ${CMAKE_CURRENT_SOURCE_DIR}/check_layering.cmake)
 
 add_subdirectory(cli)

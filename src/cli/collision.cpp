@@ -1,13 +1,12 @@
 // SPDX-License-Identifier: BSD-3-Clause
 // reuleaux collision analyse: the allowed-collision matrix of a robot, written as YAML.
 
-#include "reuleaux/core/error.hpp"
-#include "reuleaux/io/acm_file.hpp"
-#include "reuleaux/io/mesh_loader.hpp"
-#include "reuleaux/robot/collision_analysis.hpp"
+#include "reuleaux/pipeline/collision_analysis.hpp"
 
 #include "commands.hpp"
-#include "robot_args.hpp"
+#include "format.hpp"
+#include "json.hpp"
+#include "options.hpp"
 
 #include <iostream>
 #include <memory>
@@ -22,36 +21,44 @@ struct AnalyseArgs {
   std::uint64_t seed = 1;
   std::size_t threads = 0;
   bool hulls = false;
+  bool json = false;
 };
 
 int run_analyse(const AnalyseArgs& args) {
-  const LoadedRobot robot = load_robot(args.robot);
-  for (const std::string& w : robot.warnings) {
-    std::cerr << "warning: " << w << '\n';
-  }
-  const RobotModel& model = robot.model;
-  const CollisionModel collision(model, io::load_collision_meshes(model));
-  AllowedCollisionMatrix start;
-  start.link_count = model.links().size();
-  if (robot.srdf) {
-    apply_srdf(start, *robot.srdf, model);
-  }
+  const auto robot = pipeline::load_robot(robot_request(args.robot));
+  print_warnings(robot->warnings);
   CollisionAnalysisOptions options;
   options.samples = args.samples;
   options.always_samples = std::min<std::size_t>(1000, args.samples);
   options.seed = args.seed;
   options.threads = args.threads;
   options.mesh_test = args.hulls ? MeshTest::ConvexPieces : MeshTest::Exact;
-  const CollisionAnalysisResult result = analyse_self_collisions(model, collision, start, options);
-  io::save_acm(args.output, result.acm, model, {args.samples, args.seed});
-
-  std::cout << model.name() << ": " << result.acm.disabled.size() << " pairs disabled ("
-            << start.disabled.size() << " from the SRDF, " << result.adjacent << " adjacent, "
-            << result.default_state << " in collision by default, " << result.always
-            << " always in collision, " << result.never << " never in collision in " << args.samples
-            << " samples), " << result.checked << " pairs checked\n"
-            << "written: " << args.output << '\n';
-  return 0;
+  const pipeline::CollisionAnalysisRun run =
+      pipeline::analyse_collisions(*robot, options, args.output);
+  const CollisionAnalysisResult& r = run.result;
+  if (args.json) {
+    Json j;
+    j["robot"] = robot->model.name();
+    j["output"] = args.output;
+    j["samples"] = args.samples;
+    j["seed"] = args.seed;
+    j["disabled_pairs"] = r.acm.disabled.size();
+    j["from_srdf"] = run.srdf_pairs;
+    j["adjacent"] = r.adjacent;
+    j["default_state"] = r.default_state;
+    j["always"] = r.always;
+    j["never"] = r.never;
+    j["checked_pairs"] = r.checked;
+    std::cout << j.dump(2) << '\n';
+    return kExitOk;
+  }
+  std::cout << robot->model.name() << ": " << r.acm.disabled.size() << " pairs disabled ("
+            << run.srdf_pairs << " from the SRDF, " << r.adjacent << " adjacent, "
+            << r.default_state << " in collision by default, " << r.always
+            << " always in collision, " << r.never << " never in collision in "
+            << count(args.samples, "sample") << "), " << count(r.checked, "pair")
+            << " checked\nwritten: " << args.output << '\n';
+  return kExitOk;
 }
 
 }  // namespace
@@ -65,21 +72,18 @@ void add_collision_command(CLI::App& app, Action& run) {
       "Find the link pairs that need no collision check (adjacent, never or always "
       "colliding) and write them as an allowed-collision file");
   analyse->alias("analyze");
-  analyse->add_option("robot", args->robot.urdf, "Robot description (URDF)")->required();
-  analyse->add_option("--srdf", args->robot.srdf,
-                      "Semantic description (SRDF): its collision pairs are taken as given");
-  analyse->add_option("--package-path", args->robot.package_paths,
-                      "Folder searched for package:// URIs (repeatable; ROS_PACKAGE_PATH is "
-                      "appended)");
+  add_robot_options(*analyse, args->robot, RobotPositional::Allowed);
   analyse->add_option("-o,--output", args->output, "Allowed-collision file to write (YAML)")
       ->required();
   analyse->add_option("--samples", args->samples, "Random configurations sampled")
       ->check(CLI::PositiveNumber);
   analyse->add_option("--seed", args->seed, "Seed of the random configurations");
-  analyse->add_option("--threads", args->threads, "Threads (0: all cores)");
+  analyse->add_option("--threads", args->threads, "Worker threads (0: all cores)");
   analyse->add_flag(
       "--hulls", args->hulls,
       "Decide on convex pieces of the meshes instead of the meshes (faster, conservative)");
+  analyse->add_flag("--json", args->json, "Print JSON (schema in docs/json.md)");
+  set_house_style(*analyse);
   analyse->callback([&run, args] { run = [args] { return run_analyse(*args); }; });
 }
 

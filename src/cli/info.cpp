@@ -1,14 +1,15 @@
 // SPDX-License-Identifier: BSD-3-Clause
 // reuleaux info: the robot's chain, joints, limits and reach.
 
+#include "reuleaux/pipeline/robot.hpp"
 #include "reuleaux/robot/ik_factory.hpp"
 #include "reuleaux/robot/kinematic_chain.hpp"
 
 #include "commands.hpp"
-#include "robot_args.hpp"
+#include "format.hpp"
+#include "json.hpp"
+#include "options.hpp"
 
-#include <cmath>
-#include <cstdio>
 #include <iostream>
 #include <memory>
 #include <numbers>
@@ -16,19 +17,30 @@
 namespace reuleaux::cli {
 namespace {
 
-std::string format(const char* fmt, double a, double b) {
-  char buffer[64];
-  std::snprintf(buffer, sizeof buffer, fmt, a, b);
-  return buffer;
+struct InfoArgs {
+  RobotArgs robot;
+  bool json = false;
+};
+
+std::string limits_text(const ChainJoint& cj, JointType type) {
+  if (type == JointType::Prismatic) {
+    return "[" + format_fixed(cj.lower, 4) + ", " + format_fixed(cj.upper, 4) + "] m";
+  }
+  const double deg = 180.0 / std::numbers::pi;
+  std::string s = "[" + format_fixed(cj.lower, 4) + ", " + format_fixed(cj.upper, 4) + "] rad = [" +
+                  format_fixed(cj.lower * deg, 1) + ", " + format_fixed(cj.upper * deg, 1) +
+                  "] deg";
+  if (type == JointType::Continuous) {
+    s += " (continuous)";
+  }
+  return s;
 }
 
-int run_info(const RobotArgs& args) {
-  const LoadedRobot robot = load_robot(args);
-  for (const std::string& w : robot.warnings) {
-    std::cerr << "warning: " << w << '\n';
-  }
-  const KinematicChain chain(robot.model, robot.chain_options);
-  const RobotModel& model = robot.model;
+int run_info(const InfoArgs& args) {
+  const auto robot = pipeline::load_robot(robot_request(args.robot));
+  print_warnings(robot->warnings);
+  const KinematicChain chain(robot->model, robot->chain_options);
+  const RobotModel& model = robot->model;
 
   std::size_t movable = 0;
   std::size_t collision_shapes = 0;
@@ -38,65 +50,99 @@ int run_info(const RobotArgs& args) {
   for (const Link& l : model.links()) {
     collision_shapes += l.collision.size();
   }
-  std::cout << "robot:        " << model.name() << " (" << model.source() << ")\n"
-            << "tree:         " << model.links().size() << " links, " << model.joints().size()
-            << " joints (" << movable << " movable), " << collision_shapes
-            << " collision shapes, root '" << model.links()[model.root_link()].name << "'\n"
-            << "chain:        " << chain.base_link() << " -> " << chain.tip_link() << " ("
-            << chain.dof() << " DOF; " << robot.chain_origin << ")\n";
-  const Pose& tool = chain.tool_offset();
-  if (tool.isApprox(Pose::Identity())) {
-    std::cout << "tool offset:  none\n";
-  } else {
-    const Eigen::Quaterniond q(tool.linear());
-    std::cout << "tool offset:  xyz " << tool.translation().transpose() << " m, quaternion xyzw "
-              << q.x() << ' ' << q.y() << ' ' << q.z() << ' ' << q.w() << '\n';
-  }
-  std::cout << "reach radius: "
-            << format("%.3f m (upper bound: sum of offsets along the chain)", chain.reach_radius(),
-                      0.0)
-            << '\n';
-  std::cout << "joints:\n";
-  for (std::size_t i = 0; i < chain.dof(); ++i) {
-    const ChainJoint& cj = chain.joints()[i];
-    const Joint& j = model.joints()[cj.model_joint];
-    std::cout << "  " << i + 1 << "  " << j.name << "  " << to_string(j.type) << "  ";
-    if (j.type == JointType::Prismatic) {
-      std::cout << format("[%.4f, %.4f] m", cj.lower, cj.upper);
-    } else {
-      const double deg = 180.0 / std::numbers::pi;
-      std::cout << format("[%.4f, %.4f] rad", cj.lower, cj.upper)
-                << format(" = [%.1f, %.1f] deg", cj.lower * deg, cj.upper * deg);
-      if (j.type == JointType::Continuous) {
-        std::cout << " (continuous)";
-      }
-    }
-    std::cout << '\n';
-  }
-  std::cout << "IK solvers:\n";
   std::string chosen = "numeric";
-  for (const auto& [family, fit] : analytic_fits(chain)) {
-    std::cout << "  " << family << ": " << (fit.fits ? "fits (closed form)" : fit.reason) << '\n';
+  const auto fits = analytic_fits(chain);
+  for (const auto& [family, fit] : fits) {
     if (fit.fits && chosen == "numeric") {
       chosen = family;
     }
   }
+
+  if (args.json) {
+    Json j;
+    j["robot"] = model.name();
+    j["source"] = model.source();
+    j["links"] = model.links().size();
+    j["joints"] = model.joints().size();
+    j["movable_joints"] = movable;
+    j["collision_shapes"] = collision_shapes;
+    j["root_link"] = model.links()[model.root_link()].name;
+    j["chain"] = {{"base_link", chain.base_link()},
+                  {"tip_link", chain.tip_link()},
+                  {"dof", chain.dof()},
+                  {"origin", robot->chain_origin}};
+    j["tool_offset"] = pose_json(chain.tool_offset());
+    j["reach_radius_m"] = chain.reach_radius();
+    Json joints = Json::array();
+    for (const ChainJoint& cj : chain.joints()) {
+      const Joint& mj = model.joints()[cj.model_joint];
+      joints.push_back({{"name", mj.name},
+                        {"type", std::string(to_string(mj.type))},
+                        {"lower", cj.lower},
+                        {"upper", cj.upper}});
+    }
+    j["chain_joints"] = joints;
+    Json families = Json::array();
+    for (const auto& [family, fit] : fits) {
+      families.push_back({{"family", family}, {"fits", fit.fits}, {"reason", fit.reason}});
+    }
+    j["ik"] = {{"analytic", families}, {"auto", chosen}};
+    if (robot->srdf) {
+      j["srdf"] = {{"groups", robot->srdf->groups.size()},
+                   {"disabled_collision_pairs", robot->srdf->disabled_collisions.size()},
+                   {"end_effectors", robot->srdf->end_effectors.size()}};
+    } else {
+      j["srdf"] = nullptr;
+    }
+    j["warnings"] = robot->warnings;
+    std::cout << j.dump(2) << '\n';
+    return kExitOk;
+  }
+
+  std::cout << "robot:        " << model.name() << " (" << model.source() << ")\n"
+            << "tree:         " << count(model.links().size(), "link") << ", "
+            << count(model.joints().size(), "joint") << " (" << movable << " movable), "
+            << count(collision_shapes, "collision shape") << ", root '"
+            << model.links()[model.root_link()].name << "'\n"
+            << "chain:        " << chain.base_link() << " -> " << chain.tip_link() << " ("
+            << chain.dof() << " DOF; " << robot->chain_origin << ")\n";
+  const Pose& tool = chain.tool_offset();
+  if (tool.isApprox(Pose::Identity())) {
+    std::cout << "tool offset:  none\n";
+  } else {
+    std::cout << "tool offset:  " << pose_text(tool) << '\n';
+  }
+  std::cout << "reach radius: " << format_fixed(chain.reach_radius(), 3)
+            << " m (upper bound: sum of offsets along the chain)\n"
+            << "joints:\n";
+  for (std::size_t i = 0; i < chain.dof(); ++i) {
+    const ChainJoint& cj = chain.joints()[i];
+    const Joint& j = model.joints()[cj.model_joint];
+    std::cout << "  " << i + 1 << "  " << j.name << "  " << to_string(j.type) << "  "
+              << limits_text(cj, j.type) << '\n';
+  }
+  std::cout << "IK solvers:\n";
+  for (const auto& [family, fit] : fits) {
+    std::cout << "  " << family << ": " << (fit.fits ? "fits (closed form)" : fit.reason) << '\n';
+  }
   std::cout << "  numeric: fits any chain (damped least squares with restarts)\n"
             << "  --ik auto uses: " << chosen << '\n';
-  if (robot.srdf) {
-    std::cout << "srdf:         " << robot.srdf->groups.size() << " groups, "
-              << robot.srdf->disabled_collisions.size() << " disabled collision pairs, "
-              << robot.srdf->end_effectors.size() << " end effectors\n";
+  if (robot->srdf) {
+    std::cout << "srdf:         " << count(robot->srdf->groups.size(), "group") << ", "
+              << count(robot->srdf->disabled_collisions.size(), "disabled collision pair") << ", "
+              << count(robot->srdf->end_effectors.size(), "end effector") << '\n';
   }
-  return 0;
+  return kExitOk;
 }
 
 }  // namespace
 
 void add_info_command(CLI::App& app, Action& run) {
-  auto args = std::make_shared<RobotArgs>();
+  auto args = std::make_shared<InfoArgs>();
   CLI::App* sub = app.add_subcommand("info", "Print a robot's chain, joints, limits and reach");
-  add_robot_options(*sub, *args);
+  add_robot_options(*sub, args->robot, RobotPositional::Allowed);
+  sub->add_flag("--json", args->json, "Print JSON (schema in docs/json.md)");
+  set_house_style(*sub);
   sub->callback([&run, args] { run = [args] { return run_info(*args); }; });
 }
 

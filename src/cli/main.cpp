@@ -4,6 +4,7 @@
 #include "reuleaux/core/error.hpp"
 
 #include "commands.hpp"
+#include "options.hpp"
 #include <CLI/CLI.hpp>
 
 #include <exception>
@@ -13,6 +14,7 @@ int main(int argc, char** argv) {
   CLI::App app{"reuleaux: reachability maps and robot base placement from a URDF"};
   app.require_subcommand(1);
   app.set_version_flag("--version", "reuleaux 0.1.0");
+  app.footer(reuleaux::cli::kExitStatusHelp);
   reuleaux::cli::Action run;
   reuleaux::cli::add_info_command(app, run);
   reuleaux::cli::add_ik_command(app, run);
@@ -22,14 +24,15 @@ int main(int argc, char** argv) {
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
-    return app.exit(e);
+    // --help and --version exit 0; every malformed command line exits 1, as other errors do.
+    return app.exit(e) == 0 ? reuleaux::cli::kExitOk : reuleaux::cli::kExitError;
   }
   try {
-    return run ? run() : 0;
+    return run ? run() : reuleaux::cli::kExitOk;
   } catch (const reuleaux::Error& e) {
     std::cerr << "error: " << e.what() << '\n';
   } catch (const std::exception& e) {
     std::cerr << "error: " << e.what() << '\n';
   }
-  return 1;
+  return reuleaux::cli::kExitError;
 }

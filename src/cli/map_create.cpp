@@ -1,10 +1,8 @@
 // SPDX-License-Identifier: BSD-3-Clause
 // reuleaux map create: build a reachability map from a URDF.
 
-#include "reuleaux/io/map_file.hpp"
-
 #include "map_commands.hpp"
-#include "map_common.hpp"
+#include "map_options.hpp"
 
 #include <iostream>
 #include <memory>
@@ -18,18 +16,14 @@ struct CreateArgs {
 };
 
 int run_create(const CreateArgs& args) {
-  RobotSetup setup = load_robot_setup(args.build.robot);
-  const std::optional<ReachabilityMap> map = build_map(args.build, setup, args.output);
+  const std::optional<ReachabilityMap> map = build_map(args.build, args.output);
   if (!map) {
-    return 130;  // interrupted; the checkpoint is on disk
+    return kExitInterrupted;  // the checkpoint is on disk
   }
-  io::save_map(*map, args.output);
-  std::error_code ec;
-  std::filesystem::remove(checkpoint_path(args.output), ec);
   std::cout << "wrote " << args.output << ": " << map->spheres.size() << " spheres, "
             << map->poses.size() << " poses\n"
             << histogram_text(*map);
-  return 0;
+  return kExitOk;
 }
 
 }  // namespace
@@ -41,6 +35,7 @@ void add_map_create(CLI::App& map, Action& run) {
   sub->add_option("-o,--output", args->output,
                   "Output file (HDF5), e.g. robot_r0.08_reachability.h5")
       ->required();
+  set_house_style(*sub);
   sub->callback([&run, args] { run = [args] { return run_create(*args); }; });
 }
 

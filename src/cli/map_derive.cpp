@@ -2,12 +2,12 @@
 // reuleaux map inverse / map capability: maps derived from a reachability map.
 
 #include "reuleaux/core/capability_map.hpp"
-#include "reuleaux/core/error.hpp"
 #include "reuleaux/core/inverse_reachability.hpp"
 #include "reuleaux/io/map_file.hpp"
+#include "reuleaux/pipeline/map_analysis.hpp"
 
 #include "map_commands.hpp"
-#include "map_common.hpp"
+#include "map_options.hpp"
 
 #include <fstream>
 #include <iostream>
@@ -32,7 +32,7 @@ int run_inverse(const InverseArgs& args) {
   io::save_map(inverse, args.output);
   std::cout << "wrote " << args.output << ": " << inverse.spheres.size() << " spheres, "
             << inverse.poses.size() << " poses\n";
-  return 0;
+  return kExitOk;
 }
 
 struct CapabilityArgs {
@@ -56,30 +56,22 @@ int run_capability(const CapabilityArgs& args) {
   if (is_hdf5(input)) {
     map = io::load_map(input);
   } else {
-    RobotSetup setup = load_robot_setup(args.build.robot);
-    map = build_map(args.build, setup, args.output);
+    map = build_map(args.build, args.output, false);
     if (!map) {
-      return 130;
+      return kExitInterrupted;
     }
   }
-  if (map->metadata.sampling.empty()) {
-    throw Error(input +
-                ": the map does not record its pose sampling, which a capability map needs");
-  }
-  const SphereOffsets offsets = sphere_offsets(parse_sampling(map->metadata.sampling));
   CapabilityOptions options;
   options.sphere_fraction = args.sphere_fraction;
-  const CapabilityMap cap = make_capability_map(*map, offsets, options);
+  const CapabilityMap cap = pipeline::capability_of(*map, options, input);
   io::save_capability_map(cap, args.output);
-  std::error_code ec;
-  std::filesystem::remove(checkpoint_path(args.output), ec);
   std::size_t cones = 0;
   for (const CapabilityShape& s : cap.shapes) {
     cones += s.type == CapabilityType::Cone ? 1U : 0U;
   }
   std::cout << "wrote " << args.output << ": " << cap.shapes.size() << " shapes (" << cones
             << " cones, " << cap.shapes.size() - cones << " spheres)\n";
-  return 0;
+  return kExitOk;
 }
 
 }  // namespace
@@ -89,6 +81,7 @@ void add_map_inverse(CLI::App& map, Action& run) {
   CLI::App* sub = map.add_subcommand("inverse", "Invert a reachability map (paper section IV)");
   sub->add_option("map", args->input, "Reachability map (HDF5)")->required();
   sub->add_option("-o,--output", args->output, "Output file (HDF5)")->required();
+  set_house_style(*sub);
   sub->callback([&run, args] { run = [args] { return run_inverse(*args); }; });
 }
 
@@ -101,8 +94,8 @@ void add_map_capability(CLI::App& map, Action& run) {
   add_map_build_options(*sub, args->build);
   sub->add_option("-o,--output", args->output, "Output file (HDF5)")->required();
   sub->add_option("--sphere-fraction", args->sphere_fraction,
-                  "Reachable fraction of directions at which a voxel becomes a sphere")
-      ->capture_default_str();
+                  "Reachable fraction of directions at which a voxel becomes a sphere");
+  set_house_style(*sub);
   sub->callback([&run, args] { run = [args] { return run_capability(*args); }; });
 }
 

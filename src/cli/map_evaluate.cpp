@@ -1,14 +1,15 @@
 // SPDX-License-Identifier: BSD-3-Clause
 // reuleaux map evaluate: a map's predictions against exact IK on random poses.
 
-#include "reuleaux/analysis/map_evaluation.hpp"
 #include "reuleaux/io/map_file.hpp"
+#include "reuleaux/pipeline/map_analysis.hpp"
 
+#include "format.hpp"
+#include "json.hpp"
 #include "map_commands.hpp"
-#include "map_common.hpp"
+#include "map_options.hpp"
 
 #include <chrono>
-#include <iomanip>
 #include <iostream>
 #include <memory>
 
@@ -18,34 +19,62 @@ namespace {
 struct EvaluateArgs {
   std::string file;
   RobotArgs robot;
-  std::string ik = "auto";
-  bool no_collision = false;
+  SolverArgs solver;
   std::size_t samples = 100000;
   std::uint64_t seed = 1;
   std::size_t threads = 0;
+  bool json = false;
 };
 
 int run_evaluate(const EvaluateArgs& args) {
   const ReachabilityMap map = io::load_map(args.file);
-  const RobotSetup setup = setup_robot_for_map(args.robot, map, args.ik, args.no_collision);
+  std::vector<std::string> notes;
+  const auto arm = pipeline::make_arm_for_map(robot_request(args.robot), map.metadata,
+                                              arm_options(args.solver), notes);
+  print_warnings(arm->robot().warnings);
+  print_warnings(notes);
   EvaluationOptions options;
   options.samples = args.samples;
   options.seed = args.seed;
   options.threads = args.threads;
-  options.validator = setup.validator.get();
   const auto t0 = std::chrono::steady_clock::now();
-  const EvaluationResult r = evaluate_map(map, *setup.chain, *setup.solver, options);
+  const EvaluationResult r = pipeline::evaluate_accuracy(*arm, map, options);
   const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  std::cout << std::fixed << std::setprecision(4) << "samples:        " << r.total()
-            << " random poses, positions in [" << r.box_min.transpose() << "] .. ["
-            << r.box_max.transpose() << "] m, orientations uniform\n"
-            << "exact answer:   IK " << setup.solver->name() << ", collision " << setup.collision
+  if (args.json) {
+    Json j;
+    j["file"] = args.file;
+    j["samples"] = r.total();
+    j["seed"] = args.seed;
+    j["box_min"] = {r.box_min.x(), r.box_min.y(), r.box_min.z()};
+    j["box_max"] = {r.box_max.x(), r.box_max.y(), r.box_max.z()};
+    j["solver"] = std::string(arm->solver().name());
+    j["collision"] = arm->collision();
+    j["true_positive"] = r.true_positive;
+    j["false_positive"] = r.false_positive;
+    j["true_negative"] = r.true_negative;
+    j["false_negative"] = r.false_negative;
+    j["accuracy"] = r.accuracy();
+    j["precision"] = r.precision();
+    j["recall"] = r.recall();
+    j["false_positive_rate"] = r.false_positive_rate();
+    j["seconds"] = s;
+    std::cout << j.dump(2) << '\n';
+    return kExitOk;
+  }
+  const auto box = [](const Vector3& v) {
+    return format_number(v.x(), 4) + " " + format_number(v.y(), 4) + " " + format_number(v.z(), 4);
+  };
+  std::cout << "samples:        " << r.total() << " random poses, positions in [" << box(r.box_min)
+            << "] .. [" << box(r.box_max) << "] m, orientations uniform\n"
+            << "exact answer:   IK " << arm->solver().name() << ", collision " << arm->collision()
             << "\nconfusion:      TP " << r.true_positive << "  FP " << r.false_positive << "  TN "
             << r.true_negative << "  FN " << r.false_negative
-            << "\naccuracy:       " << r.accuracy() << "\nprecision:      " << r.precision()
-            << "\nrecall:         " << r.recall() << "\nfalse pos rate: " << r.false_positive_rate()
-            << "\ntime:           " << std::setprecision(2) << s << " s\n";
-  return 0;
+            << "\naccuracy:       " << format_fixed(r.accuracy(), 4)
+            << "\nprecision:      " << format_fixed(r.precision(), 4)
+            << "\nrecall:         " << format_fixed(r.recall(), 4)
+            << "\nfalse pos rate: " << format_fixed(r.false_positive_rate(), 4)
+            << "\ntime:           " << format_fixed(s, 2) << " s\n";
+  return kExitOk;
 }
 
 }  // namespace
@@ -55,12 +84,13 @@ void add_map_evaluate(CLI::App& map, Action& run) {
   CLI::App* sub = map.add_subcommand(
       "evaluate", "Accuracy, precision, recall and false-positive rate of a map against exact IK");
   sub->add_option("file", args->file, "Reachability map (HDF5)")->required();
-  sub->add_option("robot", args->robot.urdf, "Robot description (URDF)")->required();
-  add_chain_options(*sub, args->robot);
-  add_solver_options(*sub, args->ik, args->no_collision);
-  sub->add_option("--samples", args->samples, "Random poses")->capture_default_str();
-  sub->add_option("--seed", args->seed, "Random seed")->capture_default_str();
+  add_robot_options(*sub, args->robot, RobotPositional::Allowed);
+  add_solver_options(*sub, args->solver);
+  sub->add_option("--samples", args->samples, "Random poses")->check(CLI::PositiveNumber);
+  sub->add_option("--seed", args->seed, "Random seed");
   sub->add_option("--threads", args->threads, "Worker threads (0: all cores)");
+  sub->add_flag("--json", args->json, "Print JSON (schema in docs/json.md)");
+  set_house_style(*sub);
   sub->callback([&run, args] { run = [args] { return run_evaluate(*args); }; });
 }
 

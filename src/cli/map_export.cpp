@@ -4,8 +4,10 @@
 #include "reuleaux/core/error.hpp"
 #include "reuleaux/io/map_file.hpp"
 
+#include "json.hpp"
 #include "map_commands.hpp"
-#include "map_common.hpp"
+#include "options.hpp"
+#include "output.hpp"
 
 #include <array>
 #include <iomanip>
@@ -27,23 +29,6 @@ constexpr std::array<const char*, 5> kClass{"red", "yellow", "green", "sky_blue"
 // The paper's colours for the classes, as 8-bit RGB.
 constexpr std::array<std::array<int, 3>, 5> kRgb{
     {{255, 0, 0}, {255, 255, 0}, {0, 255, 0}, {135, 206, 235}, {0, 0, 255}}};
-
-std::string json_string(const std::string& s) {
-  std::ostringstream out;
-  out << '"';
-  for (const char c : s) {
-    if (c == '"' || c == '\\') {
-      out << '\\' << c;
-    } else if (static_cast<unsigned char>(c) < 0x20) {
-      out << "\\u" << std::hex << std::setw(4) << std::setfill('0') << static_cast<int>(c)
-          << std::dec << std::setfill(' ');
-    } else {
-      out << c;
-    }
-  }
-  out << '"';
-  return out.str();
-}
 
 std::string csv(const ReachabilityMap& map, bool poses) {
   std::ostringstream s;
@@ -84,41 +69,36 @@ std::string ply(const ReachabilityMap& map) {
 }
 
 std::string json(const ReachabilityMap& map, bool poses) {
-  std::ostringstream s;
-  s << std::setprecision(9);
   const MapMetadata& m = map.metadata;
-  s << "{\n  \"kind\": "
-    << json_string(map.kind == MapKind::Reachability ? "reachability" : "inverse_reachability")
-    << ",\n  \"resolution\": " << map.resolution_m
-    << ",\n  \"metadata\": {\"robot\": " << json_string(m.robot_name)
-    << ", \"urdf_sha256\": " << json_string(m.urdf_sha256)
-    << ", \"base_link\": " << json_string(m.base_link)
-    << ", \"tip_link\": " << json_string(m.tip_link)
-    << ", \"sampling\": " << json_string(m.sampling) << ", \"solver\": " << json_string(m.solver)
-    << ", \"collision\": " << json_string(m.collision) << ", \"region\": " << json_string(m.region)
-    << ", \"tool_version\": " << json_string(m.tool_version) << "},\n  \"spheres\": [";
-  for (std::size_t i = 0; i < map.spheres.size(); ++i) {
-    const MapSphere& sp = map.spheres[i];
-    s << (i == 0 ? "\n" : ",\n") << "    {\"centre\": [" << sp.centre.x() << ", " << sp.centre.y()
-      << ", " << sp.centre.z() << "], \"d\": " << sp.reachability_index()
-      << ", \"sampled\": " << sp.sampled << ", \"reachable\": " << sp.reachable << '}';
+  Json j;
+  j["kind"] = map.kind == MapKind::Reachability ? "reachability" : "inverse_reachability";
+  j["resolution_m"] = map.resolution_m;
+  j["metadata"] = {
+      {"robot", m.robot_name},    {"urdf_sha256", m.urdf_sha256}, {"base_link", m.base_link},
+      {"tip_link", m.tip_link},   {"sampling", m.sampling},       {"solver", m.solver},
+      {"collision", m.collision}, {"region", m.region},           {"tool_version", m.tool_version}};
+  Json spheres = Json::array();
+  for (const MapSphere& sp : map.spheres) {
+    spheres.push_back({{"centre", {sp.centre.x(), sp.centre.y(), sp.centre.z()}},
+                       {"d", sp.reachability_index()},
+                       {"sampled", sp.sampled},
+                       {"reachable", sp.reachable}});
   }
-  s << "\n  ]";
+  j["spheres"] = std::move(spheres);
   if (poses) {
-    s << ",\n  \"poses\": [";
-    for (std::size_t i = 0; i < map.poses.size(); ++i) {
-      const MapPose& p = map.poses[i];
+    Json list = Json::array();
+    for (const MapPose& p : map.poses) {
       const auto& q = p.orientation;
-      s << (i == 0 ? "\n" : ",\n") << "    {\"sphere\": " << p.sphere
-        << ", \"sample\": " << p.sample << ", \"position\": [" << p.position.x() << ", "
-        << p.position.y() << ", " << p.position.z() << "], \"quaternion_xyzw\": [" << q.x() << ", "
-        << q.y() << ", " << q.z() << ", " << q.w() << "], \"solutions\": " << p.solution_count
-        << ", \"manipulability\": " << p.manipulability << '}';
+      list.push_back({{"sphere", p.sphere},
+                      {"sample", p.sample},
+                      {"position", {p.position.x(), p.position.y(), p.position.z()}},
+                      {"orientation_xyzw", {q.x(), q.y(), q.z(), q.w()}},
+                      {"solutions", p.solution_count},
+                      {"manipulability", p.manipulability}});
     }
-    s << "\n  ]";
+    j["poses"] = std::move(list);
   }
-  s << "\n}\n";
-  return s.str();
+  return j.dump(2) + "\n";
 }
 
 int run_export(const ExportArgs& args) {
@@ -138,7 +118,7 @@ int run_export(const ExportArgs& args) {
   std::cout << "wrote " << args.output << " ("
             << (args.poses ? map.poses.size() : map.spheres.size())
             << (args.poses ? " poses" : " spheres") << ")\n";
-  return 0;
+  return kExitOk;
 }
 
 }  // namespace
@@ -153,6 +133,7 @@ void add_map_export(CLI::App& map, Action& run) {
       ->check(CLI::IsMember({"csv", "ply", "json"}));
   sub->add_option("-o,--output", args->output, "Output file")->required();
   sub->add_flag("--poses", args->poses, "Export the poses instead of the spheres (CSV, JSON)");
+  set_house_style(*sub);
   sub->callback([&run, args] { run = [args] { return run_export(*args); }; });
 }
 

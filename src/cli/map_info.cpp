@@ -1,10 +1,13 @@
 // SPDX-License-Identifier: BSD-3-Clause
 // reuleaux map info: counts, D histogram and metadata of a map file.
 
+#include "reuleaux/core/map_lookup.hpp"
 #include "reuleaux/io/map_file.hpp"
 
+#include "format.hpp"
+#include "json.hpp"
 #include "map_commands.hpp"
-#include "map_common.hpp"
+#include "map_options.hpp"
 
 #include <iomanip>
 #include <iostream>
@@ -13,6 +16,25 @@
 
 namespace reuleaux::cli {
 namespace {
+
+struct InfoArgs {
+  std::string file;
+  bool json = false;
+};
+
+Json metadata_json(const MapMetadata& m) {
+  return Json{{"robot", m.robot_name},
+              {"urdf_sha256", m.urdf_sha256},
+              {"base_link", m.base_link},
+              {"tip_link", m.tip_link},
+              {"joint_names", m.joint_names},
+              {"tool_offset", pose_json(m.T_tip_tool)},
+              {"sampling", m.sampling},
+              {"region", m.region},
+              {"solver", m.solver},
+              {"collision", m.collision},
+              {"tool_version", m.tool_version}};
+}
 
 void print_metadata(const MapMetadata& m) {
   const auto line = [](const char* key, const std::string& value) {
@@ -26,12 +48,7 @@ void print_metadata(const MapMetadata& m) {
     joints += (joints.empty() ? "" : " ") + j;
   }
   line("joints", joints);
-  const Vector3 t = m.T_tip_tool.translation();
-  const Eigen::Quaterniond q(m.T_tip_tool.linear());
-  std::ostringstream tool;
-  tool << "xyz " << t.x() << ' ' << t.y() << ' ' << t.z() << ", quaternion xyzw " << q.x() << ' '
-       << q.y() << ' ' << q.z() << ' ' << q.w();
-  line("tool", tool.str());
+  line("tool", pose_text(m.T_tip_tool));
   line("sampling", m.sampling);
   line("region", m.region);
   line("solver", m.solver);
@@ -39,70 +56,109 @@ void print_metadata(const MapMetadata& m) {
   line("written by", m.tool_version);
 }
 
-int run_info(const std::string& file) {
-  if (io::is_capability_file(file)) {
-    const CapabilityMap cap = io::load_capability_map(file);
-    std::size_t cones = 0;
-    double angle = 0.0;
-    for (const CapabilityShape& s : cap.shapes) {
-      if (s.type == CapabilityType::Cone) {
-        ++cones;
-        angle += s.half_angle_rad;
-      }
+int capability_info(const std::string& file, bool json) {
+  const CapabilityMap cap = io::load_capability_map(file);
+  std::size_t cones = 0;
+  double angle = 0.0;
+  for (const CapabilityShape& s : cap.shapes) {
+    if (s.type == CapabilityType::Cone) {
+      ++cones;
+      angle += s.half_angle_rad;
     }
-    std::cout << "file:         " << file
-              << "\nkind:         capability map\nresolution:   " << cap.resolution_m
-              << " m\nshapes:       " << cap.shapes.size() << " (" << cones << " cones, "
-              << cap.shapes.size() - cones << " spheres)\n";
-    if (cones > 0) {
-      std::cout << "cone angle:   mean half-angle "
-                << angle / static_cast<double>(cones) * 180.0 / std::numbers::pi << " deg\n";
-    }
-    std::cout << "metadata:\n";
-    print_metadata(cap.metadata);
-    return 0;
   }
-  const ReachabilityMap map = io::load_map(file);
+  const double mean_angle = cones > 0 ? angle / static_cast<double>(cones) : 0.0;
+  if (json) {
+    Json j;
+    j["file"] = file;
+    j["kind"] = "capability";
+    j["resolution_m"] = cap.resolution_m;
+    j["shapes"] = cap.shapes.size();
+    j["cones"] = cones;
+    j["spheres"] = cap.shapes.size() - cones;
+    j["mean_cone_half_angle_rad"] = cones > 0 ? Json(mean_angle) : Json(nullptr);
+    j["metadata"] = metadata_json(cap.metadata);
+    std::cout << j.dump(2) << '\n';
+    return kExitOk;
+  }
+  std::cout << "file:         " << file
+            << "\nkind:         capability map\nresolution:   " << format_number(cap.resolution_m)
+            << " m\nshapes:       " << cap.shapes.size() << " (" << count(cones, "cone") << ", "
+            << count(cap.shapes.size() - cones, "sphere") << ")\n";
+  if (cones > 0) {
+    std::cout << "cone angle:   mean half-angle "
+              << format_fixed(mean_angle * 180.0 / std::numbers::pi, 1) << " deg\n";
+  }
+  std::cout << "metadata:\n";
+  print_metadata(cap.metadata);
+  return kExitOk;
+}
+
+int run_info(const InfoArgs& args) {
+  if (io::is_capability_file(args.file)) {
+    return capability_info(args.file, args.json);
+  }
+  const ReachabilityMap map = io::load_map(args.file);
   std::uint64_t sampled = 0;
-  for (const MapSphere& s : map.spheres) {
-    sampled += s.sampled;
-  }
   double mean_d = 0.0;
   for (const MapSphere& s : map.spheres) {
+    sampled += s.sampled;
     mean_d += s.reachability_index();
   }
   mean_d /= static_cast<double>(std::max<std::size_t>(map.spheres.size(), 1));
-  std::cout << "file:         " << file << "\nkind:         "
+  const std::string solutions =
+      map.all_solution_first.empty() ? (map.joint_solutions.cols() > 0 ? "best" : "none") : "all";
+  if (args.json) {
+    Json j;
+    j["file"] = args.file;
+    j["kind"] = map.kind == MapKind::Reachability ? "reachability" : "inverse_reachability";
+    j["resolution_m"] = map.resolution_m;
+    j["spheres"] = map.spheres.size();
+    j["voxels_sampled"] = map.metadata.voxels_sampled;
+    j["poses"] = map.poses.size();
+    j["poses_sampled_on_spheres"] = sampled;
+    j["solutions_stored"] = solutions;
+    j["mean_d"] = mean_d;
+    const std::vector<std::size_t> h = class_histogram(map);
+    j["histogram"] = {
+        {"red", h[0]}, {"yellow", h[1]}, {"green", h[2]}, {"sky_blue", h[3]}, {"blue", h[4]}};
+    j["metadata"] = metadata_json(map.metadata);
+    std::cout << j.dump(2) << '\n';
+    return kExitOk;
+  }
+  std::cout << "file:         " << args.file << "\nkind:         "
             << (map.kind == MapKind::Reachability ? "reachability map" : "inverse reachability map")
-            << "\nresolution:   " << map.resolution_m << " m\nspheres:      " << map.spheres.size()
-            << " with reachable poses";
+            << "\nresolution:   " << format_number(map.resolution_m)
+            << " m\nspheres:      " << map.spheres.size() << " with reachable poses";
   if (map.metadata.voxels_sampled > 0) {
     std::cout << " (of " << map.metadata.voxels_sampled << " voxels sampled)";
   }
   std::cout << "\nposes:        " << map.poses.size() << " reachable";
   if (map.kind == MapKind::Reachability && sampled > 0) {
-    std::cout << " (" << std::fixed << std::setprecision(1)
-              << 100.0 * static_cast<double>(map.poses.size()) / static_cast<double>(sampled)
-              << "% of the " << sampled << " sampled on these spheres)" << std::defaultfloat
-              << std::setprecision(6);
+    std::cout << " ("
+              << format_fixed(
+                     100.0 * static_cast<double>(map.poses.size()) / static_cast<double>(sampled),
+                     1)
+              << "% of the " << sampled << " sampled on these spheres)";
   }
   std::cout << "\nsolutions:    "
-            << (map.all_solution_first.empty()
-                    ? (map.joint_solutions.cols() > 0 ? "best per pose" : "none stored")
-                    : "all per pose")
-            << "\nmean D:       " << mean_d << "%\nD histogram (spheres per colour class):\n"
+            << (solutions == "best" ? "best per pose"
+                                    : (solutions == "all" ? "all per pose" : "none stored"))
+            << "\nmean D:       " << format_fixed(mean_d, 2)
+            << "%\nD histogram (spheres per colour class):\n"
             << histogram_text(map) << "metadata:\n";
   print_metadata(map.metadata);
-  return 0;
+  return kExitOk;
 }
 
 }  // namespace
 
 void add_map_info(CLI::App& map, Action& run) {
-  auto file = std::make_shared<std::string>();
+  auto args = std::make_shared<InfoArgs>();
   CLI::App* sub = map.add_subcommand("info", "Counts, D histogram and metadata of a map file");
-  sub->add_option("file", *file, "Map file (HDF5)")->required();
-  sub->callback([&run, file] { run = [file] { return run_info(*file); }; });
+  sub->add_option("file", args->file, "Map file (HDF5)")->required();
+  sub->add_flag("--json", args->json, "Print JSON (schema in docs/json.md)");
+  set_house_style(*sub);
+  sub->callback([&run, args] { run = [args] { return run_info(*args); }; });
 }
 
 }  // namespace reuleaux::cli

@@ -1,12 +1,14 @@
 // SPDX-License-Identifier: BSD-3-Clause
 // reuleaux map query: the map's estimate for one pose, and the exact IK answer.
 
-#include "reuleaux/analysis/reachability_builder.hpp"
-#include "reuleaux/core/map_lookup.hpp"
+#include "reuleaux/pipeline/map_query.hpp"
+
 #include "reuleaux/io/map_file.hpp"
 
+#include "format.hpp"
+#include "json.hpp"
 #include "map_commands.hpp"
-#include "map_common.hpp"
+#include "map_options.hpp"
 
 #include <iostream>
 #include <memory>
@@ -19,61 +21,125 @@ namespace {
 struct QueryArgs {
   std::string file;
   std::vector<double> pose;  ///< x y z qx qy qz qw
-  RobotArgs robot;           ///< robot.urdf from --robot
-  std::string ik = "auto";
-  bool no_collision = false;
+  RobotArgs robot;           ///< optional: for the exact answer
+  SolverArgs solver;
+  bool json = false;
 };
 
-int run_query(const QueryArgs& args) {
-  const ReachabilityMap map = io::load_map(args.file);
-  const auto& v = args.pose;
-  const Eigen::Quaterniond q = Eigen::Quaterniond(v[6], v[3], v[4], v[5]).normalized();
-  Pose T = Pose::Identity();
-  T.linear() = q.toRotationMatrix();
-  T.translation() = Vector3(v[0], v[1], v[2]);
-  const MapLookup lookup(map);
-  std::optional<SphereOffsets> offsets;
-  if (!map.metadata.sampling.empty()) {
-    offsets.emplace(sphere_offsets(parse_sampling(map.metadata.sampling)));
+constexpr double kDeg = 180.0 / std::numbers::pi;
+
+Json estimate_json(const ReachabilityMap& map, const MapEstimate& e) {
+  Json j;
+  j["predicted_reachable"] = e.predicted_reachable;
+  if (!e.sphere) {
+    j["sphere"] = nullptr;
+    return j;
   }
-  const MapEstimate e = estimate_pose(map, lookup, offsets ? &*offsets : nullptr, T);
-  constexpr double kDeg = 180.0 / std::numbers::pi;
+  const MapSphere& s = map.spheres[*e.sphere];
+  j["sphere"] = *e.sphere;
+  j["centre"] = {s.centre.x(), s.centre.y(), s.centre.z()};
+  j["d"] = e.reachability_index;
+  j["sampled"] = s.sampled;
+  j["reachable_samples"] = s.reachable;
+  j["nearest_sample"] = e.nearest_sample ? Json(*e.nearest_sample) : Json(nullptr);
+  j["nearest_sample_angle_rad"] = e.nearest_angle_rad;
+  if (e.nearest_pose) {
+    const MapPose& p = map.poses[*e.nearest_pose];
+    Pose T = Pose::Identity();
+    T.linear() = p.orientation.toRotationMatrix();
+    T.translation() = p.position;
+    j["nearest_pose"] = pose_json(T);
+    j["nearest_pose"]["angle_rad"] = e.nearest_pose_angle_rad;
+    j["nearest_pose"]["solutions"] = p.solution_count;
+  } else {
+    j["nearest_pose"] = nullptr;
+  }
+  return j;
+}
+
+void print_estimate(const ReachabilityMap& map, const MapEstimate& e) {
   std::cout << "map estimate:\n";
   if (!e.sphere) {
     std::cout << "  voxel:        none of the map's spheres (no reachable pose sampled there)\n"
               << "  prediction:   unreachable\n";
+    return;
+  }
+  const MapSphere& s = map.spheres[*e.sphere];
+  std::cout << "  voxel:        sphere " << *e.sphere << " at " << format_number(s.centre.x())
+            << ' ' << format_number(s.centre.y()) << ' ' << format_number(s.centre.z())
+            << "\n  D:            " << format_number(e.reachability_index, 4) << "% ("
+            << s.reachable << " of " << s.sampled << ")\n";
+  if (e.nearest_sample) {
+    std::cout << "  nearest sample: " << *e.nearest_sample << ", "
+              << format_fixed(e.nearest_angle_rad * kDeg, 1) << " deg away, "
+              << (e.predicted_reachable ? "reachable" : "unreachable") << '\n';
+  }
+  if (e.nearest_pose) {
+    const MapPose& p = map.poses[*e.nearest_pose];
+    Pose T = Pose::Identity();
+    T.linear() = p.orientation.toRotationMatrix();
+    T.translation() = p.position;
+    std::cout << "  nearest reachable pose: " << pose_text(T) << " ("
+              << format_fixed(e.nearest_pose_angle_rad * kDeg, 1) << " deg away, "
+              << count(p.solution_count, "solution") << ")\n";
+  }
+  std::cout << "  prediction:   " << (e.predicted_reachable ? "reachable" : "unreachable") << '\n';
+}
+
+int run_query(const QueryArgs& args) {
+  const Pose T = pose_option(args.pose, "--pose");
+  const pipeline::MapQuery query(std::make_shared<const ReachabilityMap>(io::load_map(args.file)));
+  const ReachabilityMap& map = query.map();
+  const MapEstimate e = query.estimate(T);
+  Json j;
+  if (args.json) {
+    j["file"] = args.file;
+    j["pose"] = pose_json(T);
+    j["map"] = estimate_json(map, e);
   } else {
-    const MapSphere& s = map.spheres[*e.sphere];
-    std::cout << "  voxel:        sphere " << *e.sphere << " at " << s.centre.transpose()
-              << "\n  D:            " << e.reachability_index << "% (" << s.reachable << " of "
-              << s.sampled << ")\n";
-    if (e.nearest_sample) {
-      std::cout << "  nearest sample: " << *e.nearest_sample << ", " << e.nearest_angle_rad * kDeg
-                << " deg away, " << (e.predicted_reachable ? "reachable" : "unreachable") << '\n';
+    print_estimate(map, e);
+  }
+  bool reachable = e.predicted_reachable;
+  if (!args.robot.urdf.empty()) {
+    std::vector<std::string> notes;
+    const auto arm = pipeline::make_arm_for_map(robot_request(args.robot), map.metadata,
+                                                arm_options(args.solver), notes);
+    print_warnings(arm->robot().warnings);
+    print_warnings(notes);
+    const pipeline::ExactAnswer exact = pipeline::solve_exact(*arm, T);
+    reachable = exact.solutions > 0;
+    if (args.json) {
+      j["exact"] = {{"solver", std::string(arm->solver().name())},
+                    {"collision", arm->collision()},
+                    {"reachable", reachable},
+                    {"solutions", exact.solutions},
+                    {"status", std::string(to_string(exact.status))}};
+      if (reachable) {
+        j["exact"]["best_solution"] = vector_json(exact.best);
+        j["exact"]["best_manipulability"] = exact.best_manipulability;
+      }
+    } else {
+      std::cout << "exact (IK " << arm->solver().name() << ", collision " << arm->collision()
+                << "):\n  " << (reachable ? "reachable" : "unreachable") << ", "
+                << count(exact.solutions, "valid solution")
+                << " (solver: " << to_string(exact.status) << ")\n";
+      if (reachable) {
+        std::cout << "  best solution (manipulability "
+                  << format_number(exact.best_manipulability, 4) << "):";
+        for (Eigen::Index i = 0; i < exact.best.size(); ++i) {
+          std::cout << ' ' << format_number(exact.best[i], 5);
+        }
+        std::cout << '\n';
+      }
     }
-    if (e.nearest_pose) {
-      const MapPose& p = map.poses[*e.nearest_pose];
-      std::cout << "  nearest reachable pose: " << p.position.transpose() << " | quaternion xyzw "
-                << p.orientation.coeffs().transpose() << " (" << e.nearest_pose_angle_rad * kDeg
-                << " deg away, " << p.solution_count << " solutions)\n";
-    }
-    std::cout << "  prediction:   " << (e.predicted_reachable ? "reachable" : "unreachable")
-              << '\n';
+  } else if (args.json) {
+    j["exact"] = nullptr;
   }
-  if (args.robot.urdf.empty()) {
-    return 0;
+  if (args.json) {
+    j["reachable"] = reachable;
+    std::cout << j.dump(2) << '\n';
   }
-  const RobotSetup setup = setup_robot_for_map(args.robot, map, args.ik, args.no_collision);
-  PoseEvaluator evaluator(*setup.chain, *setup.solver, setup.validator.get());
-  const std::size_t n = evaluator.evaluate(T);
-  std::cout << "exact (IK " << setup.solver->name() << ", collision " << setup.collision << "):\n  "
-            << (n > 0 ? "reachable" : "unreachable") << ", " << n
-            << " valid solutions (solver: " << to_string(evaluator.status()) << ")\n";
-  if (n > 0) {
-    std::cout << "  best solution (manipulability " << evaluator.best_manipulability()
-              << "): " << evaluator.valid_solution(evaluator.best_index()).transpose() << '\n';
-  }
-  return 0;
+  return reachable ? kExitOk : kExitNoAnswer;
 }
 
 }  // namespace
@@ -81,14 +147,17 @@ int run_query(const QueryArgs& args) {
 void add_map_query(CLI::App& map, Action& run) {
   auto args = std::make_shared<QueryArgs>();
   CLI::App* sub = map.add_subcommand(
-      "query", "The map's estimate for a tool pose (and the exact IK answer with --robot)");
+      "query",
+      "The map's estimate for a tool pose, and the exact IK answer with --robot (exit 2: not "
+      "reachable, by the exact answer when there is one)");
   sub->add_option("file", args->file, "Map file (HDF5)")->required();
   sub->add_option("--pose", args->pose, "Tool pose in the base frame: x y z qx qy qz qw (m)")
       ->expected(7)
       ->required();
-  sub->add_option("--robot", args->robot.urdf, "Robot description (URDF) for the exact answer");
-  add_chain_options(*sub, args->robot);
-  add_solver_options(*sub, args->ik, args->no_collision);
+  add_robot_options(*sub, args->robot, RobotPositional::NotAllowed, false);
+  add_solver_options(*sub, args->solver);
+  sub->add_flag("--json", args->json, "Print JSON (schema in docs/json.md)");
+  set_house_style(*sub);
   sub->callback([&run, args] { run = [args] { return run_query(*args); }; });
 }
 

@@ -3,13 +3,13 @@
 
 #include "reuleaux/analysis/base_placement.hpp"
 #include "reuleaux/core/error.hpp"
-#include "reuleaux/io/placement_report.hpp"
+#include "reuleaux/io/scene_loader.hpp"
 #include "reuleaux/io/task_file.hpp"
-#include "reuleaux/robot/ik_factory.hpp"
+#include "reuleaux/pipeline/placement.hpp"
+#include "reuleaux/pipeline/placement_report.hpp"
 
 #include "commands.hpp"
-#include "place_adapters.hpp"
-#include "robot_args.hpp"
+#include "options.hpp"
 
 #include <cstdlib>
 #include <iostream>
@@ -21,16 +21,14 @@ namespace {
 
 struct PlaceArgs {
   RobotArgs robot;
+  SolverArgs solver;
   std::string irm;
   std::string tasks;
   std::string method = "pca";
   std::size_t n = 5;
   std::size_t m = 50;
-  std::string ik = "auto";
   std::string place;  // arm | root
   std::string scene;
-  std::string acm;
-  bool no_collision = false;
   std::string bases;
   std::vector<double> region;     // xmin xmax ymin ymax zmin zmax
   std::vector<double> yaw_range;  // rad
@@ -117,15 +115,22 @@ PlacementOptions placement_options(const PlaceArgs& a) {
 
 int run_place(const PlaceArgs& a) {
   PlacementOptions options = placement_options(a);
-  const LoadedRobot robot = load_robot(a.robot);
-  for (const std::string& w : robot.warnings) {
-    std::cerr << "warning: " << w << '\n';
+  pipeline::PlacementRequest request;
+  if (a.place == "root") {
+    request.placed = pipeline::PlacedFrame::RobotRoot;
+  } else if (a.place == "arm") {
+    request.placed = pipeline::PlacedFrame::ArmBase;
+  } else if (!a.place.empty()) {
+    throw Error("--place '" + a.place + "': expected arm or root");
   }
-  const KinematicChain chain(robot.model, robot.chain_options);
+  pipeline::ArmOptions arm_opts = arm_options(a.solver);
+  arm_opts.collision_model = !a.scene.empty();
+  const auto arm = pipeline::make_arm(robot_request(a.robot), arm_opts);
+  print_warnings(arm->robot().warnings);
 
   io::TaskFileOptions file_options;
   file_options.path_step_m = a.step;
-  const io::TaskFrames frames = io::robot_frames(robot.model);
+  const io::TaskFrames frames = io::robot_frames(arm->robot().model);
   const io::TaskSet tasks = io::load_task_file(a.tasks, frames, file_options);
   if (options.method == PlacementMethod::User) {
     if (a.bases.empty()) {
@@ -133,39 +138,26 @@ int run_place(const PlaceArgs& a) {
     }
     options.user_bases = io::load_task_file(a.bases, frames, file_options).T_world_task;
   }
-
-  PlacementProblem problem;
-  problem.chain = &chain;
-  problem.T_world_tasks = tasks.T_world_task;
-  const std::string place =
-      a.place.empty() ? (options.method == PlacementMethod::Vertical ? "root" : "arm") : a.place;
-  if (place == "root") {
-    problem.T_base_chainbase = chain.T_root_base();
-  } else if (place != "arm") {
-    throw Error("--place '" + a.place + "': expected arm or root");
+  if (!a.scene.empty()) {
+    request.scene = io::load_scene(a.scene, &arm->robot().model);
   }
+  std::vector<std::string> notes;
+  const ReachabilityMap irm = options.method == PlacementMethod::User
+                                  ? ReachabilityMap{}
+                                  : pipeline::load_inverse_map(a.irm, notes);
+  const pipeline::PlacementSetup setup(arm, tasks.T_world_task, request, options.method);
+  print_notes(notes);
+  print_notes(setup.notes());
 
-  const ReachabilityMap irm =
-      options.method == PlacementMethod::User ? ReachabilityMap{} : load_inverse_map(a.irm);
-  const std::unique_ptr<IkSolver> ik = make_ik_solver(chain, a.ik);
-  problem.ik = ik.get();
-  PlacementValidators validators = make_placement_validators(robot, chain, problem.T_base_chainbase,
-                                                             a.scene, a.acm, !a.no_collision);
-  for (const std::string& note : validators.notes) {
-    std::cerr << "note: " << note << '\n';
-  }
-  for (const auto& v : validators.owned) {
-    problem.validators.push_back(v.get());
-  }
-
-  const PlacementResult result = place_base(problem, irm, options);
-  io::PlacementReport report{&result, tasks.T_world_task, tasks.names, chain.joint_names()};
-  std::cout << io::placement_table(report);
+  const PlacementResult result = setup.place(irm, options);
+  const pipeline::PlacementReport report{&result, tasks.T_world_task, tasks.names,
+                                         arm->chain().joint_names()};
+  std::cout << pipeline::placement_table(report);
   if (!a.output.empty()) {
-    io::save_placement_json(a.output, report);
+    pipeline::save_placement_json(a.output, report);
     std::cout << "wrote " << a.output << '\n';
   }
-  return result.bases.empty() || result.bases.front().reached == 0 ? 2 : 0;
+  return result.bases.empty() || result.bases.front().reached == 0 ? kExitNoAnswer : kExitOk;
 }
 
 }  // namespace
@@ -174,47 +166,41 @@ void add_place_command(CLI::App& app, Action& run) {
   auto a = std::make_shared<PlaceArgs>();
   CLI::App* sub = app.add_subcommand(
       "place", "Find base poses from which the robot reaches the task poses (exit 2: none)");
-  sub->add_option("--irm", a->irm, "Inverse reachability map of the arm (HDF5)");
+  add_robot_options(*sub, a->robot, RobotPositional::NotAllowed);
+  add_solver_options(*sub, a->solver);
+  sub->add_option("--irm", a->irm,
+                  "Inverse reachability map of the arm (HDF5; a reachability map is inverted)");
   sub->add_option("--tasks", a->tasks, "Task poses: YAML, JSON or CSV")->required();
   sub->add_option("--method", a->method,
-                  "pca | grasp-reachability | ik-solution | vertical | user (default pca)");
-  sub->add_option("-n", a->n, "Number of bases returned (default 5)");
-  sub->add_option("-m", a->m, "Number of union-map voxels searched (default 50)");
-  sub->add_option("--robot", a->robot.urdf, "Robot description (URDF)")->required();
-  sub->add_option("--srdf", a->robot.srdf, "Semantic description (SRDF)");
-  sub->add_option("--group", a->robot.group, "SRDF planning group naming the arm chain");
-  sub->add_option("--base", a->robot.base, "Base link of the arm chain");
-  sub->add_option("--tip", a->robot.tip, "Tip link of the arm chain");
-  sub->add_option("--tool", a->robot.tool, "Tool offset after the tip: x y z roll pitch yaw")
-      ->expected(6);
-  sub->add_option("--package-path", a->robot.package_paths, "Folder for package:// URIs");
-  sub->add_option("--joint", a->robot.fixed_joints, "Joint outside the chain, NAME=VALUE");
-  sub->add_option("--ik", a->ik, "IK solver: auto, ur, opw, numeric, ikfast:LIB (default auto)");
+                  "pca | grasp-reachability | ik-solution | vertical | user");
+  sub->add_option("-n,--count", a->n, "Number of bases returned")->check(CLI::PositiveNumber);
+  sub->add_option("-m,--search-voxels", a->m, "Number of union-map voxels searched")
+      ->check(CLI::PositiveNumber);
   sub->add_option("--place", a->place,
-                  "Frame placed: arm (the chain base) or root (the robot's root link; default "
-                  "for vertical)");
+                  "Frame placed: arm (the chain base) or root (the robot's root link); default: "
+                  "root for vertical, arm otherwise");
   sub->add_option("--scene", a->scene,
                   "Scene with obstacles the robot must not touch (YAML; objects in frame world)");
-  sub->add_option("--acm", a->acm, "Allowed-collision matrix (reuleaux collision analyse)");
-  sub->add_flag("--no-collision", a->no_collision, "Do not check self-collision");
   sub->add_option("--bases", a->bases, "Base poses to score (user method), task-file format");
   sub->add_option("--region", a->region, "Base bounds: xmin xmax ymin ymax zmin zmax (m)")
       ->expected(6);
   sub->add_option("--yaw-range", a->yaw_range, "Allowed base yaw: min max (rad)")->expected(2);
-  sub->add_option("--floor", a->floor, "Floor height for the vertical method (m, default 0)");
+  sub->add_option("--floor", a->floor, "Floor height for the vertical method (m)");
   sub->add_option("--tilt-tolerance", a->tilt,
-                  "Vertical: how far union-map candidates may tilt from upright (rad, default "
-                  "0.35); returned bases are upright");
-  sub->add_option("--yaw-samples", a->yaw_samples, "Yaws tried per voxel (vertical, default 36)");
-  sub->add_option("--resolution", a->resolution, "Union map voxel edge (m; default the map's)");
-  sub->add_option("--step", a->step, "Path sampling step (m, default 0.05)");
+                  "Vertical: how far union-map candidates may tilt from upright (rad); returned "
+                  "bases are upright");
+  sub->add_option("--yaw-samples", a->yaw_samples, "Yaws tried per voxel (vertical)")
+      ->check(CLI::PositiveNumber);
+  sub->add_option("--resolution", a->resolution, "Union map voxel edge (m; 0: the map's)");
+  sub->add_option("--step", a->step, "Path sampling step (m)");
   sub->add_option("--score", a->scores,
                   "Solution quality: manipulability[=W], joint-limits[=W] (repeatable)");
-  sub->add_option("--combine", a->combine, "Combine scores: product (default) or sum");
+  sub->add_option("--combine", a->combine, "Combine scores: product or sum");
   sub->add_flag("--cover", a->cover, "Find a set of bases that together reach every task");
   sub->add_flag("--no-refine", a->no_refine, "Skip the local refinement of the bases");
-  sub->add_option("--threads", a->threads, "Worker threads (0 = all cores)");
-  sub->add_option("-o,--output", a->output, "Result file (JSON)");
+  sub->add_option("--threads", a->threads, "Worker threads (0: all cores)");
+  sub->add_option("-o,--output", a->output, "Result file (JSON; schema in docs/json.md)");
+  set_house_style(*sub);
   sub->callback([&run, a] {
     run = [a] {
       if (a->irm.empty() && a->method != "user") {

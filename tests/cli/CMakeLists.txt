@@ -2,19 +2,28 @@
 # End-to-end tests of the reuleaux binary: exit codes, output and messages.
 set(CLI_TEST_DATA ${PROJECT_SOURCE_DIR}/tests/data)
 
+# reuleaux_cli_test(NAME ARGS ... [PASS regex] [FAIL regex] [EXIT code] [ENV NAME=VALUE ...])
+# Every test checks the exit code and the output: PASS expects exit 0 (or EXIT) and matches
+# standard output, FAIL expects exit 1 (or EXIT) and matches standard error.
 function(reuleaux_cli_test name)
-  cmake_parse_arguments(T "" "PASS;FAIL" "ARGS" ${ARGN})
-  add_test(NAME cli.${name} COMMAND $<TARGET_FILE:reuleaux_cli> ${T_ARGS})
-  if(T_PASS)
-    set_tests_properties(cli.${name} PROPERTIES PASS_REGULAR_EXPRESSION "${T_PASS}")
+  cmake_parse_arguments(T "" "PASS;FAIL;EXIT" "ARGS;ENV" ${ARGN})
+  set(check "")
+  if(DEFINED T_PASS)
+    set(exit 0)
+    list(APPEND check "-DOUT=${T_PASS}")
+  elseif(DEFINED T_FAIL)
+    set(exit 1)
+    list(APPEND check "-DERR=${T_FAIL}")
+  else()
+    message(FATAL_ERROR "cli test ${name}: PASS or FAIL is required")
   endif()
-  if(T_FAIL)
-    # A failing command must exit non-zero and say why.
-    set_tests_properties(cli.${name} PROPERTIES WILL_FAIL TRUE)
-    add_test(NAME cli.${name}.message
-             COMMAND ${CMAKE_COMMAND} -DEXE=$<TARGET_FILE:reuleaux_cli> "-DARGS=${T_ARGS}"
-                     "-DEXPECT=${T_FAIL}" -P ${CMAKE_CURRENT_SOURCE_DIR}/expect_failure.cmake)
+  if(DEFINED T_EXIT)
+    set(exit ${T_EXIT})
   endif()
+  add_test(NAME cli.${name}
+           COMMAND ${CMAKE_COMMAND} -DEXE=$<TARGET_FILE:reuleaux_cli> "-DARGS=${T_ARGS}"
+                   -DEXIT=${exit} ${check} "-DENV=${T_ENV}"
+                   -P ${CMAKE_CURRENT_SOURCE_DIR}/expect.cmake)
 endfunction()
 
 reuleaux_cli_test(info_planar ARGS info ${CLI_TEST_DATA}/planar_2r.urdf
@@ -53,14 +62,12 @@ reuleaux_cli_test(info_bad_joint_value
                   FAIL "--joint 'torso_lift_joint=high': value 'high' is not a number")
 reuleaux_cli_test(info_package_path
                   ARGS info ${CLI_TEST_DATA}/package_mesh.urdf --package-path ${CLI_TEST_DATA}/packages
-                  PASS "1 collision shapes")
+                  PASS "1 collision shape,")
 reuleaux_cli_test(info_package_unresolved ARGS info ${CLI_TEST_DATA}/package_mesh.urdf
                   FAIL "package_mesh.urdf: link 'tetra_link' collision: mesh 'package://tetra_robot/meshes/tetra.stl' not found")
-add_test(NAME cli.info_ros_package_path
-         COMMAND $<TARGET_FILE:reuleaux_cli> info ${CLI_TEST_DATA}/package_mesh.urdf)
-set_tests_properties(cli.info_ros_package_path PROPERTIES
-                     ENVIRONMENT "ROS_PACKAGE_PATH=/nonexistent:${CLI_TEST_DATA}/packages"
-                     PASS_REGULAR_EXPRESSION "1 collision shapes")
+reuleaux_cli_test(info_ros_package_path ARGS info ${CLI_TEST_DATA}/package_mesh.urdf
+                  ENV "ROS_PACKAGE_PATH=/nonexistent:${CLI_TEST_DATA}/packages"
+                  PASS "1 collision shape")
 
 # reuleaux place: inputs are validated before any map is read.
 set(PLACE_ARGS place --robot ${CLI_TEST_DATA}/planar_2r.urdf --irm ${CLI_TEST_DATA}/nothing.h5)
@@ -105,9 +112,6 @@ file(WRITE ${MAP_DIR}/junk.h5 "this is not an HDF5 file")
 function(reuleaux_map_test name)
   reuleaux_cli_test(${name} ${ARGN})
   set_tests_properties(cli.${name} PROPERTIES FIXTURES_REQUIRED test_map)
-  if(TEST cli.${name}.message)
-    set_tests_properties(cli.${name}.message PROPERTIES FIXTURES_REQUIRED test_map)
-  endif()
 endfunction()
 
 reuleaux_map_test(map_info ARGS map info ${TEST_MAP}
@@ -126,7 +130,7 @@ reuleaux_map_test(map_capability ARGS map capability ${TEST_MAP} -o ${MAP_DIR}/p
 reuleaux_map_test(map_query_inside ARGS map query ${TEST_MAP} --pose 0.45 0 0 0 0 0 1
                   PASS "D: +100%.*prediction: +reachable")
 reuleaux_map_test(map_query_outside ARGS map query ${TEST_MAP} --pose 2 0 0 0 0 0 1
-                  PASS "prediction: +unreachable")
+                  EXIT 2 PASS "prediction: +unreachable")
 reuleaux_map_test(map_info_junk ARGS map info ${MAP_DIR}/junk.h5 FAIL "junk.h5: not an HDF5 file")
 reuleaux_map_test(map_info_missing ARGS map info ${MAP_DIR}/missing.h5
                   FAIL "missing.h5: file does not exist")
@@ -150,14 +154,66 @@ reuleaux_cli_test(map_create_bad_samples
                   ARGS map create ${CLI_TEST_DATA}/planar_2r.urdf --samples fib:3 -o ${MAP_DIR}/x.h5
                   FAIL "unknown sampling 'fib:3'")
 
-# Building needs the robot's IK solver; until the solver families are in the build these report
-# as skipped.
 reuleaux_cli_test(map_create_ur5_like
                   ARGS map create ${PROJECT_SOURCE_DIR}/data/robots/ur5_like/ur5_like.urdf
                        --resolution 0.2 --radius 0.8 --no-collision -o ${MAP_DIR}/ur5_like.h5
                   PASS "wrote .*ur5_like.h5: [0-9]+ spheres")
-set_tests_properties(cli.map_create_ur5_like PROPERTIES SKIP_REGULAR_EXPRESSION "not part of this build")
 add_test(NAME cli.map_interrupt_resume
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/interrupt_resume.sh $<TARGET_FILE:reuleaux_cli>
                  ${PROJECT_SOURCE_DIR}/data/robots/ur5_like/ur5_like.urdf ${MAP_DIR}/resume)
 set_tests_properties(cli.map_interrupt_resume PROPERTIES SKIP_RETURN_CODE 77)
+
+# --- one consistent command line ---------------------------------------------------------------
+set(UR5_LIKE ${PROJECT_SOURCE_DIR}/data/robots/ur5_like/ur5_like.urdf)
+set(UR5_LIKE_SRDF ${PROJECT_SOURCE_DIR}/data/robots/ur5_like/ur5_like.srdf)
+reuleaux_cli_test(info_robot_option ARGS info --robot ${CLI_TEST_DATA}/planar_2r.urdf
+                  PASS "chain: +base_link -> tip \\(2 DOF")
+reuleaux_cli_test(info_json ARGS info ${CLI_TEST_DATA}/planar_2r.urdf --json
+                  PASS "\"chain\": {\n +\"base_link\": \"base_link\",\n +\"tip_link\": \"tip\",\n +\"dof\": 2")
+reuleaux_cli_test(info_srdf_only_group ARGS info ${UR5_LIKE} --srdf ${UR5_LIKE_SRDF}
+                  PASS "chain: +base_link -> tool0 \\(6 DOF; SRDF group 'manipulator', the SRDF's only serial group")
+reuleaux_cli_test(info_unknown_group_lists ARGS info ${UR5_LIKE} --srdf ${UR5_LIKE_SRDF} --group legs
+                  FAIL "no planning group named 'legs' \\(groups: 'manipulator', 'endeffector'\\)")
+reuleaux_cli_test(info_plurals ARGS info ${CLI_TEST_DATA}/package_mesh.urdf
+                  --package-path ${CLI_TEST_DATA}/packages PASS "1 collision shape,")
+reuleaux_cli_test(help_exit_status ARGS info --help
+                  PASS "Exit status: 0 success, 1 error .*2 no answer")
+reuleaux_cli_test(help_defaults ARGS place --help
+                  PASS "-n,--count UINT:POSITIVE=5.*--method TEXT=pca|--method TEXT=pca.*-n,--count UINT:POSITIVE=5")
+reuleaux_cli_test(ik_solved ARGS ik ${UR5_LIKE} --tip tool0 --pose 0.4 0.2 0.3 1 0 0 0
+                  PASS "status: +solved, [0-9]+ solutions")
+reuleaux_cli_test(ik_unreachable ARGS ik --robot ${UR5_LIKE} --tip tool0 --pose 3 0 0 0 0 0 1
+                  EXIT 2 PASS "status: +out of reach, 0 solutions")
+reuleaux_cli_test(ik_json ARGS ik ${UR5_LIKE} --tip tool0 --pose 0.4 0.2 0.3 1 0 0 0 --json
+                  PASS "\"solved\": true,.*\"solutions\": \\[\n +{\n +\"q\": \\[")
+reuleaux_cli_test(ik_json_unreachable ARGS ik ${UR5_LIKE} --tip tool0 --pose 3 0 0 0 0 0 1 --json
+                  EXIT 2 PASS "\"solved\": false,.*\"solutions\": \\[\\]")
+reuleaux_cli_test(collision_analyse_json ARGS collision analyse --robot ${UR5_LIKE}
+                  --srdf ${UR5_LIKE_SRDF} --samples 200 --json -o ${CMAKE_CURRENT_BINARY_DIR}/ur5_like_json.acm.yaml
+                  PASS "\"disabled_pairs\": [0-9]+,\n +\"from_srdf\": [0-9]+,")
+reuleaux_map_test(map_info_json ARGS map info ${TEST_MAP} --json
+                  PASS "\"kind\": \"reachability\",.*\"histogram\": {\n +\"red\": [0-9]+")
+reuleaux_map_test(map_query_json ARGS map query ${TEST_MAP} --pose 0.45 0 0 0 0 0 1 --json
+                  PASS "\"predicted_reachable\": true,.*\"exact\": null,\n +\"reachable\": true")
+reuleaux_map_test(map_query_json_outside ARGS map query ${TEST_MAP} --pose 2 0 0 0 0 0 1 --json
+                  EXIT 2 PASS "\"reachable\": false")
+set_tests_properties(cli.map_create_ur5_like PROPERTIES FIXTURES_SETUP ur5_like_map)
+reuleaux_cli_test(map_evaluate_robot_option
+                  ARGS map evaluate ${MAP_DIR}/ur5_like.h5 --robot ${UR5_LIKE} --no-collision
+                       --samples 300 --json
+                  PASS "\"samples\": 300,.*\"accuracy\": 0\\.[0-9]+")
+reuleaux_cli_test(map_query_exact
+                  ARGS map query ${MAP_DIR}/ur5_like.h5 --robot ${UR5_LIKE} --no-collision
+                       --pose 0.4 0.2 0.3 1 0 0 0
+                  PASS "exact \\(IK ur, collision none\\):\n +reachable, [0-9]+ valid solutions")
+set_tests_properties(cli.map_evaluate_robot_option cli.map_query_exact PROPERTIES
+                     FIXTURES_REQUIRED ur5_like_map)
+
+# Unit tests of the command line's own helpers (number formatting).
+find_package(GTest REQUIRED)
+add_executable(reuleaux_cli_tests test_format.cpp)
+target_include_directories(reuleaux_cli_tests PRIVATE ${PROJECT_SOURCE_DIR}/src/cli)
+target_link_libraries(reuleaux_cli_tests PRIVATE reuleaux_cli_lib GTest::gtest GTest::gtest_main)
+reuleaux_target_warnings(reuleaux_cli_tests)
+reuleaux_target_sanitizers(reuleaux_cli_tests)
+gtest_discover_tests(reuleaux_cli_tests DISCOVERY_TIMEOUT 60)

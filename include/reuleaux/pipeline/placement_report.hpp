@@ -21,7 +21,7 @@
 #include <string>
 #include <vector>
 
-namespace reuleaux::io {
+namespace reuleaux::pipeline {
 
 /// What a report shows besides the result itself.
 struct PlacementReport {
@@ -41,4 +41,4 @@ void save_placement_json(const std::filesystem::path& file, const PlacementRepor
 /// the best base (and the cover, if any) reaches.
 [[nodiscard]] std::string placement_table(const PlacementReport& report);
 
-}  // namespace reuleaux::io
+}  // namespace reuleaux::pipeline

@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: BSD-3-Clause
-#include "reuleaux/io/placement_report.hpp"
+#include "reuleaux/pipeline/placement_report.hpp"
 
 #include "reuleaux/core/error.hpp"
 
@@ -9,7 +9,7 @@
 #include <numbers>
 #include <sstream>
 
-namespace reuleaux::io {
+namespace reuleaux::pipeline {
 
 namespace {
 
@@ -289,4 +289,4 @@ std::string placement_table(const PlacementReport& report) {
   return o.str();
 }
 
-}  // namespace reuleaux::io
+}  // namespace reuleaux::pipeline

@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: BSD-3-Clause
 // The placement report: JSON read back with an independent parser, and the terminal table.
 
-#include "reuleaux/io/placement_report.hpp"
+#include "reuleaux/pipeline/placement_report.hpp"
 
 #include "analysis/placement_fixtures.hpp"
 #include "support/planar.hpp"
@@ -28,10 +28,10 @@ TEST(PlacementReport, JsonHoldsBasesReachAndSolutions) {
   opt.method = PlacementMethod::User;
   opt.user_bases = {upright_pose(-0.7, 0.0, 0.0, 0.2)};
   const PlacementResult r = place_base(problem, ReachabilityMap{}, opt);
-  const io::PlacementReport report{
+  const pipeline::PlacementReport report{
       &r, problem.T_world_tasks, {"near", "far \"x\""}, chain.joint_names()};
   std::ostringstream out;
-  io::write_placement_json(out, report);
+  pipeline::write_placement_json(out, report);
 
   const YAML::Node j = YAML::Load(out.str());
   EXPECT_EQ(j["method"].as<std::string>(), "user");
@@ -56,7 +56,7 @@ TEST(PlacementReport, JsonHoldsBasesReachAndSolutions) {
   EXPECT_EQ(j["joint_names"].size(), 3U);
   EXPECT_EQ(j["tasks"].size(), 2U);
 
-  const std::string table = io::placement_table(report);
+  const std::string table = pipeline::placement_table(report);
   EXPECT_THAT(table, HasSubstr("[x] near"));
   EXPECT_THAT(table, HasSubstr("[ ] far"));
   EXPECT_THAT(table, HasSubstr("1/2"));

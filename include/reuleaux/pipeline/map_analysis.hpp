@@ -1,0 +1,28 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#pragma once
+
+/// @file
+/// Maps derived from a reachability map, and its accuracy against exact IK, as the front ends
+/// ask for them.
+
+#include "reuleaux/analysis/map_evaluation.hpp"
+#include "reuleaux/core/capability_map.hpp"
+#include "reuleaux/core/reachability_map.hpp"
+#include "reuleaux/pipeline/arm.hpp"
+
+#include <string>
+
+namespace reuleaux::pipeline {
+
+/// The capability map of `map` (read from `source`, named in messages). Throws reuleaux::Error
+/// when the map does not record its pose sampling.
+[[nodiscard]] CapabilityMap capability_of(const ReachabilityMap& map,
+                                          const CapabilityOptions& options,
+                                          const std::string& source);
+
+/// The map's answers compared with exact IK on random poses, with the arm's solver and its
+/// self-collision check (options.validator is set from the arm).
+[[nodiscard]] EvaluationResult evaluate_accuracy(const Arm& arm, const ReachabilityMap& map,
+                                                 EvaluationOptions options);
+
+}  // namespace reuleaux::pipeline

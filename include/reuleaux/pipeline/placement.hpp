@@ -1,0 +1,80 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#pragma once
+
+/// @file
+/// Base placement end to end: the arm, the task poses, the scene and the validators that
+/// every base is checked with (self-collision, scene collision), owned together in one
+/// PlacementSetup that runs any of the placement methods or scores a single base.
+
+#include "reuleaux/analysis/base_evaluation.hpp"
+#include "reuleaux/analysis/base_placement.hpp"
+#include "reuleaux/analysis/placement_validator.hpp"
+#include "reuleaux/core/reachability_map.hpp"
+#include "reuleaux/pipeline/arm.hpp"
+#include "reuleaux/robot/environment_collision.hpp"
+#include "reuleaux/robot/scene.hpp"
+
+#include <filesystem>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace reuleaux::pipeline {
+
+/// Which frame of the robot a base pose places.
+enum class PlacedFrame {
+  Auto,       ///< the robot root for the vertical method, the arm base otherwise
+  ArmBase,    ///< the chain's base link
+  RobotRoot,  ///< the robot's root link (the arm's mount taken from the URDF)
+};
+
+struct PlacementRequest {
+  PlacedFrame placed = PlacedFrame::Auto;
+  /// Obstacles the robot must not touch (objects in frame "world"); empty: none. The arm must
+  /// have a collision model (ArmOptions::collision_model) when a scene is given.
+  std::optional<Scene> scene;
+};
+
+/// The arm, the tasks and the validators of a placement problem, owned together.
+class PlacementSetup {
+ public:
+  /// Throws reuleaux::Error on an invalid problem (no task, a non-finite task) or a scene given
+  /// to an arm without collision model.
+  PlacementSetup(std::shared_ptr<const Arm> arm, std::vector<Pose> T_world_tasks,
+                 const PlacementRequest& request, PlacementMethod method);
+  PlacementSetup(const PlacementSetup&) = delete;
+  PlacementSetup& operator=(const PlacementSetup&) = delete;
+  PlacementSetup(PlacementSetup&&) = delete;
+  PlacementSetup& operator=(PlacementSetup&&) = delete;
+  ~PlacementSetup();
+
+  [[nodiscard]] const Arm& arm() const noexcept { return *arm_; }
+  [[nodiscard]] const PlacementProblem& problem() const noexcept { return problem_; }
+  /// The chain base in the placed frame (identity when the arm base itself is placed).
+  [[nodiscard]] const Pose& T_placed_chainbase() const noexcept {
+    return problem_.T_base_chainbase;
+  }
+  /// What is and is not checked, for people.
+  [[nodiscard]] const std::vector<std::string>& notes() const noexcept { return notes_; }
+
+  /// Runs a placement method (place_base) with the inverse map `irm` (unused by the User
+  /// method).
+  [[nodiscard]] PlacementResult place(const ReachabilityMap& irm,
+                                      const PlacementOptions& options) const;
+
+ private:
+  std::shared_ptr<const Arm> arm_;
+  std::optional<Scene> scene_;
+  std::unique_ptr<EnvironmentChecker> scene_checker_;
+  std::vector<std::unique_ptr<PlacementValidator>> validators_;
+  PlacementProblem problem_;
+  std::vector<std::string> notes_;
+};
+
+/// Reads the inverse reachability map in `path`; a forward map is inverted (with a note).
+/// Throws reuleaux::Error when the file is missing, unreadable or holds no reachable pose.
+[[nodiscard]] ReachabilityMap load_inverse_map(const std::filesystem::path& path,
+                                               std::vector<std::string>& notes);
+
+}  // namespace reuleaux::pipeline

@@ -1,0 +1,115 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#include "map_options.hpp"
+
+#include "reuleaux/core/map_lookup.hpp"
+
+#include "format.hpp"
+#include "progress.hpp"
+
+#include <array>
+#include <iomanip>
+#include <iostream>
+#include <sstream>
+
+namespace reuleaux::cli {
+
+void add_map_build_options(CLI::App& app, MapBuildArgs& args) {
+  add_robot_options(app, args.robot, RobotPositional::Allowed);
+  app.add_option("--resolution", args.resolution_m, "Voxel edge = sphere radius (m)");
+  app.add_option("--radius", args.radius_m,
+                 "Half-width of the workspace cube or radius of the ball around the base (m); "
+                 "0: the chain's reach + one voxel");
+  app.add_flag("--ball", args.ball, "Sample a ball of --radius instead of a cube");
+  app.add_option("--grid", args.grid,
+                 "centred: voxel centres at multiples of the resolution; reuleaux: the original "
+                 "tool's lattice from -radius")
+      ->check(CLI::IsMember({"centred", "reuleaux"}));
+  add_solver_options(app, args.solver);
+  app.add_option("--samples", args.samples,
+                 "Poses per sphere: reuleaux50 or fibonacci:N[,rotations=K]");
+  app.add_option("--threads", args.threads, "Worker threads (0: all cores)");
+  app.add_flag("--resume", args.resume, "Continue from the output's checkpoint");
+  app.add_flag("--all-solutions", args.all_solutions, "Store every valid IK solution per pose");
+  app.add_option("--max-memory", args.max_memory_gib,
+                 "Refuse builds estimated to need more memory than this (GiB)");
+  app.add_option("--checkpoint-every", args.checkpoint_interval_s, "Seconds between checkpoints");
+  app.add_option("--chunk", args.chunk_voxels, "Voxels per unit of work")
+      ->check(CLI::PositiveNumber);
+}
+
+std::optional<ReachabilityMap> build_map(const MapBuildArgs& args, const std::string& output,
+                                         bool write) {
+  require_positive("--max-memory", args.max_memory_gib);
+  pipeline::MapBuildRequest request;
+  request.resolution_m = args.resolution_m;
+  request.radius_m = args.radius_m;
+  request.shape = args.ball ? RegionShape::Ball : RegionShape::Cube;
+  request.reuleaux_lattice = args.grid == "reuleaux";
+  request.sampling = args.samples;
+  request.chunk_voxels = args.chunk_voxels;
+  request.max_memory_bytes = static_cast<std::uint64_t>(
+      args.max_memory_gib * static_cast<double>(std::uint64_t{1} << 30U));
+  request.threads = args.threads;
+  request.store_all_solutions = args.all_solutions;
+  if (write) {
+    request.output = output;
+  } else {
+    request.checkpoint = pipeline::checkpoint_path(output);
+  }
+  request.resume = args.resume;
+  request.checkpoint_interval_s = args.checkpoint_interval_s;
+
+  pipeline::ArmOptions arm_opts = arm_options(args.solver);
+  arm_opts.collision_model = true;  // the robot-body voxel filter needs it
+  const auto arm = pipeline::make_arm(robot_request(args.robot), arm_opts);
+  print_warnings(arm->robot().warnings);
+
+  const InterruptGuard interrupt;
+  ProgressBar bar(true);
+  pipeline::MapBuildHooks hooks;
+  hooks.cancel = &interrupt.flag();
+  hooks.on_note = [](const std::string& note) { std::cerr << note << '\n'; };
+  hooks.on_start = [](const pipeline::MapBuildPlanSummary& s) {
+    std::cerr << "map: " << count(s.voxels, "voxel") << " x " << count(s.poses_per_voxel, "pose")
+              << " (" << s.region << ", resolution " << format_number(s.resolution_m) << " m), IK "
+              << s.solver << ", collision " << s.collision << '\n';
+  };
+  hooks.on_progress = [&](const BuildProgress& p) { bar.update(p); };
+  const pipeline::MapBuildResult result = pipeline::build_reachability_map(*arm, request, hooks);
+  bar.finish();
+  if (result.status == BuildStatus::Cancelled) {
+    std::cerr << "interrupted: " << result.chunks_done << " of " << result.chunks_total
+              << " chunks done, saved to " << result.checkpoint.string()
+              << "; run the same command with --resume to continue\n";
+    return std::nullopt;
+  }
+  const ReachabilityMap& map = *result.map;
+  const double sampled = static_cast<double>(result.poses_sampled);
+  std::cerr << "built in " << format_fixed(result.seconds, 2) << " s ("
+            << format_fixed(sampled / std::max(result.seconds, 1e-9), 0)
+            << " poses/s): " << count(map.spheres.size(), "reachable sphere") << ", "
+            << map.poses.size() << " reachable poses of " << result.poses_sampled << '\n';
+  return result.map;
+}
+
+namespace {
+
+constexpr std::array<const char*, 5> kClassNames{"red      (D < 20)", "yellow   (20 <= D < 40)",
+                                                 "green    (40 <= D < 60)",
+                                                 "sky blue (60 <= D < 80)", "blue     (D >= 80)"};
+
+}  // namespace
+
+std::string histogram_text(const ReachabilityMap& map) {
+  const std::vector<std::size_t> counts = class_histogram(map);
+  std::ostringstream s;
+  const double total = static_cast<double>(std::max<std::size_t>(map.spheres.size(), 1));
+  for (std::size_t c = 0; c < counts.size(); ++c) {
+    s << "  " << std::left << std::setw(24) << kClassNames[c] << std::right << std::setw(9)
+      << counts[c] << "  " << format_fixed(100.0 * static_cast<double>(counts[c]) / total, 1)
+      << "%\n";
+  }
+  return s.str();
+}
+
+}  // namespace reuleaux::cli

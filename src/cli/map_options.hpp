@@ -1,0 +1,48 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#pragma once
+
+// Pieces shared by the `reuleaux map ...` subcommands: the build options, a build with progress
+// on the terminal and clean interruption, and the D histogram text.
+
+#include "reuleaux/core/reachability_map.hpp"
+#include "reuleaux/pipeline/map_build.hpp"
+
+#include "options.hpp"
+#include <CLI/CLI.hpp>
+
+#include <optional>
+#include <string>
+
+namespace reuleaux::cli {
+
+/// Options of a map build (`map create`, `map capability ROBOT.urdf`).
+struct MapBuildArgs {
+  RobotArgs robot;
+  SolverArgs solver;
+  double resolution_m = 0.08;
+  double radius_m = 0.0;
+  bool ball = false;
+  std::string grid = "centred";
+  std::string samples = "reuleaux50";
+  std::size_t threads = 0;
+  bool resume = false;
+  bool all_solutions = false;
+  double max_memory_gib = 8.0;
+  double checkpoint_interval_s = 30.0;
+  std::size_t chunk_voxels = 32;
+};
+
+/// Adds the robot (positional or --robot), the chain, solver and build options to `app`.
+void add_map_build_options(CLI::App& app, MapBuildArgs& args);
+
+/// Builds the map described by `args` and writes it to `output` (unless `write` is false: the
+/// caller writes something derived from it), with a progress bar on a terminal and Ctrl-C
+/// leaving a checkpoint next to `output`. Returns nothing when interrupted.
+[[nodiscard]] std::optional<ReachabilityMap> build_map(const MapBuildArgs& args,
+                                                       const std::string& output,
+                                                       bool write = true);
+
+/// "red (D < 20)  12  3.1%" lines of the D histogram of a map.
+[[nodiscard]] std::string histogram_text(const ReachabilityMap& map);
+
+}  // namespace reuleaux::cli

@@ -1,0 +1,178 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#include "reuleaux/pipeline/map_build.hpp"
+
+#include "reuleaux/core/error.hpp"
+#include "reuleaux/io/checkpoint_file.hpp"
+#include "reuleaux/io/map_file.hpp"
+#include "reuleaux/robot/body_filter.hpp"
+
+#include <chrono>
+#include <iomanip>
+#include <memory>
+#include <sstream>
+#include <vector>
+
+namespace reuleaux::pipeline {
+namespace {
+
+std::string exact(double v) {
+  std::ostringstream s;
+  s << std::setprecision(17) << v;
+  return s.str();
+}
+
+/// Everything the chunk results depend on; a checkpoint resumes only into the same.
+std::string fingerprint(const Arm& arm, const MapBuildRequest& request, const BuildPlan& plan) {
+  std::ostringstream s;
+  const KinematicChain& chain = arm.chain();
+  s << "urdf_sha256=" << arm.robot().urdf_sha256 << ";base=" << chain.base_link()
+    << ";tip=" << chain.tip_link() << ";tool=";
+  const Pose& T = chain.tool_offset();
+  for (Eigen::Index i = 0; i < 3; ++i) {
+    for (Eigen::Index j = 0; j < 4; ++j) {
+      s << exact(T.matrix()(i, j)) << ',';
+    }
+  }
+  for (const auto& [joint, value] : arm.robot().chain_options.fixed_joint_positions) {
+    s << ";joint " << joint << '=' << exact(value);
+  }
+  s << ";solver=" << arm.solver().name() << '(' << arm.solver_spec()
+    << ");collision=" << arm.collision() << ";resolution=" << exact(plan.sphere_radius_m)
+    << ";region=" << plan.region << ";voxels=" << plan.centres.size()
+    << ";excluded=" << plan.excluded << ";sampling=" << to_string(plan.sampling)
+    << ";chunk=" << plan.chunk_voxels << ";all_solutions=" << (request.store_all_solutions ? 1 : 0)
+    << ";version=" << kToolVersion;
+  return s.str();
+}
+
+std::vector<std::size_t> done_chunks(const BuildState& state) {
+  std::vector<std::size_t> done;
+  for (std::size_t c = 0; c < state.done.size(); ++c) {
+    if (state.done[c] != 0) {
+      done.push_back(c);
+    }
+  }
+  return done;
+}
+
+PlanOptions plan_options(const Arm& arm, const MapBuildRequest& request,
+                         std::shared_ptr<const RobotBodyFilter>& filter) {
+  PlanOptions o;
+  o.resolution_m = request.resolution_m;
+  o.radius_m = request.radius_m;
+  o.shape = request.shape;
+  o.reuleaux_lattice = request.reuleaux_lattice;
+  o.sampling = parse_sampling(request.sampling);
+  o.chunk_voxels = request.chunk_voxels;
+  if (request.chunk_voxels == 0) {
+    throw Error("voxels per chunk must be >= 1, got 0");
+  }
+  o.max_memory_bytes = request.max_memory_bytes;
+  if (request.body_filter && arm.collision_model() != nullptr) {
+    filter = std::make_shared<const RobotBodyFilter>(arm.robot().model, *arm.collision_model(),
+                                                     arm.chain());
+    if (!filter->links().empty()) {
+      o.exclude_voxel = [filter](const Vector3& p_base) { return filter->contains(p_base); };
+    }
+  }
+  return o;
+}
+
+}  // namespace
+
+std::filesystem::path checkpoint_path(const std::filesystem::path& output) {
+  std::filesystem::path p = output;
+  p += ".checkpoint";
+  return p;
+}
+
+MapBuildResult build_reachability_map(const Arm& arm, const MapBuildRequest& request,
+                                      const MapBuildHooks& hooks) {
+  const KinematicChain& chain = arm.chain();
+  std::shared_ptr<const RobotBodyFilter> filter;
+  const BuildPlan plan =
+      make_build_plan(plan_options(arm, request, filter), chain.reach_radius(), chain.dof());
+  if (!request.output.empty()) {
+    io::check_writable(request.output);
+  }
+  const auto note = [&](const std::string& text) {
+    if (hooks.on_note) {
+      hooks.on_note(text);
+    }
+  };
+
+  MapBuildResult result;
+  result.checkpoint = !request.checkpoint.empty() ? request.checkpoint
+                      : request.output.empty()    ? std::filesystem::path{}
+                                                  : checkpoint_path(request.output);
+  const std::string print = fingerprint(arm, request, plan);
+  BuildState state = make_build_state(plan);
+  std::error_code ec;
+  if (!result.checkpoint.empty() && std::filesystem::exists(result.checkpoint, ec)) {
+    if (!request.resume) {
+      throw Error(result.checkpoint.string() +
+                  ": a checkpoint of an unfinished build exists; continue it with --resume or "
+                  "remove it");
+    }
+    io::load_checkpoint(result.checkpoint, plan, state, print, chain.dof());
+    note("resuming: " + std::to_string(state.done_count()) + " of " +
+         std::to_string(plan.chunk_count()) + " chunks already done");
+  } else if (request.resume) {
+    note("no checkpoint " + result.checkpoint.string() + "; starting from scratch");
+  }
+
+  result.chunks_total = plan.chunk_count();
+  if (hooks.on_start) {
+    hooks.on_start(MapBuildPlanSummary{
+        plan.centres.size(), plan.excluded, plan.offsets.rotation.size(), plan.estimated_bytes,
+        plan.region, plan.sphere_radius_m, std::string(arm.solver().name()), arm.collision(),
+        plan.chunk_count(), state.done_count()});
+  }
+  BuildOptions options;
+  options.threads = request.threads;
+  options.store_all_solutions = request.store_all_solutions;
+  options.validator = arm.self_collision();
+  options.cancel = hooks.cancel;
+  options.on_progress = hooks.on_progress;
+  options.checkpoint_interval_s = request.checkpoint_interval_s;
+  if (!result.checkpoint.empty()) {
+    options.on_checkpoint = [&](std::span<const std::size_t> done) {
+      io::save_checkpoint(result.checkpoint, plan, state, done, print, chain.dof());
+    };
+  }
+  const auto t0 = std::chrono::steady_clock::now();
+  result.status = run_build(chain, arm.solver(), plan, state, options);
+  result.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  result.poses_sampled =
+      static_cast<std::uint64_t>(plan.centres.size()) * plan.offsets.rotation.size();
+  if (result.status == BuildStatus::Cancelled) {
+    const std::vector<std::size_t> done = done_chunks(state);
+    result.chunks_done = done.size();
+    if (!result.checkpoint.empty()) {
+      io::save_checkpoint(result.checkpoint, plan, state, done, print, chain.dof());
+    }
+    return result;
+  }
+  result.chunks_done = plan.chunk_count();
+
+  MapMetadata m;
+  m.robot_name = arm.robot().model.name();
+  m.urdf_sha256 = arm.robot().urdf_sha256;
+  m.base_link = chain.base_link();
+  m.tip_link = chain.tip_link();
+  m.T_tip_tool = chain.tool_offset();
+  m.joint_names = chain.joint_names();
+  m.solver = std::string(arm.solver().name());
+  m.collision = arm.collision();
+  m.tool_version = kToolVersion;
+  result.map = assemble_map(plan, state, chain.dof(), m);
+  if (!request.output.empty()) {
+    io::save_map(*result.map, request.output);
+  }
+  if (!result.checkpoint.empty()) {
+    std::filesystem::remove(result.checkpoint, ec);
+  }
+  return result;
+}
+
+}  // namespace reuleaux::pipeline

@@ -1,0 +1,89 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#include "reuleaux/pipeline/placement.hpp"
+
+#include "reuleaux/core/error.hpp"
+#include "reuleaux/core/inverse_reachability.hpp"
+#include "reuleaux/io/map_file.hpp"
+
+namespace reuleaux::pipeline {
+namespace {
+
+/// The robot against a scene, with the placed frame at T_world_placed: the chain base then stands
+/// at T_world_placed * T_placed_chainbase. Self-collision is checked separately.
+class ScenePlacementValidator final : public PlacementValidator {
+ public:
+  ScenePlacementValidator(const EnvironmentChecker& checker, const Pose& T_placed_chainbase)
+      : checker_(checker), T_placed_chainbase_(T_placed_chainbase) {}
+
+  [[nodiscard]] std::unique_ptr<ValidityWorkspace> make_workspace() const override {
+    return checker_.make_workspace();
+  }
+  [[nodiscard]] bool is_valid(const Pose& T_world_placed, const Eigen::Ref<const JointVector>& q,
+                              ValidityWorkspace& ws) const override {
+    return !checker_.in_collision(q, T_world_placed * T_placed_chainbase_, ws);
+  }
+
+ private:
+  const EnvironmentChecker& checker_;
+  Pose T_placed_chainbase_;
+};
+
+}  // namespace
+
+PlacementSetup::PlacementSetup(std::shared_ptr<const Arm> arm, std::vector<Pose> T_world_tasks,
+                               const PlacementRequest& request, PlacementMethod method)
+    : arm_(std::move(arm)), scene_(request.scene) {
+  problem_.chain = &arm_->chain();
+  problem_.ik = &arm_->solver();
+  problem_.T_world_tasks = std::move(T_world_tasks);
+  const bool root = request.placed == PlacedFrame::RobotRoot ||
+                    (request.placed == PlacedFrame::Auto && method == PlacementMethod::Vertical);
+  if (root) {
+    problem_.T_base_chainbase = arm_->chain().T_root_base();
+  }
+  if (const SelfCollisionChecker* self = arm_->self_collision()) {
+    validators_.push_back(std::make_unique<StatePlacementValidator>(*self));
+  } else {
+    notes_.emplace_back("self-collision is not checked (--no-collision)");
+  }
+  if (scene_) {
+    if (arm_->collision_model() == nullptr) {
+      throw Error("a scene needs the arm's collision model (ArmOptions::collision_model)");
+    }
+    scene_checker_ =
+        std::make_unique<EnvironmentChecker>(*arm_->collision_model(), arm_->chain(), *scene_);
+    validators_.push_back(
+        std::make_unique<ScenePlacementValidator>(*scene_checker_, problem_.T_base_chainbase));
+  }
+  for (const auto& v : validators_) {
+    problem_.validators.push_back(v.get());
+  }
+  validate_problem(problem_);
+}
+
+PlacementSetup::~PlacementSetup() = default;
+
+PlacementResult PlacementSetup::place(const ReachabilityMap& irm,
+                                      const PlacementOptions& options) const {
+  return place_base(problem_, irm, options);
+}
+
+ReachabilityMap load_inverse_map(const std::filesystem::path& path,
+                                 std::vector<std::string>& notes) {
+  std::error_code ec;
+  if (!std::filesystem::is_regular_file(path, ec)) {
+    throw Error(path.string() + ": inverse reachability map file does not exist");
+  }
+  ReachabilityMap map = io::load_map(path);
+  if (map.kind == MapKind::Reachability) {
+    // A forward map serves as well: invert it here (what `reuleaux map inverse` writes).
+    notes.push_back(path.string() + " is a reachability map; using its inverse");
+    map = invert_map(map);
+  }
+  if (map.poses.empty()) {
+    throw Error(path.string() + ": the map holds no reachable pose");
+  }
+  return map;
+}
+
+}  // namespace reuleaux::pipeline

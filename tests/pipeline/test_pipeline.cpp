@@ -1,0 +1,282 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// The pipelines against the layers they are made of: a pipeline call must give what the
+// library's own steps give when called by hand, and own everything it uses.
+
+#include "reuleaux/analysis/base_placement.hpp"
+#include "reuleaux/analysis/reachability_builder.hpp"
+#include "reuleaux/core/error.hpp"
+#include "reuleaux/core/inverse_reachability.hpp"
+#include "reuleaux/core/map_build.hpp"
+#include "reuleaux/core/map_lookup.hpp"
+#include "reuleaux/io/map_file.hpp"
+#include "reuleaux/io/urdf_loader.hpp"
+#include "reuleaux/pipeline/arm.hpp"
+#include "reuleaux/pipeline/map_build.hpp"
+#include "reuleaux/pipeline/map_query.hpp"
+#include "reuleaux/pipeline/placement.hpp"
+#include "reuleaux/pipeline/robot.hpp"
+#include "reuleaux/robot/ik_factory.hpp"
+#include "reuleaux/robot/kinematics.hpp"
+
+#include "support/test_support.hpp"
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include <atomic>
+#include <filesystem>
+#include <random>
+
+namespace reuleaux {
+namespace {
+
+using ::testing::HasSubstr;
+using ::testing::ThrowsMessage;
+
+pipeline::RobotRequest ur5_like() {
+  pipeline::RobotRequest r;
+  r.urdf = test::bundled("robots/ur5_like/ur5_like.urdf");
+  r.tip_link = "tool0";
+  return r;
+}
+
+pipeline::MapBuildRequest small_build() {
+  pipeline::MapBuildRequest b;
+  b.resolution_m = 0.25;
+  b.radius_m = 0.75;
+  b.sampling = "fibonacci:6";
+  b.threads = 2;
+  b.chunk_voxels = 4;
+  return b;
+}
+
+void expect_same_maps(const ReachabilityMap& a, const ReachabilityMap& b) {
+  ASSERT_EQ(a.spheres.size(), b.spheres.size());
+  ASSERT_EQ(a.poses.size(), b.poses.size());
+  for (std::size_t i = 0; i < a.spheres.size(); ++i) {
+    EXPECT_EQ(a.spheres[i].centre, b.spheres[i].centre);
+    EXPECT_EQ(a.spheres[i].sampled, b.spheres[i].sampled);
+    EXPECT_EQ(a.spheres[i].reachable, b.spheres[i].reachable);
+  }
+  for (std::size_t i = 0; i < a.poses.size(); ++i) {
+    EXPECT_EQ(a.poses[i].position, b.poses[i].position);
+    EXPECT_EQ(a.poses[i].solution_count, b.poses[i].solution_count);
+  }
+}
+
+TEST(PipelineRobot, SrdfWithOneSerialGroupChoosesIt) {
+  pipeline::RobotRequest r;
+  r.urdf = test::bundled("robots/ur5_like/ur5_like.urdf");
+  r.srdf = test::bundled("robots/ur5_like/ur5_like.srdf");
+  const auto robot = pipeline::load_robot(r);
+  EXPECT_EQ(robot->chain_options.base_link, "base_link");
+  EXPECT_EQ(robot->chain_options.tip_link, "tool0");
+  EXPECT_THAT(robot->chain_origin, HasSubstr("the SRDF's only serial group"));
+}
+
+TEST(PipelineRobot, UnknownGroupListsTheGroups) {
+  pipeline::RobotRequest r;
+  r.urdf = test::bundled("robots/ur5_like/ur5_like.urdf");
+  r.srdf = test::bundled("robots/ur5_like/ur5_like.srdf");
+  r.group = "legs";
+  EXPECT_THAT([&] { static_cast<void>(pipeline::load_robot(r)); },
+              ThrowsMessage<Error>(HasSubstr("no planning group named 'legs' (groups: "
+                                             "'manipulator', 'endeffector')")));
+}
+
+TEST(PipelineRobot, BadChainAndValuesAreNamed) {
+  pipeline::RobotRequest r = ur5_like();
+  r.tip_link = "nowhere";
+  EXPECT_THAT([&] { static_cast<void>(pipeline::load_robot(r)); },
+              ThrowsMessage<Error>(HasSubstr("nowhere")));
+  r = ur5_like();
+  r.fixed_joints.emplace_back("shoulder_pan_joint", std::nan(""));
+  EXPECT_THAT([&] { static_cast<void>(pipeline::load_robot(r)); },
+              ThrowsMessage<Error>(HasSubstr("'shoulder_pan_joint': position nan")));
+}
+
+TEST(PipelineRobot, ToolOffsetIsTheRequested) {
+  pipeline::RobotRequest r = ur5_like();
+  r.T_tip_tool = pipeline::pose_from_xyz_rpy(0, 0, 0.1, 0, 0, 0);
+  const pipeline::Arm arm(pipeline::load_robot(r), {});
+  KinematicsWorkspace ws(arm.chain());
+  const JointVector q = JointVector::Zero(6);
+  const io::UrdfLoadResult plain = io::load_urdf(r.urdf);
+  ChainOptions o;
+  o.base_link = "base_link";
+  o.tip_link = "tool0";
+  const KinematicChain bare(plain.model, o);
+  KinematicsWorkspace ws_bare(bare);
+  const Pose expected = forward_kinematics(bare, q, ws_bare) * *r.T_tip_tool;
+  EXPECT_TRUE(test::pose_near(forward_kinematics(arm.chain(), q, ws), expected, 1e-12, 1e-12));
+}
+
+TEST(PipelineArm, OwnsEverythingItUses) {
+  std::shared_ptr<const pipeline::Arm> arm;
+  {
+    auto robot = pipeline::load_robot(ur5_like());
+    arm = std::make_shared<const pipeline::Arm>(robot, pipeline::ArmOptions{});
+  }  // the caller's robot handle is gone; the arm keeps what it needs
+  ASSERT_NE(arm->self_collision(), nullptr);
+  ASSERT_NE(arm->collision_model(), nullptr);
+  const pipeline::ExactAnswer a = pipeline::solve_exact(*arm, [] {
+    Pose T = Pose::Identity();
+    T.translation() = Vector3(0.4, 0.2, 0.3);
+    T.linear() = Eigen::Matrix3d(Eigen::AngleAxisd(3.14159265358979, Vector3::UnitX()));
+    return T;
+  }());
+  EXPECT_GT(a.solutions, 0U);
+  EXPECT_EQ(a.best.size(), 6);
+  EXPECT_EQ(arm->collision(), "self");
+}
+
+TEST(PipelineArm, NoCollisionBuildsNoCollisionModel) {
+  pipeline::ArmOptions o;
+  o.self_collision = false;
+  const pipeline::Arm arm(pipeline::load_robot(ur5_like()), o);
+  EXPECT_EQ(arm.self_collision(), nullptr);
+  EXPECT_EQ(arm.collision_model(), nullptr);
+  EXPECT_EQ(arm.collision(), "none");
+}
+
+// The map pipeline equals the builder's steps called by hand (plan, run_build, assemble_map).
+TEST(PipelineMapBuild, EqualsTheBuilderCalledByHand) {
+  pipeline::ArmOptions o;
+  o.self_collision = false;
+  const pipeline::Arm arm(pipeline::load_robot(ur5_like()), o);
+  pipeline::MapBuildRequest request = small_build();
+  request.body_filter = false;
+  const pipeline::MapBuildResult built = pipeline::build_reachability_map(arm, request);
+  ASSERT_EQ(built.status, BuildStatus::Complete);
+  ASSERT_TRUE(built.map.has_value());
+
+  PlanOptions plan_options;
+  plan_options.resolution_m = request.resolution_m;
+  plan_options.radius_m = request.radius_m;
+  plan_options.sampling = parse_sampling(request.sampling);
+  plan_options.chunk_voxels = request.chunk_voxels;
+  const BuildPlan plan =
+      make_build_plan(plan_options, arm.chain().reach_radius(), arm.chain().dof());
+  BuildState state = make_build_state(plan);
+  const auto solver = make_ik_solver(arm.chain(), "auto");
+  BuildOptions options;
+  options.threads = 1;
+  ASSERT_EQ(run_build(arm.chain(), *solver, plan, state, options), BuildStatus::Complete);
+  const ReachabilityMap by_hand = assemble_map(plan, state, arm.chain().dof(), {});
+  expect_same_maps(*built.map, by_hand);
+  EXPECT_EQ(built.map->metadata.tip_link, "tool0");
+  EXPECT_EQ(built.map->metadata.collision, "none");
+  EXPECT_EQ(built.map->metadata.urdf_sha256, arm.robot().urdf_sha256);
+}
+
+TEST(PipelineMapBuild, CancelledBuildKeepsACheckpointAndResumesToTheSameMap) {
+  pipeline::ArmOptions o;
+  o.self_collision = false;
+  const pipeline::Arm arm(pipeline::load_robot(ur5_like()), o);
+  const std::filesystem::path dir = std::filesystem::path(::testing::TempDir()) / "pipeline_resume";
+  std::filesystem::remove_all(dir);
+  std::filesystem::create_directories(dir);
+  pipeline::MapBuildRequest request = small_build();
+  request.output = dir / "map.h5";
+
+  std::atomic<bool> cancel{true};  // cancelled before the first chunk
+  pipeline::MapBuildHooks hooks;
+  hooks.cancel = &cancel;
+  const pipeline::MapBuildResult stopped = pipeline::build_reachability_map(arm, request, hooks);
+  EXPECT_EQ(stopped.status, BuildStatus::Cancelled);
+  EXPECT_FALSE(std::filesystem::exists(request.output));
+  EXPECT_TRUE(std::filesystem::exists(pipeline::checkpoint_path(request.output)));
+  EXPECT_THAT([&] { static_cast<void>(pipeline::build_reachability_map(arm, request)); },
+              ThrowsMessage<Error>(HasSubstr("continue it with --resume")));
+
+  request.resume = true;
+  std::vector<std::string> notes;
+  hooks.cancel = nullptr;
+  hooks.on_note = [&](const std::string& n) { notes.push_back(n); };
+  const pipeline::MapBuildResult resumed = pipeline::build_reachability_map(arm, request, hooks);
+  ASSERT_EQ(resumed.status, BuildStatus::Complete);
+  ASSERT_EQ(notes.size(), 1U);
+  EXPECT_THAT(notes[0], HasSubstr("resuming"));
+  EXPECT_TRUE(std::filesystem::exists(request.output));
+  EXPECT_FALSE(std::filesystem::exists(pipeline::checkpoint_path(request.output)));
+
+  pipeline::MapBuildRequest fresh = small_build();
+  const pipeline::MapBuildResult reference = pipeline::build_reachability_map(arm, fresh);
+  expect_same_maps(io::load_map(request.output), *reference.map);
+}
+
+TEST(PipelineMapQuery, AnswersAsTheLookupCalledByHand) {
+  pipeline::ArmOptions o;
+  o.self_collision = false;
+  const pipeline::Arm arm(pipeline::load_robot(ur5_like()), o);
+  auto map = std::make_shared<const ReachabilityMap>(
+      *pipeline::build_reachability_map(arm, small_build()).map);
+  const pipeline::MapQuery query(map);
+  const MapLookup lookup(*map);
+  const SphereOffsets offsets = sphere_offsets(parse_sampling(map->metadata.sampling));
+  std::mt19937_64 rng(5);
+  std::uniform_real_distribution<double> u(-0.8, 0.8);
+  for (int i = 0; i < 200; ++i) {
+    Pose T = Pose::Identity();
+    T.translation() = Vector3(u(rng), u(rng), u(rng));
+    T.linear() = Eigen::Quaterniond::UnitRandom().toRotationMatrix();
+    const MapEstimate a = query.estimate(T);
+    const MapEstimate b = estimate_pose(*map, lookup, &offsets, T);
+    EXPECT_EQ(a.sphere, b.sphere);
+    EXPECT_EQ(a.predicted_reachable, b.predicted_reachable);
+  }
+}
+
+// A placement through the pipeline equals place_base on the same problem built by hand.
+TEST(PipelinePlacement, EqualsPlaceBaseCalledByHand) {
+  pipeline::ArmOptions o;
+  o.self_collision = false;
+  const auto arm = std::make_shared<const pipeline::Arm>(pipeline::load_robot(ur5_like()), o);
+  const ReachabilityMap irm =
+      invert_map(*pipeline::build_reachability_map(*arm, small_build()).map);
+  std::vector<Pose> tasks(2, Pose::Identity());
+  tasks[0].translation() = Vector3(1.0, 0.3, 0.4);
+  tasks[1].translation() = Vector3(1.1, 0.1, 0.4);
+  for (Pose& T : tasks) {
+    T.linear() = Eigen::Matrix3d(Eigen::AngleAxisd(3.14159265358979, Vector3::UnitX()));
+  }
+  PlacementOptions options;
+  options.n_bases = 3;
+  options.threads = 1;
+  const pipeline::PlacementSetup setup(arm, tasks, {}, options.method);
+  EXPECT_THAT(setup.notes(), ::testing::Contains(HasSubstr("self-collision is not checked")));
+  const PlacementResult via_pipeline = setup.place(irm, options);
+
+  PlacementProblem problem;
+  problem.chain = &arm->chain();
+  problem.ik = &arm->solver();
+  problem.T_world_tasks = tasks;
+  const PlacementResult by_hand = place_base(problem, irm, options);
+  ASSERT_EQ(via_pipeline.bases.size(), by_hand.bases.size());
+  ASSERT_FALSE(by_hand.bases.empty());
+  for (std::size_t i = 0; i < by_hand.bases.size(); ++i) {
+    EXPECT_TRUE(test::pose_near(via_pipeline.bases[i].T_world_base, by_hand.bases[i].T_world_base,
+                                1e-12, 1e-12));
+    EXPECT_EQ(via_pipeline.bases[i].reached, by_hand.bases[i].reached);
+    EXPECT_DOUBLE_EQ(via_pipeline.bases[i].score, by_hand.bases[i].score);
+  }
+}
+
+TEST(PipelinePlacement, VerticalPlacesTheRootAndSceneNeedsTheCollisionModel) {
+  pipeline::ArmOptions o;
+  o.self_collision = false;
+  const auto arm = std::make_shared<const pipeline::Arm>(pipeline::load_robot(ur5_like()), o);
+  std::vector<Pose> tasks(1, Pose::Identity());
+  tasks[0].translation() = Vector3(0.5, 0, 0.3);
+  const pipeline::PlacementSetup vertical(arm, tasks, {}, PlacementMethod::Vertical);
+  EXPECT_TRUE(test::pose_near(vertical.T_placed_chainbase(), arm->chain().T_root_base(), 0, 0));
+  pipeline::PlacementRequest with_scene;
+  with_scene.scene = Scene{};
+  EXPECT_THAT(
+      [&] { const pipeline::PlacementSetup s(arm, tasks, with_scene, PlacementMethod::Pca); },
+      ThrowsMessage<Error>(HasSubstr("collision model")));
+  EXPECT_THAT([&] { const pipeline::PlacementSetup s(arm, {}, {}, PlacementMethod::Pca); },
+              ThrowsMessage<Error>(HasSubstr("task")));
+}
+
+}  // namespace
+}  // namespace reuleaux
