@@ -74,7 +74,7 @@ EvaluationWorkspace::EvaluationWorkspace(const PlacementProblem& problem)
 }
 
 BaseEvaluation evaluate_base(const PlacementProblem& problem, const Pose& T_world_base,
-                             const EvaluationOptions& options, EvaluationWorkspace& ws,
+                             const BaseEvaluationOptions& options, EvaluationWorkspace& ws,
                              bool keep_solutions, std::size_t stop_below_reached) {
   const KinematicChain& chain = *problem.chain;
   const auto dof = static_cast<Eigen::Index>(chain.dof());

@@ -51,7 +51,7 @@ struct Workers {
 
 struct Search {
   const PlacementOptions* options = nullptr;
-  EvaluationOptions evaluation;
+  BaseEvaluationOptions evaluation;
   Workers* workers = nullptr;
   std::size_t evaluated = 0;
   double resolution = 0.0;  // of the union map (for the refinement step)

@@ -72,7 +72,7 @@ void evaluation_box(const ReachabilityMap& map, Vector3& lo, Vector3& hi) {
 }
 
 EvaluationResult evaluate_map(const ReachabilityMap& map, const KinematicChain& chain,
-                              const IkSolver& solver, const EvaluationOptions& options) {
+                              const IkSolver& solver, const MapEvaluationOptions& options) {
   if (map.kind != MapKind::Reachability) {
     throw Error("only a reachability map (not an inverse map) can be evaluated against IK");
   }

@@ -28,7 +28,7 @@ struct EvaluateArgs {
 int run_evaluate(const EvaluateArgs& args) {
   const ReachabilityMap map = io::load_map(args.file);
   const RobotSetup setup = setup_robot_for_map(args.robot, map, args.ik, args.no_collision);
-  EvaluationOptions options;
+  MapEvaluationOptions options;
   options.samples = args.samples;
   options.seed = args.seed;
   options.threads = args.threads;

@@ -147,7 +147,7 @@ TEST(BasePlacement, ValidationRejectsCandidatesTheMapLikesButTheLimitsForbid) {
   std::size_t rejected = 0;
   for (const UnionCandidate& cand : um.voxels.front().candidates) {
     const bool oracle = test::planar_reaches(cand.pose(), tasks[cand.task], kL, narrow.chain);
-    const BaseEvaluation e = evaluate_base(problem, cand.pose(), EvaluationOptions{}, ws);
+    const BaseEvaluation e = evaluate_base(problem, cand.pose(), BaseEvaluationOptions{}, ws);
     EXPECT_EQ(e.tasks[cand.task].reached, oracle);
     // Under the full ranges of the map, the candidate reaches its own task by construction.
     EXPECT_TRUE(annulus_reaches(cand.pose(), tasks[cand.task]));

@@ -36,7 +36,7 @@ struct Grid {
 
 // The best upright base on the grid, by the same ranking the methods use.
 BaseEvaluation brute_force(const PlacementProblem& problem, const Grid& g,
-                           const EvaluationOptions& eval) {
+                           const BaseEvaluationOptions& eval) {
   EvaluationWorkspace ws(problem);
   BaseEvaluation best;
   bool any = false;
@@ -114,7 +114,7 @@ TEST(BasePlacementQuality, PlanarArmMatchesAnExhaustiveGridSearch) {
   const test::Planar3RIk ik(chain, l);
   const ReachabilityMap irm = test::fk_sampled_irm(
       chain, static_cast<std::size_t>(std::max(5000, test::scaled(20000))), 0.05, 99);
-  EvaluationOptions eval;
+  BaseEvaluationOptions eval;
   eval.quality.terms = {{SolutionMetric::JointLimitDistance, 1.0}};
   Tally pca;
   Tally grasp;
@@ -175,8 +175,8 @@ int quality_sets() {
 
 /// The real-robot comparisons score each reached task by the manipulability of its best
 /// solution, so that the score ratio measures more than the reach count.
-EvaluationOptions manipulability() {
-  EvaluationOptions eval;
+BaseEvaluationOptions manipulability() {
+  BaseEvaluationOptions eval;
   eval.quality.terms = {{SolutionMetric::Manipulability, 1.0}};
   return eval;
 }

@@ -63,7 +63,7 @@ TEST(MapLookup, SampledPosesArePredictedAsTheMapRecordsThem) {
 
 TEST(MapEvaluation, PredictionsAgreeWithExactIkAwayFromTheShellBoundary) {
   const Fixture f;
-  EvaluationOptions options;
+  MapEvaluationOptions options;
   options.samples = static_cast<std::size_t>(test::scaled(4000));
   ASSERT_GE(options.samples, 200U);
   options.threads = 1;

@@ -41,7 +41,8 @@ enum class TaskScoreKind {
   IkSolutions,  ///< distinct valid IK branches / max_branches (times the best quality)
 };
 
-struct EvaluationOptions {
+/// Options of evaluate_base (named apart from MapEvaluationOptions, which scores maps).
+struct BaseEvaluationOptions {
   ScoreOptions quality;  ///< quality of a solution; no term = 1
   TaskScoreKind kind = TaskScoreKind::Reach;
   /// Branch count that scores 1 for TaskScoreKind::IkSolutions (8 for a 6R arm). Solutions
@@ -94,7 +95,7 @@ struct EvaluationWorkspace {
 /// which ranks by score first).
 [[nodiscard]] BaseEvaluation evaluate_base(const PlacementProblem& problem,
                                            const Pose& T_world_base,
-                                           const EvaluationOptions& options,
+                                           const BaseEvaluationOptions& options,
                                            EvaluationWorkspace& ws, bool keep_solutions = false,
                                            std::size_t stop_below_reached = 0);
 

@@ -8,7 +8,7 @@
 ///    centre) with the average orientation of its candidates (average_orientation()).
 ///  - GraspReachability: per kept voxel, the candidate base that reaches the most tasks.
 ///  - IkSolution: per kept voxel, the candidate with the most valid IK branches over all tasks
-///    (normalised by EvaluationOptions::max_branches); ranked by that score.
+///    (normalised by BaseEvaluationOptions::max_branches); ranked by that score.
 ///  - Vertical: a ground robot; the union map is sliced at the floor (candidates upright within
 ///    a tolerance), and each kept voxel is tried with uniformly sampled yaws.
 ///  - User: scores the base poses the user gives.
@@ -66,8 +66,8 @@ struct PlacementOptions {
   /// Also find a small set of bases that together reach every task (greedy set cover).
   bool cover = false;
   std::size_t max_cover_bases = 8;
-  EvaluationOptions evaluation;  ///< kind is set to IkSolutions by the IkSolution method
-  std::size_t threads = 0;       ///< 0 = hardware concurrency; results do not depend on it
+  BaseEvaluationOptions evaluation;  ///< kind is set to IkSolutions by the IkSolution method
+  std::size_t threads = 0;           ///< 0 = hardware concurrency; results do not depend on it
 };
 
 /// What the union map looked like (empty for the User method).

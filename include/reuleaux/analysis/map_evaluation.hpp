@@ -18,7 +18,8 @@
 
 namespace reuleaux {
 
-struct EvaluationOptions {
+/// Options of evaluate_map (named apart from BaseEvaluationOptions, which scores base poses).
+struct MapEvaluationOptions {
   std::size_t samples = 100000;
   std::uint64_t seed = 1;
   std::size_t threads = 0;                    ///< 0: hardware_concurrency
@@ -51,6 +52,6 @@ void evaluation_box(const ReachabilityMap& map, Vector3& lo, Vector3& hi);
 /// a map whose sampling cannot be parsed.
 [[nodiscard]] EvaluationResult evaluate_map(const ReachabilityMap& map, const KinematicChain& chain,
                                             const IkSolver& solver,
-                                            const EvaluationOptions& options = {});
+                                            const MapEvaluationOptions& options = {});
 
 }  // namespace reuleaux
