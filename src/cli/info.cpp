@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: BSD-3-Clause
 // reuleaux info: the robot's chain, joints, limits and reach.
 
+#include "reuleaux/robot/chain_selection.hpp"
 #include "reuleaux/robot/ik_factory.hpp"
 #include "reuleaux/robot/kinematic_chain.hpp"
 
@@ -44,6 +45,16 @@ int run_info(const RobotArgs& args) {
             << " collision shapes, root '" << model.links()[model.root_link()].name << "'\n"
             << "chain:        " << chain.base_link() << " -> " << chain.tip_link() << " ("
             << chain.dof() << " DOF; " << robot.chain_origin << ")\n";
+  if (args.base.empty() && args.tip.empty() && args.group.empty()) {
+    const auto candidates = arm_chain_candidates(model, model.link_index(chain.base_link()),
+                                                 robot.srdf ? &*robot.srdf : nullptr);
+    std::cout << "arm chains:   " << candidates.size() << " to tool frames below '"
+              << chain.base_link() << "' (choose with --base/--tip)\n";
+    for (const ArmChainCandidate& c : candidates) {
+      std::cout << "  " << c.base_link << " -> " << c.tip_link << " (" << c.dof << " DOF; " << c.why
+                << ")" << (c.tip_link == chain.tip_link() ? "  [default]" : "") << '\n';
+    }
+  }
   const Pose& tool = chain.tool_offset();
   if (tool.isApprox(Pose::Identity())) {
     std::cout << "tool offset:  none\n";
@@ -81,8 +92,11 @@ int run_info(const RobotArgs& args) {
       chosen = family;
     }
   }
-  std::cout << "  numeric: fits any chain (damped least squares with restarts)\n"
-            << "  --ik auto uses: " << chosen << '\n';
+  const std::string followers = followers_reason(chain);
+  std::cout << "  numeric: "
+            << (followers.empty() ? "fits any chain (damped least squares with restarts)"
+                                  : followers)
+            << "\n  --ik auto uses: " << (followers.empty() ? chosen : "none") << '\n';
   if (robot.srdf) {
     std::cout << "srdf:         " << robot.srdf->groups.size() << " groups, "
               << robot.srdf->disabled_collisions.size() << " disabled collision pairs, "

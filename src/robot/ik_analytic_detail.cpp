@@ -37,6 +37,9 @@ std::string format_number(double value) {
 int sign_of(double value) noexcept { return value < 0.0 ? -1 : 1; }
 
 std::string six_revolute_reason(const KinematicChain& chain, std::string_view family) {
+  if (std::string reason = followers_reason(chain); !reason.empty()) {
+    return reason;
+  }
   const std::string needs = "; the " + std::string(family) + " solver needs 6 revolute joints";
   if (chain.dof() != 6) {
     return std::to_string(chain.dof()) + (chain.dof() == 1 ? " joint" : " joints") + needs;

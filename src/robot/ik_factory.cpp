@@ -18,6 +18,9 @@ std::vector<std::pair<std::string, AnalyticFit>> analytic_fits(const KinematicCh
 std::unique_ptr<IkSolver> make_ik_solver(const KinematicChain& chain, std::string_view spec,
                                          const IkSolverOptions& options) {
   constexpr std::string_view kIkfast = "ikfast:";
+  if (std::string reason = followers_reason(chain); !reason.empty()) {
+    throw Error(reason);
+  }
   if (spec == "auto") {
     if (check_ur_fit(chain).fits) {
       return make_ur_solver(chain);

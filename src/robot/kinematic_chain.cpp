@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <cmath>
 #include <numbers>
+#include <optional>
 
 namespace reuleaux {
 namespace {
@@ -64,10 +65,39 @@ KinematicChain::KinematicChain(const RobotModel& model, const ChainOptions& opti
       throw Error(source_ + ": no joint named '" + name + "' (given a fixed position of " +
                   std::to_string(value) + ")");
     }
+    if (const auto& mimic = model.joints()[*j].mimic) {
+      throw Error(source_ + ": joint '" + name + "' mimics joint '" + mimic->joint +
+                  "' and cannot be given a position of its own (" + std::to_string(value) +
+                  "); give one to '" + mimic->joint + "'");
+    }
     positions[*j] = value;
   }
+  // Mimic joints follow the positions given to their masters.
+  for (std::size_t j = 0; j < model.joints().size(); ++j) {
+    if (const auto& mimic = model.joints()[j].mimic) {
+      positions[j] = mimic->multiplier * positions[*model.find_joint(mimic->joint)] + mimic->offset;
+    }
+  }
+
+  // The moving joints of the chain: the one-DOF joints on the path that are not mimic joints.
+  std::vector<std::size_t> moving;  // model joint indices, path order
+  for (const Step& step : steps) {
+    const Joint& joint = model.joints()[step.joint];
+    if (is_single_dof(joint.type) && !joint.mimic) {
+      moving.push_back(step.joint);
+    }
+  }
+  auto chain_index_of = [&](const std::string& name) -> std::optional<std::size_t> {
+    for (std::size_t i = 0; i < moving.size(); ++i) {
+      if (model.joints()[moving[i]].name == name) {
+        return i;
+      }
+    }
+    return std::nullopt;
+  };
 
   Pose pending = Pose::Identity();
+  std::size_t moving_seen = 0;
   for (const Step& step : steps) {
     const Joint& joint = model.joints()[step.joint];
     if (joint.type == JointType::Floating || joint.type == JointType::Planar) {
@@ -75,23 +105,28 @@ KinematicChain::KinematicChain(const RobotModel& model, const ChainOptions& opti
                   "': the path crosses " + std::string(to_string(joint.type)) + " joint '" +
                   joint.name + "'");
     }
-    if (is_single_dof(joint.type) && joint.mimic) {
-      throw Error(source_ + ": joint '" + joint.name + "' on the chain from '" + base_link_ +
-                  "' to '" + tip_link_ + "' mimics joint '" + joint.mimic->joint +
-                  "'; mimic joints inside a chain are not supported");
-    }
-    if (options.fixed_joint_positions.contains(joint.name) && is_single_dof(joint.type)) {
+    if (options.fixed_joint_positions.contains(joint.name) && is_single_dof(joint.type) &&
+        !joint.mimic) {
       throw Error(source_ + ": joint '" + joint.name +
                   "' is part of the chain and cannot also be given a fixed position");
+    }
+    const std::optional<std::size_t> master =
+        joint.mimic ? chain_index_of(joint.mimic->joint) : std::nullopt;
+    if (is_single_dof(joint.type) && master && moving_seen < moving.size()) {
+      throw Error(source_ + ": joint '" + joint.name + "' on the chain from '" + base_link_ +
+                  "' to '" + tip_link_ + "' mimics joint '" + joint.mimic->joint +
+                  "'; mimic joints inside a chain are not supported (only after its last moving "
+                  "joint, e.g. fingers)");
     }
     if (step.downward) {
       pending = pending * joint.T_parent_joint;
     }
-    if (is_single_dof(joint.type)) {
+    const Vector3 axis = step.downward ? joint.axis : Vector3(-joint.axis);
+    if (is_single_dof(joint.type) && !joint.mimic) {
       ChainJoint cj;
       cj.model_joint = step.joint;
       cj.type = joint.type;
-      cj.axis = step.downward ? joint.axis : Vector3(-joint.axis);
+      cj.axis = axis;
       if (joint.limits.has_position_limits && joint.type != JointType::Continuous) {
         cj.lower = joint.limits.lower;
         cj.upper = joint.limits.upper;
@@ -104,12 +139,47 @@ KinematicChain::KinematicChain(const RobotModel& model, const ChainOptions& opti
       joint_names_.push_back(joint.name);
       pending = Pose::Identity();
       positions[step.joint] = 0.0;
+      ++moving_seen;
+    } else if (is_single_dof(joint.type) && master) {
+      ChainFollower f;
+      f.name = joint.name;
+      f.model_joint = step.joint;
+      f.master = *master;
+      f.multiplier = joint.mimic->multiplier;
+      f.offset = joint.mimic->offset;
+      f.type = joint.type;
+      f.axis = axis;
+      if (followers_.empty()) {
+        fixed_.push_back(pending);
+      } else {
+        followers_.back().T_after = pending;
+      }
+      followers_.push_back(f);
+      pending = Pose::Identity();
+      // With the chain at q = 0 (where the link anchors are taken) a follower sits at its offset.
+      positions[step.joint] = f.offset;
+    } else if (is_single_dof(joint.type)) {
+      // A mimic joint whose master is not in the chain: fixed where its master puts it.
+      const Pose motion = joint_motion(joint.type, joint.axis, positions[step.joint]);
+      pending = pending * (step.downward ? motion : Pose(motion.inverse()));
     }
     if (!step.downward) {
       pending = pending * joint.T_parent_joint.inverse();
     }
   }
-  fixed_.push_back(pending * T_tip_tool_);
+  if (followers_.empty()) {
+    fixed_.push_back(pending * T_tip_tool_);
+  } else {
+    followers_.back().T_after = pending * T_tip_tool_;
+  }
+  // Off the path, mimic joints of chain joints sit where their master at q = 0 puts them.
+  for (std::size_t j = 0; j < model.joints().size(); ++j) {
+    const auto& mimic = model.joints()[j].mimic;
+    if (mimic && chain_index_of(mimic->joint) &&
+        std::none_of(steps.begin(), steps.end(), [j](const Step& s) { return s.joint == j; })) {
+      positions[j] = mimic->offset;
+    }
+  }
   if (joints_.size() > static_cast<std::size_t>(kMaxChainDof)) {
     throw Error(source_ + ": the chain from '" + base_link_ + "' to '" + tip_link_ + "' has " +
                 std::to_string(joints_.size()) + " moving joints; at most " +
@@ -136,16 +206,36 @@ KinematicChain::KinematicChain(const RobotModel& model, const ChainOptions& opti
       reach_radius_ += std::max(std::abs(cj.lower), std::abs(cj.upper));
     }
   }
+  for (const ChainFollower& f : followers_) {
+    reach_radius_ += f.T_after.translation().norm();
+    if (f.type == JointType::Prismatic) {
+      const ChainJoint& m = joints_[f.master];
+      reach_radius_ += std::abs(f.multiplier) * std::max(std::abs(m.lower), std::abs(m.upper)) +
+                       std::abs(f.offset);
+    }
+  }
 
   // Locate every link relative to the chain, with the chain at q = 0 (M_i = identity).
   const std::vector<Pose> T_root_link = model.link_poses(positions);
   T_root_base_ = T_root_link[base];
   const Pose T_base_root = T_root_base_.inverse();
-  std::vector<Pose> T_base_frame0(joints_.size());  // joint frames at q = 0
+  // Joint frames at q = 0: the chain joints, then the followers (at their offsets).
+  const std::size_t frames = joints_.size() + followers_.size();
+  std::vector<Pose> T_base_frame0(frames);
+  std::vector<std::size_t> frame_joint(frames);  // model joint of each frame
   Pose acc = Pose::Identity();
   for (std::size_t i = 0; i < joints_.size(); ++i) {
     acc = acc * fixed_[i];
     T_base_frame0[i] = acc;
+    frame_joint[i] = joints_[i].model_joint;
+  }
+  acc = acc * fixed_.back();
+  for (std::size_t k = 0; k < followers_.size(); ++k) {
+    const ChainFollower& f = followers_[k];
+    acc = acc * joint_motion(f.type, f.axis, f.offset);
+    T_base_frame0[joints_.size() + k] = acc;
+    frame_joint[joints_.size() + k] = f.model_joint;
+    acc = acc * f.T_after;
   }
   const std::vector<std::size_t> base_ancestors = joints_to_root(model, base);
   anchors_.resize(model.links().size());
@@ -155,8 +245,8 @@ KinematicChain::KinematicChain(const RobotModel& model, const ChainOptions& opti
       return std::find(v.begin(), v.end(), j) != v.end();
     };
     int anchor = -1;
-    for (std::size_t i = 0; i < joints_.size(); ++i) {
-      const std::size_t j = joints_[i].model_joint;
+    for (std::size_t i = 0; i < frames; ++i) {
+      const std::size_t j = frame_joint[i];
       if (contains(base_ancestors, j) != contains(link_ancestors, j)) {
         anchor = static_cast<int>(i);
       }
@@ -182,29 +272,18 @@ bool KinematicChain::within_limits(const Eigen::Ref<const JointVector>& q,
   return true;
 }
 
-std::string default_tip_link(const RobotModel& model, std::size_t base_link) {
-  // Depth-first: (moving joints, all joints) from base_link to every descendant.
-  struct Best {
-    std::size_t link;
-    std::size_t moving;
-    std::size_t depth;
-  };
-  Best best{base_link, 0, 0};
-  std::vector<Best> stack{{base_link, 0, 0}};
-  while (!stack.empty()) {
-    const Best node = stack.back();
-    stack.pop_back();
-    if (node.moving > best.moving || (node.moving == best.moving && node.depth > best.depth)) {
-      best = node;
-    }
-    const auto& children = model.links()[node.link].child_joints;
-    for (auto it = children.rbegin(); it != children.rend(); ++it) {
-      const Joint& j = model.joints()[*it];
-      stack.push_back(
-          {j.child_link, node.moving + (is_single_dof(j.type) ? 1U : 0U), node.depth + 1});
-    }
+std::string followers_reason(const KinematicChain& chain) {
+  if (chain.followers().empty()) {
+    return {};
   }
-  return model.links()[best.link].name;
+  std::string names;
+  for (const ChainFollower& f : chain.followers()) {
+    names += (names.empty() ? "'" : ", '") + f.name + "' (follows '" +
+             chain.joint_names()[f.master] + "')";
+  }
+  return chain.source() + ": the chain from '" + chain.base_link() + "' to '" + chain.tip_link() +
+         "' ends in mimic joints " + names +
+         "; IK solvers model only independent joints: end the chain before them";
 }
 
 }  // namespace reuleaux

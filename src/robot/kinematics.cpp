@@ -28,28 +28,52 @@ inline void rotate_about_axis(Pose& T, const Vector3& axis, double angle) noexce
   T.linear() = T.linear() * Eigen::AngleAxisd(angle, axis).toRotationMatrix();
 }
 
+/// T = T * M(q): a joint's motion applied in place.
+inline void apply_motion(Pose& T, JointType type, const Vector3& axis, double q) noexcept {
+  if (type == JointType::Prismatic) {
+    T.translation() += T.linear() * (q * axis);
+  } else {
+    rotate_about_axis(T, axis, q);
+  }
+}
+
+/// Column of the geometric Jacobian for a unit rate of a joint whose moved frame is T.
+inline void add_column(Eigen::Ref<Jacobian> J, Eigen::Index col, const Pose& T, JointType type,
+                       const Vector3& local_axis, const Vector3& p_tool, double rate) noexcept {
+  const Vector3 axis = T.linear() * local_axis;
+  if (type == JointType::Prismatic) {
+    J.block<3, 1>(0, col) += rate * axis;
+  } else {
+    J.block<3, 1>(0, col) += rate * axis.cross(p_tool - T.translation());
+    J.block<3, 1>(3, col) += rate * axis;
+  }
+}
+
 }  // namespace
 
 KinematicsWorkspace::KinematicsWorkspace(const KinematicChain& chain)
-    : T_base_joint(chain.dof(), Pose::Identity()) {}
+    : T_base_joint(chain.dof() + chain.followers().size(), Pose::Identity()) {}
 
 Pose forward_kinematics(const KinematicChain& chain, const Eigen::Ref<const JointVector>& q,
                         KinematicsWorkspace& ws) noexcept {
   assert(static_cast<std::size_t>(q.size()) == chain.dof());
-  assert(ws.T_base_joint.size() == chain.dof());
+  const std::vector<ChainFollower>& followers = chain.followers();
+  assert(ws.T_base_joint.size() == chain.dof() + followers.size());
   const std::vector<Pose>& fixed = chain.fixed_transforms();
   const std::vector<ChainJoint>& joints = chain.joints();
   Pose T = fixed[0];
   for (std::size_t i = 0; i < joints.size(); ++i) {
     const ChainJoint& j = joints[i];
-    const double qi = q[static_cast<Eigen::Index>(i)];
-    if (j.type == JointType::Prismatic) {
-      T.translation() += T.linear() * (qi * j.axis);
-    } else {
-      rotate_about_axis(T, j.axis, qi);
-    }
+    apply_motion(T, j.type, j.axis, q[static_cast<Eigen::Index>(i)]);
     ws.T_base_joint[i] = T;
     T = T * fixed[i + 1];
+  }
+  for (std::size_t k = 0; k < followers.size(); ++k) {
+    const ChainFollower& f = followers[k];
+    apply_motion(T, f.type, f.axis,
+                 f.multiplier * q[static_cast<Eigen::Index>(f.master)] + f.offset);
+    ws.T_base_joint[joints.size() + k] = T;
+    T = T * f.T_after;
   }
   ws.T_base_tool = T;
   return T;
@@ -72,17 +96,17 @@ void jacobian(const KinematicChain& chain, const KinematicsWorkspace& ws,
   assert(static_cast<std::size_t>(J.cols()) == chain.dof());
   const Vector3 p_tool = ws.T_base_tool.translation();
   const std::vector<ChainJoint>& joints = chain.joints();
+  J.setZero();
   for (std::size_t i = 0; i < joints.size(); ++i) {
-    const Pose& T = ws.T_base_joint[i];
-    const Vector3 axis = T.linear() * joints[i].axis;
-    const auto col = static_cast<Eigen::Index>(i);
-    if (joints[i].type == JointType::Prismatic) {
-      J.block<3, 1>(0, col) = axis;
-      J.block<3, 1>(3, col).setZero();
-    } else {
-      J.block<3, 1>(0, col) = axis.cross(p_tool - T.translation());
-      J.block<3, 1>(3, col) = axis;
-    }
+    add_column(J, static_cast<Eigen::Index>(i), ws.T_base_joint[i], joints[i].type, joints[i].axis,
+               p_tool, 1.0);
+  }
+  // A follower moves at multiplier times its master's rate.
+  const std::vector<ChainFollower>& followers = chain.followers();
+  for (std::size_t k = 0; k < followers.size(); ++k) {
+    const ChainFollower& f = followers[k];
+    add_column(J, static_cast<Eigen::Index>(f.master), ws.T_base_joint[joints.size() + k], f.type,
+               f.axis, p_tool, f.multiplier);
   }
 }
 

@@ -237,24 +237,6 @@ TEST(KinematicChainErrors, NoPathThroughAFloatingJoint) {
                                      "crosses floating joint 'free'")));
 }
 
-TEST(KinematicChainErrors, MimicJointOnTheChainIsRefused) {
-  const UrdfLoadResult r = parse(
-      "<link name='a'/><link name='b'/><link name='c'/>"
-      "<joint name='j1' type='revolute'><parent link='a'/><child link='b'/>"
-      "<axis xyz='0 0 1'/><limit lower='-1' upper='1' effort='1' velocity='1'/></joint>"
-      "<joint name='j2' type='revolute'><parent link='b'/><child link='c'/><mimic joint='j1'/>"
-      "<axis xyz='0 0 1'/><limit lower='-1' upper='1' effort='1' velocity='1'/></joint>");
-  EXPECT_THAT(
-      [&] {
-        (void)KinematicChain(r.model, {"a", "c", Pose::Identity(), {}});
-      },
-      ThrowsMessage<Error>(HasSubstr("joint 'j2' on the chain from 'a' to 'c' mimics "
-                                     "joint 'j1'")));
-  // Off the chain, a mimic joint simply follows its master.
-  const KinematicChain chain(r.model, {"a", "b", Pose::Identity(), {}});
-  EXPECT_EQ(chain.dof(), 1U);
-}
-
 TEST(KinematicChainErrors, FixedPositionOfUnknownJoint) {
   const UrdfLoadResult r = parse(kTwoLinks);
   EXPECT_THAT(

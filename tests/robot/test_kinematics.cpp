@@ -207,5 +207,62 @@ TEST(LinkPoses, AgreeWithWholeTreeForwardKinematics) {
   }
 }
 
+/// The closed form of tests/data/mimic_gripper.urdf from base_link to left_tip_frame: the
+/// heading and position after the arm, the gripper joint q3 and the finger tip that mimics it
+/// (-2 q3 + 0.1).
+Pose mimic_gripper_left_tip(const JointVector& q) {
+  const double a = q[0];
+  const double b = q[0] + q[1];
+  const double c = b + q[2];
+  const double d = c - 2.0 * q[2] + 0.1;
+  Pose T = Pose::Identity();
+  T.linear() = Eigen::AngleAxisd(d, Vector3::UnitZ()).toRotationMatrix();
+  T.translation() =
+      Vector3(std::cos(a) + 0.6 * std::cos(b) + 0.2 * std::cos(c) + 0.1 * std::cos(d),
+              std::sin(a) + 0.6 * std::sin(b) + 0.2 * std::sin(c) + 0.1 * std::sin(d), 0.0);
+  return T;
+}
+
+TEST(ForwardKinematics, MimicFingerAtTheChainEndMovesWithItsMaster) {
+  const auto loaded = io::load_urdf(test::test_data("mimic_gripper.urdf"));
+  const KinematicChain chain(loaded.model, {"base_link", "left_tip_frame", Pose::Identity(), {}});
+  ASSERT_EQ(chain.dof(), 3U);
+  ASSERT_EQ(chain.followers().size(), 1U);
+  KinematicsWorkspace ws(chain);
+  std::mt19937_64 rng(17);
+  for (int k = 0; k < 500; ++k) {
+    const JointVector q = test::random_configuration(chain, rng);
+    ASSERT_TRUE(
+        pose_near(forward_kinematics(chain, q, ws), mimic_gripper_left_tip(q), 1e-12, 1e-12))
+        << "q = " << q.transpose();
+  }
+  expect_jacobian_matches_finite_differences(chain, 200);
+}
+
+TEST(LinkPoses, FollowerLinksAgreeWithWholeTreeForwardKinematics) {
+  const auto loaded = io::load_urdf(test::test_data("mimic_gripper.urdf"));
+  const RobotModel& model = loaded.model;
+  const KinematicChain chain(model, {"base_link", "left_tip_frame", Pose::Identity(), {}});
+  KinematicsWorkspace ws(chain);
+  std::vector<Pose> T_base_link(model.links().size());
+  std::mt19937_64 rng(23);
+  for (int k = 0; k < 50; ++k) {
+    const JointVector q = test::random_configuration(chain, rng);
+    forward_kinematics(chain, q, ws);
+    link_poses(chain, ws, T_base_link);
+    // Every joint of the tree, mimic joints following their master by the URDF's rule.
+    std::vector<double> all(model.joints().size(), 0.0);
+    for (std::size_t i = 0; i < chain.dof(); ++i) {
+      all[chain.joints()[i].model_joint] = q[static_cast<Eigen::Index>(i)];
+    }
+    all[*model.find_joint("left_tip_joint")] = -2.0 * q[2] + 0.1;
+    const std::vector<Pose> T_root_link = model.link_poses(all);
+    for (const char* name : {"palm", "left_finger", "left_finger_tip", "left_tip_frame"}) {
+      const std::size_t l = model.link_index(name);
+      ASSERT_TRUE(pose_near(T_base_link[l], T_root_link[l], 1e-12, 1e-12)) << name;
+    }
+  }
+}
+
 }  // namespace
 }  // namespace reuleaux

@@ -11,8 +11,19 @@
 /// offset folded into F_n) and M_i is the motion of joint i about (or along) its axis, expressed
 /// in the frame where it acts. A path may go up the tree before going down: a joint crossed from
 /// child to parent moves with its axis negated.
+///
+/// Mimic joints on the path: one whose master is not a moving joint of the chain stays at the
+/// position its master gives it (ChainOptions::fixed_joint_positions or the default) and is folded
+/// into the constant transforms. One whose master is a chain joint and that comes after the
+/// chain's last moving joint (a finger following the gripper joint) is a *follower*: it moves with
+/// its master, q_f = multiplier * q_master + offset, and forward kinematics, link poses and the
+/// Jacobian include it. The product then reads
+///   T_base_tool(q) = F_0 M_1 F_1 ... M_n F_n  Mf_1(q_f1) G_1 ... Mf_m(q_fm) G_m
+/// with F_n ending at the first follower's joint frame and the tool offset folded into G_m.
+/// A mimic joint following a chain joint with moving joints after it is refused.
 
 #include "reuleaux/core/types.hpp"
+#include "reuleaux/robot/chain_selection.hpp"  // default_tip_link, for chains built without a tip
 #include "reuleaux/robot/robot_model.hpp"
 
 #include <cstddef>
@@ -44,24 +55,45 @@ struct ChainJoint {
   double upper = 0.0;               ///< rad or m
 };
 
+/// A mimic joint at the end of a chain that moves with a chain joint (see the file comment).
+struct ChainFollower {
+  std::string name;             ///< the mimic joint's name
+  std::size_t model_joint = 0;  ///< index into RobotModel::joints()
+  std::size_t master = 0;       ///< index of the chain joint it follows (into joints())
+  double multiplier = 1.0;      ///< q_f = multiplier * q_master + offset
+  double offset = 0.0;          ///< rad or m
+  JointType type = JointType::Revolute;
+  Vector3 axis = Vector3::UnitZ();  ///< in the frame where the joint acts (sign applied)
+  /// Constant transform from this follower's moved frame to the next follower's joint frame, or
+  /// to the tool for the last follower (tool offset included).
+  Pose T_after = Pose::Identity();
+};
+
 /// Where a link of the robot sits relative to the chain: its pose in the chain's base frame is
 /// `T_base_frame(anchor) * T_anchor_link`, with anchor = -1 meaning the base frame itself.
 struct LinkAnchor {
-  int anchor = -1;  ///< index of the chain joint whose moved frame carries the link, or -1
+  /// Index of the chain joint whose moved frame carries the link (dof() + k for follower k), or
+  /// -1.
+  int anchor = -1;
   Pose T_anchor_link = Pose::Identity();
 };
 
 class KinematicChain {
  public:
   /// Builds the chain. Throws reuleaux::Error (naming the source file and the item) when a link
-  /// is unknown, when a joint on the path is a mimic, floating or planar joint, or when a
-  /// fixed-joint position names an unknown joint.
+  /// is unknown, when a joint on the path is floating or planar, when a mimic joint following a
+  /// chain joint has moving joints after it, or when a fixed-joint position names an unknown
+  /// joint.
   KinematicChain(const RobotModel& model, const ChainOptions& options);
 
   [[nodiscard]] std::size_t dof() const noexcept { return joints_.size(); }
   [[nodiscard]] const std::vector<ChainJoint>& joints() const noexcept { return joints_; }
-  /// F_0 ... F_n (n + 1 constant transforms, tool offset folded into the last).
+  /// F_0 ... F_n (n + 1 constant transforms, tool offset folded into the last). When the chain
+  /// has followers, F_n ends at the first follower and the tool is reached through followers():
+  /// code that computes the tool pose from these transforms alone must refuse such chains.
   [[nodiscard]] const std::vector<Pose>& fixed_transforms() const noexcept { return fixed_; }
+  /// The mimic joints after the last moving joint that move with a chain joint, in path order.
+  [[nodiscard]] const std::vector<ChainFollower>& followers() const noexcept { return followers_; }
   [[nodiscard]] const std::vector<std::string>& joint_names() const noexcept {
     return joint_names_;
   }
@@ -89,6 +121,7 @@ class KinematicChain {
 
  private:
   std::vector<ChainJoint> joints_;
+  std::vector<ChainFollower> followers_;
   std::vector<Pose> fixed_;
   std::vector<std::string> joint_names_;
   JointVector lower_;
@@ -103,9 +136,9 @@ class KinematicChain {
   double reach_radius_ = 0.0;
 };
 
-/// The tip of the longest serial chain below `base_link`: the descendant link reached through the
-/// most one-DOF joints (ties: the first in the description's order, then the deepest link
-/// hanging off it by fixed joints). Used when the user names no tip.
-[[nodiscard]] std::string default_tip_link(const RobotModel& model, std::size_t base_link);
+/// Why a solver that models only the moving joints (every IK solver: closed forms, numeric,
+/// IKFast) cannot serve `chain`: its followers, named with their masters. Empty when the chain
+/// has none.
+[[nodiscard]] std::string followers_reason(const KinematicChain& chain);
 
 }  // namespace reuleaux

@@ -18,7 +18,7 @@ struct KinematicsWorkspace {
   explicit KinematicsWorkspace(const KinematicChain& chain);
 
   /// After forward_kinematics: frame of chain joint i (after its motion) in the base frame,
-  /// i.e. F_0 M_1 ... F_{i-1} M_i.
+  /// i.e. F_0 M_1 ... F_{i-1} M_i; entries dof() + k are the frames of the chain's followers.
   std::vector<Pose> T_base_joint;
   /// After forward_kinematics: the tool pose in the base frame.
   Pose T_base_tool = Pose::Identity();
@@ -36,7 +36,8 @@ void link_poses(const KinematicChain& chain, const KinematicsWorkspace& ws,
                 std::vector<Pose>& T_base_link) noexcept;
 
 /// Geometric Jacobian of the tool point in the base frame (rows: linear, then angular), from the
-/// joint frames of the last forward_kinematics call. J must be 6 x dof() (asserted).
+/// joint frames of the last forward_kinematics call. J must be 6 x dof() (asserted). A follower
+/// (a mimic joint at the chain's end) adds multiplier times its own column to its master's.
 void jacobian(const KinematicChain& chain, const KinematicsWorkspace& ws,
               Eigen::Ref<Jacobian> J) noexcept;
 
