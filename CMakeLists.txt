@@ -30,6 +30,7 @@ set(CMAKE_INSTALL_RPATH "$ORIGIN/../${CMAKE_INSTALL_LIBDIR}")
 
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(urdfdom REQUIRED)
+find_package(console_bridge REQUIRED)
 find_package(tinyxml2 REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(Threads REQUIRED)
@@ -59,7 +60,7 @@ target_include_directories(reuleaux PUBLIC
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_link_libraries(reuleaux
   PUBLIC Eigen3::Eigen
-  PRIVATE urdfdom::urdfdom_model tinyxml2::tinyxml2 Threads::Threads ${CMAKE_DL_LIBS}
+  PRIVATE urdfdom::urdfdom_model console_bridge::console_bridge tinyxml2::tinyxml2 Threads::Threads ${CMAKE_DL_LIBS}
           fcl assimp::assimp yaml-cpp Qhull::qhull_r)
 # HDF5 by its library paths, so that installed static builds need no HDF5 target downstream.
 target_include_directories(reuleaux SYSTEM PRIVATE ${HDF5_C_INCLUDE_DIRS})

@@ -8,7 +8,7 @@ set -euo pipefail
 packages=(
   build-essential cmake ninja-build pkg-config git
   clang-format clang-tidy
-  libeigen3-dev liburdfdom-dev liburdfdom-tools libtinyxml2-dev
+  libeigen3-dev liburdfdom-dev liburdfdom-tools libconsole-bridge-dev libtinyxml2-dev
   libassimp-dev libfcl-dev libccd-dev libqhull-dev
   libhdf5-dev hdf5-tools libcli11-dev libyaml-cpp-dev
   libgtest-dev libgmock-dev libbenchmark-dev liborocos-kdl-dev

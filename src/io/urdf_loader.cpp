@@ -3,11 +3,14 @@
 
 #include "reuleaux/core/error.hpp"
 
+#include <console_bridge/console.h>
 #include <tinyxml2.h>
 #include <urdf_parser/urdf_parser.h>
 
+#include <algorithm>
 #include <cstdlib>
 #include <fstream>
+#include <mutex>
 #include <sstream>
 #include <string>
 #include <system_error>
@@ -30,6 +33,99 @@ std::string in_quotes(std::string_view s) {
 const char* attribute_or(const tinyxml2::XMLElement* e, const char* name, const char* fallback) {
   const char* value = e->Attribute(name);
   return value ? value : fallback;
+}
+
+/// Serialises the parses that capture console_bridge's output. urdfdom reports through
+/// console_bridge, whose output handler is one process-wide pointer: the library has no per-call
+/// or per-thread sink, so the only way to keep its messages off stderr and turn them into load
+/// results is to swap that pointer for the length of a parse. Without this lock two loads on two
+/// threads would restore each other's handler. This is the one piece of global state the library
+/// holds, and it only guards the library's own use of console_bridge's global.
+std::mutex console_bridge_mutex;  // NOLINT(cppcoreguidelines-avoid-non-const-global-variables)
+
+/// One message urdfdom logged.
+struct ParserMessage {
+  console_bridge::LogLevel level = console_bridge::CONSOLE_BRIDGE_LOG_ERROR;
+  std::string text;
+};
+
+/// Captures console_bridge's messages while alive (scoped to one parse; thread-safe through
+/// console_bridge_mutex). Messages logged by other code during the parse are captured as well.
+class ConsoleCapture final : public console_bridge::OutputHandler {
+ public:
+  ConsoleCapture() : lock_(console_bridge_mutex), previous_(console_bridge::getOutputHandler()) {
+    console_bridge::useOutputHandler(this);
+  }
+  ~ConsoleCapture() override { console_bridge::useOutputHandler(previous_); }
+  ConsoleCapture(const ConsoleCapture&) = delete;
+  ConsoleCapture& operator=(const ConsoleCapture&) = delete;
+  ConsoleCapture(ConsoleCapture&&) = delete;
+  ConsoleCapture& operator=(ConsoleCapture&&) = delete;
+
+  void log(const std::string& text, console_bridge::LogLevel level, const char* /*filename*/,
+           int /*line*/) override {
+    const auto first = text.find_first_not_of(" \t\r\n");
+    const auto last = text.find_last_not_of(" \t\r\n");
+    messages_.push_back(
+        {level, first == std::string::npos ? std::string() : text.substr(first, last - first + 1)});
+  }
+
+  [[nodiscard]] const std::vector<ParserMessage>& messages() const noexcept { return messages_; }
+
+ private:
+  std::lock_guard<std::mutex> lock_;
+  console_bridge::OutputHandler* previous_;
+  std::vector<ParserMessage> messages_;
+};
+
+/// The parser's messages about a material it ignores (a <material> with neither colour nor
+/// texture): they change nothing this library reads. Returns the material's name, or empty.
+std::string ignored_material(std::string_view text) {
+  constexpr std::string_view kPrefix = "Material [";
+  if (!text.starts_with(kPrefix)) {
+    return {};
+  }
+  for (const std::string_view suffix : {"] color has no rgba", "] not defined in file"}) {
+    if (text.ends_with(suffix) && text.size() > kPrefix.size() + suffix.size()) {
+      return std::string(text.substr(kPrefix.size(), text.size() - kPrefix.size() - suffix.size()));
+    }
+  }
+  return {};
+}
+
+/// One line for the load's warnings summarising what the parser said about an accepted file;
+/// empty when it said nothing.
+std::string summarise_parser_messages(const std::vector<ParserMessage>& messages,
+                                      const std::string& source) {
+  std::vector<std::string> materials;
+  std::string first_material_message;
+  std::string others;
+  for (const ParserMessage& m : messages) {
+    const std::string material = ignored_material(m.text);
+    if (material.empty()) {
+      others += (others.empty() ? "" : "; ") + m.text;
+    } else {
+      if (first_material_message.empty()) {
+        first_material_message = m.text;
+      }
+      if (std::find(materials.begin(), materials.end(), material) == materials.end()) {
+        materials.push_back(material);
+      }
+    }
+  }
+  std::string line;
+  if (!materials.empty()) {
+    line = std::to_string(materials.size()) + (materials.size() == 1 ? " material" : " materials") +
+           " without colour or texture ignored (";
+    for (std::size_t i = 0; i < materials.size(); ++i) {
+      line += (i == 0 ? "" : ", ") + in_quotes(materials[i]);
+    }
+    line += "; urdfdom: \"" + first_material_message + "\")";
+  }
+  if (!others.empty()) {
+    line += (line.empty() ? "urdfdom: " : "; urdfdom also reported: ") + others;
+  }
+  return line.empty() ? line : source + ": " + line;
 }
 
 /// Checks what urdfdom would reject without saying why, so that the user gets a message naming
@@ -259,11 +355,22 @@ UrdfLoadResult parse_urdf(std::string_view xml, const std::string& source, const
   }
   prevalidate(doc, source);
 
-  const urdf::ModelInterfaceSharedPtr parsed = urdf::parseURDF(std::string(xml));
+  urdf::ModelInterfaceSharedPtr parsed;
+  std::vector<ParserMessage> parser_messages;
+  {
+    const ConsoleCapture capture;
+    parsed = urdf::parseURDF(std::string(xml));
+    parser_messages = capture.messages();
+  }
   if (!parsed) {
-    throw Error(source +
-                ": the robot description was rejected by the URDF parser (see the "
-                "message above)");
+    std::string reasons;
+    for (const ParserMessage& m : parser_messages) {
+      if (m.level >= console_bridge::CONSOLE_BRIDGE_LOG_ERROR && ignored_material(m.text).empty()) {
+        reasons += (reasons.empty() ? "" : "; ") + m.text;
+      }
+    }
+    throw Error(source + ": the robot description was rejected by the URDF parser" +
+                (reasons.empty() ? std::string(" (it gave no reason)") : ": " + reasons));
   }
 
   // Keep the document's order of links and joints, so indices are stable and readable.
@@ -271,6 +378,9 @@ UrdfLoadResult parse_urdf(std::string_view xml, const std::string& source, const
   std::vector<Link> links;
   std::unordered_map<std::string, std::size_t> link_index;
   std::vector<std::string> warnings;
+  if (std::string summary = summarise_parser_messages(parser_messages, source); !summary.empty()) {
+    warnings.push_back(std::move(summary));
+  }
   for (const auto* e = robot->FirstChildElement("link"); e != nullptr;
        e = e->NextSiblingElement("link")) {
     const std::string name = attribute_or(e, "name", "");

@@ -4,16 +4,20 @@
 #include "reuleaux/robot/kinematics.hpp"
 
 #include "support/test_support.hpp"
+#include <console_bridge/console.h>
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <fstream>
 #include <numbers>
+#include <string>
+#include <vector>
 
 namespace reuleaux::io {
 namespace {
 
+using ::testing::AllOf;
 using ::testing::HasSubstr;
 using ::testing::ThrowsMessage;
 
@@ -33,7 +37,11 @@ TEST_P(RealRobots, LoadWithTheirChainAndMatchSourceCheckValue) {
   REULEAUX_REQUIRE_SHARED_ROBOTS();
   const RealRobot& r = GetParam();
   const UrdfLoadResult loaded = load_urdf(test::shared_robot(r.file));
-  EXPECT_TRUE(loaded.warnings.empty()) << loaded.warnings.front();
+  // The PR2 declares materials without colour: one summary line, nothing else.
+  EXPECT_LE(loaded.warnings.size(), 1U);
+  for (const std::string& w : loaded.warnings) {
+    EXPECT_THAT(w, HasSubstr("without colour or texture ignored"));
+  }
   const KinematicChain chain(loaded.model, {r.base, r.tip, Pose::Identity(), {}});
   EXPECT_EQ(chain.dof(), r.dof);
   KinematicsWorkspace ws(chain);
@@ -196,6 +204,68 @@ TEST(UrdfLoader, ResolvesPackageUrisThroughThePackagePath) {
                                 (root / "my_robot/meshes/link.stl").string() +
                                 "'/></geometry></collision></link>";
   EXPECT_NO_THROW((void)parse(file_body));
+}
+
+TEST(UrdfLoader, HarmlessParserMessagesBecomeOneWarningLine) {
+  const std::string file = test::test_data("empty_material.urdf").string();
+  ::testing::internal::CaptureStderr();
+  const UrdfLoadResult r = load_urdf(file);
+  const std::string printed = ::testing::internal::GetCapturedStderr();
+  EXPECT_EQ(printed, "");
+  ASSERT_EQ(r.warnings.size(), 1U);
+  EXPECT_EQ(r.warnings[0], file +
+                               ": 1 material without colour or texture ignored ('Caster'; "
+                               "urdfdom: \"Material [Caster] color has no rgba\")");
+  EXPECT_EQ(r.model.joints().size(), 1U);
+}
+
+TEST(UrdfLoader, Pr2LoadsWithOneWarningAndNothingOnStderr) {
+  REULEAUX_REQUIRE_SHARED_ROBOTS();
+  const std::string file = test::shared_robot("pr2/pr2.urdf").string();
+  ::testing::internal::CaptureStderr();
+  const UrdfLoadResult r = load_urdf(file);
+  const std::string printed = ::testing::internal::GetCapturedStderr();
+  EXPECT_EQ(printed, "");
+  ASSERT_EQ(r.warnings.size(), 1U);
+  // pr2.urdf declares Caster, Wheel_l, Wheel_r and RollLinks with no <color> or <texture>.
+  EXPECT_THAT(r.warnings[0], HasSubstr(file + ": 4 materials without colour or texture ignored "
+                                              "('Caster', 'Wheel_l', 'Wheel_r', 'RollLinks'; "));
+}
+
+TEST(UrdfLoader, ParserRejectionGivesTheParsersReason) {
+  ::testing::internal::CaptureStderr();
+  EXPECT_THAT(
+      [] {
+        (void)parse(
+            "<link name='a'/><link name='b'/>"
+            "<joint name='j' type='fixed'><parent link='nowhere'/><child link='b'/></joint>");
+      },
+      ThrowsMessage<Error>(AllOf(HasSubstr("test.urdf: the robot description was rejected by the "
+                                           "URDF parser: "),
+                                 HasSubstr("nowhere"))));
+  EXPECT_EQ(::testing::internal::GetCapturedStderr(), "");
+}
+
+/// Records what console_bridge sends it.
+class RecordingHandler final : public console_bridge::OutputHandler {
+ public:
+  void log(const std::string& text, console_bridge::LogLevel /*level*/, const char* /*filename*/,
+           int /*line*/) override {
+    messages.push_back(text);
+  }
+  std::vector<std::string> messages;
+};
+
+TEST(UrdfLoader, RestoresTheApplicationsConsoleHandler) {
+  RecordingHandler mine;
+  console_bridge::OutputHandler* const previous = console_bridge::getOutputHandler();
+  console_bridge::useOutputHandler(&mine);
+  const UrdfLoadResult r = load_urdf(test::test_data("empty_material.urdf"));
+  CONSOLE_BRIDGE_logError("after the load");
+  console_bridge::useOutputHandler(previous);
+  EXPECT_EQ(r.warnings.size(), 1U);
+  // The parser's messages went to the load result, later ones to the application's handler.
+  EXPECT_THAT(mine.messages, ::testing::ElementsAre(HasSubstr("after the load")));
 }
 
 TEST(UrdfLoader, SplitsPathLists) {
