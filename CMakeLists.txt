@@ -30,6 +30,7 @@ set(CMAKE_INSTALL_RPATH "$ORIGIN/../${CMAKE_INSTALL_LIBDIR}")
 
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(urdfdom REQUIRED)
+find_package(console_bridge REQUIRED)
 find_package(tinyxml2 REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(Threads REQUIRED)
@@ -78,7 +79,8 @@ target_link_libraries(reuleaux_robot PUBLIC reuleaux_core
 
 reuleaux_add_layer(io)
 target_link_libraries(reuleaux_io PUBLIC reuleaux_robot
-                      PRIVATE urdfdom::urdfdom_model tinyxml2::tinyxml2 assimp::assimp yaml-cpp)
+                      PRIVATE urdfdom::urdfdom_model console_bridge::console_bridge tinyxml2::tinyxml2
+                              assimp::assimp yaml-cpp)
 # HDF5 by its library paths, so that installed static builds need no HDF5 target downstream.
 target_include_directories(reuleaux_io SYSTEM PRIVATE ${HDF5_C_INCLUDE_DIRS})
 target_compile_definitions(reuleaux_io PRIVATE ${HDF5_C_DEFINITIONS})

@@ -2,6 +2,7 @@
 // reuleaux info: the robot's chain, joints, limits and reach.
 
 #include "reuleaux/pipeline/robot.hpp"
+#include "reuleaux/robot/chain_selection.hpp"
 #include "reuleaux/robot/ik_factory.hpp"
 #include "reuleaux/robot/kinematic_chain.hpp"
 
@@ -57,6 +58,17 @@ int run_info(const InfoArgs& args) {
       chosen = family;
     }
   }
+  const std::string followers = followers_reason(chain);
+  if (!followers.empty()) {
+    chosen = "none";
+  }
+  // Without chain options the robot's candidate arm chains are listed, to choose from.
+  const bool list_chains = args.robot.base.empty() && args.robot.tip.empty() &&
+                           args.robot.group.empty();
+  const std::vector<ArmChainCandidate> candidates =
+      list_chains ? arm_chain_candidates(model, model.link_index(chain.base_link()),
+                                         robot->srdf ? &*robot->srdf : nullptr)
+                  : std::vector<ArmChainCandidate>{};
 
   if (args.json) {
     Json j;
@@ -86,7 +98,18 @@ int run_info(const InfoArgs& args) {
     for (const auto& [family, fit] : fits) {
       families.push_back({{"family", family}, {"fits", fit.fits}, {"reason", fit.reason}});
     }
-    j["ik"] = {{"analytic", families}, {"auto", chosen}};
+    j["ik"] = {{"analytic", families},
+               {"numeric", followers.empty() ? Json("fits") : Json(followers)},
+               {"auto", chosen}};
+    Json arm_chains = Json::array();
+    for (const ArmChainCandidate& c : candidates) {
+      arm_chains.push_back({{"base_link", c.base_link},
+                            {"tip_link", c.tip_link},
+                            {"dof", c.dof},
+                            {"why", c.why},
+                            {"default", c.tip_link == chain.tip_link()}});
+    }
+    j["arm_chains"] = list_chains ? arm_chains : Json(nullptr);
     if (robot->srdf) {
       j["srdf"] = {{"groups", robot->srdf->groups.size()},
                    {"disabled_collision_pairs", robot->srdf->disabled_collisions.size()},
@@ -106,6 +129,14 @@ int run_info(const InfoArgs& args) {
             << model.links()[model.root_link()].name << "'\n"
             << "chain:        " << chain.base_link() << " -> " << chain.tip_link() << " ("
             << chain.dof() << " DOF; " << robot->chain_origin << ")\n";
+  if (list_chains) {
+    std::cout << "arm chains:   " << candidates.size() << " to tool frames below '"
+              << chain.base_link() << "' (choose with --base/--tip)\n";
+    for (const ArmChainCandidate& c : candidates) {
+      std::cout << "  " << c.base_link << " -> " << c.tip_link << " (" << c.dof << " DOF; " << c.why
+                << ")" << (c.tip_link == chain.tip_link() ? "  [default]" : "") << '\n';
+    }
+  }
   const Pose& tool = chain.tool_offset();
   if (tool.isApprox(Pose::Identity())) {
     std::cout << "tool offset:  none\n";
@@ -125,8 +156,10 @@ int run_info(const InfoArgs& args) {
   for (const auto& [family, fit] : fits) {
     std::cout << "  " << family << ": " << (fit.fits ? "fits (closed form)" : fit.reason) << '\n';
   }
-  std::cout << "  numeric: fits any chain (damped least squares with restarts)\n"
-            << "  --ik auto uses: " << chosen << '\n';
+  std::cout << "  numeric: "
+            << (followers.empty() ? "fits any chain (damped least squares with restarts)"
+                                  : followers)
+            << "\n  --ik auto uses: " << chosen << '\n';
   if (robot->srdf) {
     std::cout << "srdf:         " << count(robot->srdf->groups.size(), "group") << ", "
               << count(robot->srdf->disabled_collisions.size(), "disabled collision pair") << ", "

@@ -33,7 +33,7 @@ int run_evaluate(const EvaluateArgs& args) {
                                               arm_options(args.solver), notes);
   print_warnings(arm->robot().warnings);
   print_warnings(notes);
-  EvaluationOptions options;
+  MapEvaluationOptions options;
   options.samples = args.samples;
   options.seed = args.seed;
   options.threads = args.threads;

@@ -17,7 +17,7 @@ CapabilityMap capability_of(const ReachabilityMap& map, const CapabilityOptions&
 }
 
 EvaluationResult evaluate_accuracy(const Arm& arm, const ReachabilityMap& map,
-                                   EvaluationOptions options) {
+                                   MapEvaluationOptions options) {
   options.validator = arm.self_collision();
   return evaluate_map(map, arm.chain(), arm.solver(), options);
 }

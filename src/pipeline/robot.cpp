@@ -112,7 +112,8 @@ std::shared_ptr<const Robot> load_robot(const RobotRequest& request) {
     chain.base_link = robot->model.links()[robot->model.root_link()].name;
   }
   if (chain.tip_link.empty()) {
-    chain.tip_link = default_tip_link(robot->model, robot->model.link_index(chain.base_link));
+    chain.tip_link = default_tip_link(robot->model, robot->model.link_index(chain.base_link),
+                                      robot->srdf ? &*robot->srdf : nullptr);
     robot->chain_origin = "default tip below '" + chain.base_link + "' (give --tip to choose)";
   } else if (!request.base_link.empty() || !request.tip_link.empty()) {
     robot->chain_origin = from_group ? robot->chain_origin + ", --base/--tip" : "--base/--tip";

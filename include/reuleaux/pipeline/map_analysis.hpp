@@ -23,6 +23,6 @@ namespace reuleaux::pipeline {
 /// The map's answers compared with exact IK on random poses, with the arm's solver and its
 /// self-collision check (options.validator is set from the arm).
 [[nodiscard]] EvaluationResult evaluate_accuracy(const Arm& arm, const ReachabilityMap& map,
-                                                 EvaluationOptions options);
+                                                 MapEvaluationOptions options);
 
 }  // namespace reuleaux::pipeline
