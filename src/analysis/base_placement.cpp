@@ -2,8 +2,7 @@
 #include "reuleaux/analysis/base_placement.hpp"
 
 #include "reuleaux/core/error.hpp"
-
-#include "../core/parallel_for.hpp"
+#include "reuleaux/core/parallel.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -47,6 +46,10 @@ namespace {
 struct Workers {
   std::size_t count = 1;
   std::vector<std::unique_ptr<EvaluationWorkspace>> ws;
+  /// A loop over these workers taking `chunk` items at a time.
+  [[nodiscard]] ParallelOptions loop(std::size_t chunk) const {
+    return ParallelOptions{.threads = count, .chunk = chunk};
+  }
 };
 
 struct Search {
@@ -61,7 +64,7 @@ std::vector<BaseEvaluation> evaluate_all(const PlacementProblem& problem,
                                          const std::vector<Pose>& bases, Search& s,
                                          bool keep_solutions = false) {
   std::vector<BaseEvaluation> out(bases.size());
-  detail::parallel_for(bases.size(), s.workers->count, 4, [&](std::size_t w, std::size_t i) {
+  parallel_for(bases.size(), s.workers->loop(4), [&](std::size_t w, std::size_t i) {
     out[i] = evaluate_base(problem, bases[i], s.evaluation, *s.workers->ws[w], keep_solutions);
   });
   s.evaluated += bases.size();
@@ -250,7 +253,7 @@ std::vector<BaseEvaluation> best_bases(const PlacementProblem& problem, const Re
   if (opt.refine && opt.method != PlacementMethod::User && s.resolution > 0.0) {
     const auto refine_all = [&](int first, int last) {
       std::vector<std::size_t> counts(pool.size(), 0);
-      detail::parallel_for(pool.size(), s.workers->count, 1, [&](std::size_t w, std::size_t i) {
+      parallel_for(pool.size(), s.workers->loop(1), [&](std::size_t w, std::size_t i) {
         pool[i] = refine(problem, std::move(pool[i]), s, *s.workers->ws[w], counts[i], first, last);
       });
       for (const std::size_t c : counts) {
@@ -320,7 +323,8 @@ PlacementResult place_base(const PlacementProblem& problem, const ReachabilityMa
   validate_problem(problem);
   validate_options(options);
   Workers workers;
-  workers.count = detail::worker_count(options.threads, std::size_t{1} << 20);
+  workers.count =
+      parallel_worker_count(std::size_t{1} << 20, ParallelOptions{.threads = options.threads});
   for (std::size_t w = 0; w < workers.count; ++w) {
     workers.ws.push_back(std::make_unique<EvaluationWorkspace>(problem));
   }

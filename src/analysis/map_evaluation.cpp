@@ -3,15 +3,12 @@
 
 #include "reuleaux/analysis/reachability_builder.hpp"
 #include "reuleaux/core/error.hpp"
+#include "reuleaux/core/parallel.hpp"
 
-#include <algorithm>
-#include <atomic>
 #include <exception>
-#include <mutex>
 #include <optional>
 #include <random>
 #include <string>
-#include <thread>
 
 namespace reuleaux {
 namespace {
@@ -102,41 +99,19 @@ EvaluationResult evaluate_map(const ReachabilityMap& map, const KinematicChain& 
 
   std::vector<std::uint8_t> truth(poses.size(), 0);
   std::vector<std::uint8_t> predicted(poses.size(), 0);
-  std::size_t threads =
-      options.threads != 0 ? options.threads : std::thread::hardware_concurrency();
-  threads = std::clamp<std::size_t>(threads, 1, std::max<std::size_t>(1, poses.size() / 64));
-  std::atomic<std::size_t> next{0};
-  std::mutex mutex;
-  std::exception_ptr error;
-  constexpr std::size_t kBlock = 256;
-  auto worker = [&] {
-    try {
-      PoseEvaluator evaluator(chain, solver, options.validator);
-      for (std::size_t b = next.fetch_add(kBlock); b < poses.size(); b = next.fetch_add(kBlock)) {
-        for (std::size_t i = b; i < std::min(poses.size(), b + kBlock); ++i) {
-          truth[i] = evaluator.evaluate(poses[i]) > 0 ? 1 : 0;
-          predicted[i] = estimate_pose(map, lookup, offsets ? &*offsets : nullptr, poses[i])
-                                 .predicted_reachable
-                             ? 1
-                             : 0;
-        }
-      }
-    } catch (...) {
-      const std::lock_guard lock(mutex);
-      error = std::current_exception();
-      next = poses.size();
+  // One evaluator per worker, made by the worker itself on its first pose.
+  const ParallelOptions loop{.threads = options.threads, .chunk = 256};
+  std::vector<std::optional<PoseEvaluator>> evaluators(parallel_worker_count(poses.size(), loop));
+  parallel_for(poses.size(), loop, [&](std::size_t worker, std::size_t i) {
+    std::optional<PoseEvaluator>& evaluator = evaluators[worker];
+    if (!evaluator) {
+      evaluator.emplace(chain, solver, options.validator);
     }
-  };
-  std::vector<std::thread> pool;
-  for (std::size_t t = 0; t < threads; ++t) {
-    pool.emplace_back(worker);
-  }
-  for (std::thread& t : pool) {
-    t.join();
-  }
-  if (error) {
-    std::rethrow_exception(error);
-  }
+    truth[i] = evaluator->evaluate(poses[i]) > 0 ? 1 : 0;
+    predicted[i] =
+        estimate_pose(map, lookup, offsets ? &*offsets : nullptr, poses[i]).predicted_reachable ? 1
+                                                                                                : 0;
+  });
   for (std::size_t i = 0; i < poses.size(); ++i) {
     if (predicted[i] != 0) {
       (truth[i] != 0 ? result.true_positive : result.false_positive)++;

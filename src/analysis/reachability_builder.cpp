@@ -2,17 +2,16 @@
 #include "reuleaux/analysis/reachability_builder.hpp"
 
 #include "reuleaux/core/error.hpp"
+#include "reuleaux/core/parallel.hpp"
 
 #include <algorithm>
 #include <chrono>
 #include <cmath>
-#include <condition_variable>
-#include <exception>
 #include <limits>
 #include <mutex>
 #include <numbers>
+#include <optional>
 #include <string>
-#include <thread>
 
 namespace reuleaux {
 
@@ -201,121 +200,69 @@ BuildStatus run_build(const KinematicChain& chain, const IkSolver& solver, const
   }
   progress.chunks_done = done_list.size();
 
-  std::size_t threads =
-      options.threads != 0 ? options.threads : std::thread::hardware_concurrency();
-  threads = std::clamp<std::size_t>(threads, 1, std::max<std::size_t>(pending.size(), 1));
-
-  std::atomic<std::size_t> next{0};
   std::atomic<std::uint64_t> poses{0};
-  std::atomic<bool> stop{false};
-  std::mutex mutex;
-  std::condition_variable wake;
-  std::size_t finished = 0;
-  std::exception_ptr error;
-
-  auto worker = [&] {
-    try {
-      PoseEvaluator evaluator(chain, solver, options.validator);
-      // Storing every solution needs them enumerated; otherwise count 2 pi equivalents only.
-      evaluator.set_expand_equivalents(options.store_all_solutions);
-      ChunkResult result;
-      while (!stop.load(std::memory_order_relaxed) && !cancelled(options)) {
-        const std::size_t i = next.fetch_add(1);
-        if (i >= pending.size()) {
-          break;
-        }
-        const std::size_t c = pending[i];
-        if (!compute_chunk(chain, plan, c, options, evaluator, result, poses)) {
-          break;
-        }
-        // Slot c belongs to this worker until it is marked done below.
-        state.chunks[c] = std::move(result);
-        result = ChunkResult{};
-        {
-          const std::lock_guard lock(mutex);
-          state.done[c] = 1;
-          done_list.push_back(c);
-        }
-        wake.notify_one();
-      }
-    } catch (...) {
-      const std::lock_guard lock(mutex);
-      if (!error) {
-        error = std::current_exception();
-      }
-      stop = true;
-    }
-    {
-      const std::lock_guard lock(mutex);
-      ++finished;
-    }
-    wake.notify_one();
-  };
-
-  std::vector<std::thread> pool;
-  pool.reserve(threads);
-  if (!pending.empty()) {
-    for (std::size_t t = 0; t < threads; ++t) {
-      pool.emplace_back(worker);
-    }
-  }
+  std::mutex mutex;  // guards done_list and state.done while the workers run
 
   // The calling thread reports progress and checkpoints while the workers run.
   std::size_t reported = done_list.size();
   Clock::time_point last_progress = t0;
   Clock::time_point last_checkpoint = t0;
-  const auto tick = std::chrono::duration<double>(
-      std::clamp(std::min(options.progress_interval_s, options.checkpoint_interval_s), 0.005, 1.0));
   std::vector<std::size_t> snapshot;
-  bool running = !pool.empty();
-  auto stop_workers = [&] {
-    stop = true;
-    for (std::thread& t : pool) {
-      t.join();
+  const auto account = [&] {  // with `mutex` held or the workers stopped
+    for (; reported < done_list.size(); ++reported) {
+      const std::size_t c = done_list[reported];
+      progress.voxels_done += plan.chunk_end(c) - plan.chunk_begin(c);
+    }
+    progress.chunks_done = done_list.size();
+  };
+  ParallelOptions loop;
+  loop.threads = options.threads;
+  loop.cancel = options.cancel;
+  loop.poll_interval_s =
+      std::clamp(std::min(options.progress_interval_s, options.checkpoint_interval_s), 0.005, 1.0);
+  loop.poll = [&] {
+    {
+      const std::lock_guard lock(mutex);
+      account();
+      if (options.on_checkpoint &&
+          seconds_since(last_checkpoint) >= options.checkpoint_interval_s) {
+        snapshot = done_list;
+      } else {
+        snapshot.clear();
+      }
+    }
+    progress.poses_this_run = poses.load(std::memory_order_relaxed);
+    progress.elapsed_s = seconds_since(t0);
+    if (options.on_progress && seconds_since(last_progress) >= options.progress_interval_s) {
+      options.on_progress(progress);
+      last_progress = Clock::now();
+    }
+    if (!snapshot.empty()) {
+      options.on_checkpoint(snapshot);
+      last_checkpoint = Clock::now();
     }
   };
-  try {
-    while (running) {
-      {
-        std::unique_lock lock(mutex);
-        wake.wait_for(lock, tick, [&] { return finished == pool.size(); });
-        running = finished != pool.size();
-        for (; reported < done_list.size(); ++reported) {
-          const std::size_t c = done_list[reported];
-          progress.voxels_done += plan.chunk_end(c) - plan.chunk_begin(c);
-        }
-        progress.chunks_done = done_list.size();
-        if (options.on_checkpoint && running &&
-            seconds_since(last_checkpoint) >= options.checkpoint_interval_s) {
-          snapshot = done_list;
-        } else {
-          snapshot.clear();
-        }
-      }
-      progress.poses_this_run = poses.load(std::memory_order_relaxed);
-      progress.elapsed_s = seconds_since(t0);
-      if (options.on_progress && running &&
-          seconds_since(last_progress) >= options.progress_interval_s) {
-        options.on_progress(progress);
-        last_progress = Clock::now();
-      }
-      if (!snapshot.empty()) {
-        options.on_checkpoint(snapshot);
-        last_checkpoint = Clock::now();
-      }
+  // Each worker's evaluator, made by the worker itself on its first chunk.
+  std::vector<std::optional<PoseEvaluator>> evaluators(parallel_worker_count(pending.size(), loop));
+  parallel_for(pending.size(), loop, [&](std::size_t w, std::size_t i) {
+    std::optional<PoseEvaluator>& evaluator = evaluators[w];
+    if (!evaluator) {
+      evaluator.emplace(chain, solver, options.validator);
+      // Storing every solution needs them enumerated; otherwise count 2 pi equivalents only.
+      evaluator->set_expand_equivalents(options.store_all_solutions);
     }
-  } catch (...) {
-    // A throwing callback: stop the workers before leaving.
-    stop_workers();
-    throw;
-  }
-  for (std::thread& t : pool) {
-    t.join();
-  }
-  if (error) {
-    std::rethrow_exception(error);
-  }
-  progress.chunks_done = done_list.size();
+    const std::size_t c = pending[i];
+    ChunkResult result;
+    if (!compute_chunk(chain, plan, c, options, *evaluator, result, poses)) {
+      return;  // cancelled midway: the chunk stays to do
+    }
+    // Slot c belongs to this worker until it is marked done below.
+    state.chunks[c] = std::move(result);
+    const std::lock_guard lock(mutex);
+    state.done[c] = 1;
+    done_list.push_back(c);
+  });
+  account();
   progress.poses_this_run = poses.load();
   progress.elapsed_s = seconds_since(t0);
   if (options.on_progress) {

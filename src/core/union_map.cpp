@@ -2,8 +2,7 @@
 #include "reuleaux/core/union_map.hpp"
 
 #include "reuleaux/core/error.hpp"
-
-#include "parallel_for.hpp"
+#include "reuleaux/core/parallel.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -226,7 +225,7 @@ UnionMap build_union_map(const std::vector<Pose>& T_world_tasks, const Reachabil
   // Each block of consecutive tasks is binned into its own count arrays, so no candidate key is
   // ever stored; blocks are merged by summing (their task sets are disjoint, so per-cell task
   // counts add up too). Fewer blocks when the per-block arrays would take too much memory.
-  std::size_t blocks = detail::worker_count(options.threads, T);
+  std::size_t blocks = parallel_worker_count(T, ParallelOptions{.threads = options.threads});
   while (blocks > 1 && blocks * cells * 3 * sizeof(std::uint32_t) > kMaxBlockBytes) {
     --blocks;
   }
@@ -237,28 +236,30 @@ UnionMap build_union_map(const std::vector<Pose>& T_world_tasks, const Reachabil
     std::vector<std::uint32_t> tasks;
   };
   std::vector<BlockCounts> per_block(blocks);
-  detail::parallel_for(blocks, blocks, 1, [&](std::size_t /*worker*/, std::size_t b) {
-    BlockCounts& bc = per_block[b];
-    bc.count.assign(cells, 0);
-    bc.tasks.assign(cells, 0);
-    std::vector<std::uint32_t> stamp(cells, kNoVoxel);
-    std::vector<std::uint32_t> row(P);
-    for (std::size_t t = block_begin(b); t < block_begin(b + 1); ++t) {
-      task_keys(ctx, t, row.data());
-      const auto tt = static_cast<std::uint32_t>(t);
-      for (const std::uint32_t v : row) {
-        if (v == kNoVoxel) {
-          continue;
-        }
-        ++bc.count[v];
-        // Tasks are visited in order, so a per-cell stamp of the last task counts each once.
-        if (stamp[v] != tt) {
-          stamp[v] = tt;
-          ++bc.tasks[v];
-        }
-      }
-    }
-  });
+  parallel_for(blocks, ParallelOptions{.threads = blocks},
+               [&](std::size_t /*worker*/, std::size_t b) {
+                 BlockCounts& bc = per_block[b];
+                 bc.count.assign(cells, 0);
+                 bc.tasks.assign(cells, 0);
+                 std::vector<std::uint32_t> stamp(cells, kNoVoxel);
+                 std::vector<std::uint32_t> row(P);
+                 for (std::size_t t = block_begin(b); t < block_begin(b + 1); ++t) {
+                   task_keys(ctx, t, row.data());
+                   const auto tt = static_cast<std::uint32_t>(t);
+                   for (const std::uint32_t v : row) {
+                     if (v == kNoVoxel) {
+                       continue;
+                     }
+                     ++bc.count[v];
+                     // Tasks are visited in order, so a per-cell stamp of the last task counts each
+                     // once.
+                     if (stamp[v] != tt) {
+                       stamp[v] = tt;
+                       ++bc.tasks[v];
+                     }
+                   }
+                 }
+               });
   std::vector<std::uint32_t> count = std::move(per_block[0].count);
   std::vector<std::uint32_t> task_count = std::move(per_block[0].tasks);
   for (std::size_t b = 1; b < blocks; ++b) {
@@ -319,26 +320,27 @@ UnionMap build_union_map(const std::vector<Pose>& T_world_tasks, const Reachabil
   // Pass 2: collect the candidates of the kept cells, per block, then in block (= task) order.
   std::vector<std::vector<std::vector<UnionCandidate>>> found(
       blocks, std::vector<std::vector<UnionCandidate>>(keep));
-  detail::parallel_for(blocks, blocks, 1, [&](std::size_t /*worker*/, std::size_t b) {
-    std::vector<std::uint32_t> row(P);
-    for (std::size_t t = block_begin(b); t < block_begin(b + 1); ++t) {
-      task_keys(ctx, t, row.data());
-      const Pose& Tt = T_world_tasks[t];
-      const Eigen::Quaterniond q_task(Tt.linear());
-      for (std::size_t j = 0; j < P; ++j) {
-        const std::uint32_t v = row[j];
-        if (v == kNoVoxel || slot[v] == kNoVoxel) {
-          continue;
-        }
-        UnionCandidate c;
-        c.task = static_cast<std::uint32_t>(t);
-        c.irm_pose = static_cast<std::uint32_t>(j);
-        c.position = Tt.linear() * inv.position[j] + Tt.translation();
-        c.orientation = (q_task * inv.orientation[j]).normalized();
-        found[b][slot[v]].push_back(c);
-      }
-    }
-  });
+  parallel_for(blocks, ParallelOptions{.threads = blocks},
+               [&](std::size_t /*worker*/, std::size_t b) {
+                 std::vector<std::uint32_t> row(P);
+                 for (std::size_t t = block_begin(b); t < block_begin(b + 1); ++t) {
+                   task_keys(ctx, t, row.data());
+                   const Pose& Tt = T_world_tasks[t];
+                   const Eigen::Quaterniond q_task(Tt.linear());
+                   for (std::size_t j = 0; j < P; ++j) {
+                     const std::uint32_t v = row[j];
+                     if (v == kNoVoxel || slot[v] == kNoVoxel) {
+                       continue;
+                     }
+                     UnionCandidate c;
+                     c.task = static_cast<std::uint32_t>(t);
+                     c.irm_pose = static_cast<std::uint32_t>(j);
+                     c.position = Tt.linear() * inv.position[j] + Tt.translation();
+                     c.orientation = (q_task * inv.orientation[j]).normalized();
+                     found[b][slot[v]].push_back(c);
+                   }
+                 }
+               });
   for (std::size_t b = 0; b < blocks; ++b) {
     for (std::size_t k = 0; k < keep; ++k) {
       UnionVoxel& vox = out.voxels[k];

@@ -2,13 +2,15 @@
 #include "reuleaux/robot/collision_analysis.hpp"
 
 #include "reuleaux/core/error.hpp"
+#include "reuleaux/core/parallel.hpp"
 
 #include "collision_detail.hpp"
 
 #include <algorithm>
+#include <atomic>
 #include <numbers>
+#include <numeric>
 #include <random>
-#include <thread>
 
 namespace reuleaux {
 namespace {
@@ -40,22 +42,6 @@ std::vector<double> random_positions(const RobotModel& model, const std::vector<
     }
   }
   return q;
-}
-
-/// Runs body(thread, first, last) over [0, count) split into contiguous chunks.
-template <typename Body>
-void parallel_chunks(std::size_t count, std::size_t threads, const Body& body) {
-  threads = std::max<std::size_t>(1, std::min(threads, count));
-  std::vector<std::thread> workers;
-  workers.reserve(threads);
-  for (std::size_t t = 0; t < threads; ++t) {
-    const std::size_t first = count * t / threads;
-    const std::size_t last = count * (t + 1) / threads;
-    workers.emplace_back([&body, t, first, last] { body(t, first, last); });
-  }
-  for (std::thread& w : workers) {
-    w.join();
-  }
 }
 
 }  // namespace
@@ -126,30 +112,35 @@ CollisionAnalysisResult analyse_self_collisions(const RobotModel& model,
   for (std::size_t s = 0; s < options.samples; ++s) {
     configurations.push_back(random_positions(model, defaults, rng));
   }
-  const std::size_t threads = options.threads != 0
-                                  ? options.threads
-                                  : std::max<std::size_t>(1, std::thread::hardware_concurrency());
+  // Per-worker scratch; the per-worker counts and the shared flags below are sums and unions,
+  // which do not depend on how the samples were spread over the workers.
+  struct Scratch {
+    detail::NarrowPhase np;
+    std::vector<std::size_t> counts;
+    std::vector<std::size_t> open;
+    bool started = false;
+  };
+  ParallelOptions loop{.threads = options.threads, .chunk = 8};
+  std::vector<Scratch> scratch(parallel_worker_count(options.samples, loop));
 
   // "Always": count collisions over the first always_samples configurations.
   const std::size_t always_samples = std::min(options.always_samples, options.samples);
   if (always_samples > 0) {
-    std::vector<std::vector<std::size_t>> counts(threads,
-                                                 std::vector<std::size_t>(candidates.size(), 0));
-    parallel_chunks(
-        always_samples, threads, [&](std::size_t t, std::size_t first, std::size_t last) {
-          detail::NarrowPhase np;
-          for (std::size_t s = first; s < last; ++s) {
-            const std::vector<Pose> T = model.link_poses(configurations[s]);
-            for (std::size_t p = 0; p < candidates.size(); ++p) {
-              counts[t][p] += collides(T, candidates[p].first, candidates[p].second, np) ? 1U : 0U;
-            }
-          }
-        });
+    for (Scratch& w : scratch) {
+      w.counts.assign(candidates.size(), 0);
+    }
+    parallel_for(always_samples, loop, [&](std::size_t w, std::size_t s) {
+      const std::vector<Pose> T = model.link_poses(configurations[s]);
+      for (std::size_t p = 0; p < candidates.size(); ++p) {
+        scratch[w].counts[p] +=
+            collides(T, candidates[p].first, candidates[p].second, scratch[w].np) ? 1U : 0U;
+      }
+    });
     std::vector<std::pair<std::size_t, std::size_t>> remaining;
     for (std::size_t p = 0; p < candidates.size(); ++p) {
       std::size_t total = 0;
-      for (const auto& c : counts) {
-        total += c[p];
+      for (const Scratch& w : scratch) {
+        total += w.counts[p];
       }
       if (static_cast<double>(total) >=
           options.always_fraction * static_cast<double>(always_samples)) {
@@ -162,29 +153,35 @@ CollisionAnalysisResult analyse_self_collisions(const RobotModel& model,
     candidates = std::move(remaining);
   }
 
-  // "Never": a pair seen in collision once is dropped from its thread's list.
-  std::vector<std::vector<char>> seen(threads, std::vector<char>(candidates.size(), 0));
-  parallel_chunks(options.samples, threads,
-                  [&](std::size_t t, std::size_t first, std::size_t last) {
-                    detail::NarrowPhase np;
-                    std::vector<std::size_t> open(candidates.size());
-                    for (std::size_t p = 0; p < open.size(); ++p) {
-                      open[p] = p;
-                    }
-                    for (std::size_t s = first; s < last && !open.empty(); ++s) {
-                      const std::vector<Pose> T = model.link_poses(configurations[s]);
-                      std::erase_if(open, [&](std::size_t p) {
-                        if (collides(T, candidates[p].first, candidates[p].second, np)) {
-                          seen[t][p] = 1;
-                          return true;
-                        }
-                        return false;
-                      });
-                    }
-                  });
+  // "Never": a pair seen in collision once is not tested again. A worker's open list drops only
+  // pairs seen, so once one list is empty every pair has been seen and the rest is skipped.
+  std::vector<std::atomic<bool>> seen(candidates.size());
+  std::atomic<bool> all_seen{candidates.empty()};
+  loop.cancel = &all_seen;
+  parallel_for(options.samples, loop, [&](std::size_t w, std::size_t s) {
+    Scratch& ws = scratch[w];
+    if (!ws.started) {
+      ws.open.resize(candidates.size());
+      std::iota(ws.open.begin(), ws.open.end(), std::size_t{0});
+      ws.started = true;
+    }
+    const std::vector<Pose> T = model.link_poses(configurations[s]);
+    std::erase_if(ws.open, [&](std::size_t p) {
+      if (seen[p].load(std::memory_order_relaxed)) {
+        return true;
+      }
+      if (collides(T, candidates[p].first, candidates[p].second, ws.np)) {
+        seen[p].store(true, std::memory_order_relaxed);
+        return true;
+      }
+      return false;
+    });
+    if (ws.open.empty()) {
+      all_seen = true;
+    }
+  });
   for (std::size_t p = 0; p < candidates.size(); ++p) {
-    const bool ever = std::any_of(seen.begin(), seen.end(), [p](const auto& v) { return v[p]; });
-    if (!ever) {
+    if (!seen[p].load()) {
       disable(acm, candidates[p].first, candidates[p].second, "Never");
       ++result.never;
     } else {
