@@ -2,6 +2,7 @@
 #include "reuleaux/io/acm_file.hpp"
 
 #include "reuleaux/core/error.hpp"
+#include "reuleaux/io/atomic_file.hpp"
 
 #include <yaml-cpp/yaml.h>
 
@@ -33,14 +34,7 @@ std::string format_acm(const AllowedCollisionMatrix& acm, const RobotModel& mode
 
 void save_acm(const std::filesystem::path& file, const AllowedCollisionMatrix& acm,
               const RobotModel& model, const AcmFileInfo& info) {
-  std::ofstream f(file, std::ios::binary);
-  if (!f) {
-    throw Error(file.string() + ": cannot open the allowed-collision file for writing");
-  }
-  f << format_acm(acm, model, info);
-  if (!f) {
-    throw Error(file.string() + ": writing the allowed-collision file failed");
-  }
+  write_text_file_atomically(file, format_acm(acm, model, info));
 }
 
 AllowedCollisionMatrix parse_acm(const std::string& yaml, const std::string& source,

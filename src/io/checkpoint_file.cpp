@@ -2,7 +2,7 @@
 #include "reuleaux/io/checkpoint_file.hpp"
 
 #include "reuleaux/core/error.hpp"
-#include "reuleaux/io/map_file.hpp"
+#include "reuleaux/io/atomic_file.hpp"
 
 #include "hdf5_file.hpp"
 
@@ -44,49 +44,39 @@ void save_checkpoint(const std::filesystem::path& path, const BuildPlan& plan,
     joints.insert(joints.end(), r.joints.begin(), r.joints.end());
     all_joints.insert(all_joints.end(), r.all_joints.begin(), r.all_joints.end());
   }
-  const std::filesystem::path tmp = partial_path(path);
-  try {
-    {
-      File f(tmp, detail::Mode::Create, path.string());
-      f.create_group(kGroup);
-      f.write_attribute(kGroup, "fingerprint", fingerprint);
-      const std::uint64_t total = plan.chunk_count();
-      f.write_attribute(kGroup, "chunk_count", Element::UInt64, &total, 1);
-      const std::uint64_t n_dof = dof;
-      f.write_attribute(kGroup, "dof", Element::UInt64, &n_dof, 1);
-      const std::size_t n = pose_voxel.size();
-      f.write("/Checkpoint/chunks", Element::UInt32, chunks.size(), 1, chunks.data(),
-              Storage::Compressed);
-      f.write("/Checkpoint/voxel_reachable", Element::UInt32, reachable.size(), 1, reachable.data(),
-              Storage::Compressed);
-      f.write("/Checkpoint/pose_voxel", Element::UInt32, n, 1, pose_voxel.data(),
-              Storage::Compressed);
-      f.write("/Checkpoint/pose_sample", Element::UInt32, n, 1, pose_sample.data(),
-              Storage::Compressed);
-      f.write("/Checkpoint/pose_solution_count", Element::UInt16, n, 1, pose_solutions.data(),
-              Storage::Compressed);
-      f.write("/Checkpoint/pose_manipulability", Element::Float32, n, 1, pose_manipulability.data(),
-              Storage::Compressed);
-      f.write("/Checkpoint/joints", Element::Float64, joints.size(), 1, joints.data(),
-              Storage::Compressed);
-      f.write("/Checkpoint/all_joints", Element::Float64, all_joints.size(), 1, all_joints.data(),
-              Storage::Compressed);
-      f.close();
-    }
-    std::error_code ec;
-    std::filesystem::rename(tmp, path, ec);
-    if (ec) {
-      throw Error(path.string() + ": cannot move the checkpoint into place: " + ec.message());
-    }
-  } catch (...) {
-    std::error_code ec;
-    std::filesystem::remove(tmp, ec);
-    throw;
-  }
+  write_atomically(path, [&](const std::filesystem::path& tmp) {
+    File f(tmp, detail::Mode::Create, path.string());
+    f.create_group(kGroup);
+    f.write_attribute(kGroup, "fingerprint", fingerprint);
+    const std::uint64_t total = plan.chunk_count();
+    f.write_attribute(kGroup, "chunk_count", Element::UInt64, &total, 1);
+    const std::uint64_t n_dof = dof;
+    f.write_attribute(kGroup, "dof", Element::UInt64, &n_dof, 1);
+    const std::size_t n = pose_voxel.size();
+    f.write("/Checkpoint/chunks", Element::UInt32, chunks.size(), 1, chunks.data(),
+            Storage::Compressed);
+    f.write("/Checkpoint/voxel_reachable", Element::UInt32, reachable.size(), 1, reachable.data(),
+            Storage::Compressed);
+    f.write("/Checkpoint/pose_voxel", Element::UInt32, n, 1, pose_voxel.data(),
+            Storage::Compressed);
+    f.write("/Checkpoint/pose_sample", Element::UInt32, n, 1, pose_sample.data(),
+            Storage::Compressed);
+    f.write("/Checkpoint/pose_solution_count", Element::UInt16, n, 1, pose_solutions.data(),
+            Storage::Compressed);
+    f.write("/Checkpoint/pose_manipulability", Element::Float32, n, 1, pose_manipulability.data(),
+            Storage::Compressed);
+    f.write("/Checkpoint/joints", Element::Float64, joints.size(), 1, joints.data(),
+            Storage::Compressed);
+    f.write("/Checkpoint/all_joints", Element::Float64, all_joints.size(), 1, all_joints.data(),
+            Storage::Compressed);
+    f.close();
+  });
 }
 
 void load_checkpoint(const std::filesystem::path& path, const BuildPlan& plan, BuildState& state,
                      const std::string& fingerprint, std::size_t dof) {
+  // A checkpoint write killed midway left a temporary file; the checkpoint itself is whole.
+  remove_stale_temporaries(path);
   const File f(path, detail::Mode::Read, path.string());
   if (!f.exists(kGroup)) {
     throw Error(path.string() + ": not a Reuleaux checkpoint (no /Checkpoint group)");

@@ -3,6 +3,7 @@
 
 #include "reuleaux/core/error.hpp"
 #include "reuleaux/core/sphere_sampling.hpp"
+#include "reuleaux/io/atomic_file.hpp"
 
 #include "hdf5_file.hpp"
 
@@ -52,27 +53,14 @@ std::vector<std::string> split_lines(const std::string& text) {
   return out;
 }
 
-/// Writes into the partial file, then renames it onto `path`; removes the partial file when
-/// anything fails.
+/// Writes an HDF5 file atomically (write_atomically): `write` fills the file.
 template <typename Write>
-void atomic_write(const std::filesystem::path& path, Write&& write) {
-  const std::filesystem::path tmp = partial_path(path);
-  try {
-    {
-      File f(tmp, detail::Mode::Create, path.string());
-      write(f);
-      f.close();
-    }
-    std::error_code ec;
-    std::filesystem::rename(tmp, path, ec);
-    if (ec) {
-      throw Error(path.string() + ": cannot move the finished file into place: " + ec.message());
-    }
-  } catch (...) {
-    std::error_code ec;
-    std::filesystem::remove(tmp, ec);
-    throw;
-  }
+void write_hdf5_atomically(const std::filesystem::path& path, Write&& write) {
+  write_atomically(path, [&](const std::filesystem::path& tmp) {
+    File f(tmp, detail::Mode::Create, path.string());
+    write(f);
+    f.close();
+  });
 }
 
 void write_metadata(File& f, const MapMetadata& m, const std::string& kind, double resolution) {
@@ -448,19 +436,9 @@ std::filesystem::path partial_path(const std::filesystem::path& path) {
   return p;
 }
 
-void check_writable(const std::filesystem::path& path) {
-  const std::filesystem::path tmp = partial_path(path);
-  { const File f(tmp, detail::Mode::Create, path.string()); }
-  std::error_code ec;
-  std::filesystem::remove(tmp, ec);
-  if (std::filesystem::is_directory(path, ec)) {
-    throw Error(path.string() + ": is a folder; give a file name");
-  }
-}
-
 void save_map(const ReachabilityMap& map, const std::filesystem::path& path) {
   check_consistent(map, path.string());
-  atomic_write(path, [&](File& f) { write_map(f, map); });
+  write_hdf5_atomically(path, [&](File& f) { write_map(f, map); });
 }
 
 ReachabilityMap load_map(const std::filesystem::path& path) {
@@ -485,7 +463,7 @@ ReachabilityMap load_map(const std::filesystem::path& path) {
 }
 
 void save_capability_map(const CapabilityMap& map, const std::filesystem::path& path) {
-  atomic_write(path, [&](File& f) {
+  write_hdf5_atomically(path, [&](File& f) {
     const std::size_t k = map.shapes.size();
     std::vector<double> rows(k * 10);
     std::vector<double> axis(k * 3);

@@ -2,10 +2,10 @@
 #include "reuleaux/io/placement_report.hpp"
 
 #include "reuleaux/core/error.hpp"
+#include "reuleaux/io/atomic_file.hpp"
 
 #include <cmath>
 #include <cstdio>
-#include <fstream>
 #include <numbers>
 #include <sstream>
 
@@ -219,15 +219,9 @@ void write_placement_json(std::ostream& out, const PlacementReport& report) {
 }
 
 void save_placement_json(const std::filesystem::path& file, const PlacementReport& report) {
-  std::ofstream out(file);
-  if (!out) {
-    throw Error(file.string() + ": cannot open the result file for writing");
-  }
-  write_placement_json(out, report);
-  out.flush();
-  if (!out) {
-    throw Error(file.string() + ": writing the result file failed");
-  }
+  std::ostringstream text;
+  write_placement_json(text, report);
+  write_text_file_atomically(file, text.str());
 }
 
 std::string placement_table(const PlacementReport& report) {

@@ -4,6 +4,7 @@
 #include "reuleaux/core/inverse_reachability.hpp"
 #include "reuleaux/io/map_file.hpp"
 
+#include "support/file_checks.hpp"
 #include "support/positioner.hpp"
 #include "support/test_support.hpp"
 #include <gmock/gmock.h>
@@ -27,18 +28,11 @@ std::filesystem::path temp(const std::string& name) {
 
 /// A real map: the closed-form positioner, all solutions kept, full metadata.
 ReachabilityMap positioner_map() {
-  const RobotModel model = test::positioner(0.5, 0.3);
-  const KinematicChain chain(model, {"base_link", "tip", Pose::Identity(), {}});
-  const test::PositionerIk ik(chain, 0.5, 0.3);
   PlanOptions o;
   o.resolution_m = 0.2;
   o.radius_m = 0.9;
   o.sampling = {SamplingScheme::Fibonacci, 12, 1};
-  const BuildPlan plan = make_build_plan(o, chain.reach_radius(), 3);
-  BuildState state = make_build_state(plan);
-  BuildOptions options;
-  options.store_all_solutions = true;
-  EXPECT_EQ(run_build(chain, ik, plan, state, options), BuildStatus::Complete);
+  const test::PositionerBuild b = test::build_positioner(o, true);
   MapMetadata m;
   m.robot_name = "positioner";
   m.urdf_sha256 = std::string(64, 'a');
@@ -46,11 +40,11 @@ ReachabilityMap positioner_map() {
   m.tip_link = "tip";
   m.T_tip_tool.translation() = Vector3(0.01, 0.02, 0.03);
   m.T_tip_tool.linear() = Eigen::AngleAxisd(0.3, Vector3::UnitY()).toRotationMatrix();
-  m.joint_names = chain.joint_names();
+  m.joint_names = b.joint_names;
   m.solver = "positioner";
   m.collision = "none";
   m.tool_version = "test";
-  return assemble_map(plan, state, 3, m);
+  return assemble_map(b.plan, b.state, 3, m);
 }
 
 void expect_same(const ReachabilityMap& a, const ReachabilityMap& b) {
@@ -98,7 +92,7 @@ TEST(MapFile, SaveLoadRoundTrips) {
   const auto path = temp("roundtrip.h5");
   io::save_map(map, path);
   expect_same(io::load_map(path), map);
-  EXPECT_FALSE(std::filesystem::exists(io::partial_path(path)));
+  EXPECT_TRUE(test::temporaries_of(path).empty());
   // The inverse map too.
   const ReachabilityMap inverse = invert_map(map);
   io::save_map(inverse, path);
@@ -333,12 +327,34 @@ TEST(MapFile, BadFilesAreNamed) {
   }
 }
 
+TEST(MapFile, FullDiskKeepsTheOldMapAndLeavesNoTemporary) {
+  const ReachabilityMap map = positioner_map();
+  const auto dir = temp("map_full_disk");
+  std::filesystem::remove_all(dir);
+  std::filesystem::create_directories(dir);
+  const auto path = dir / "map.h5";
+  const ReachabilityMap small = invert_map(map);
+  io::save_map(small, path);
+  const auto old_size = std::filesystem::file_size(path);
+  {
+    // Room for less than the new map: HDF5's writes fail as on a full disk.
+    const test::FileSizeLimit limit(16 * 1024);
+    EXPECT_THAT([&] { io::save_map(map, path); }, ThrowsMessage<Error>(HasSubstr("map.h5: ")));
+  }
+  EXPECT_EQ(std::filesystem::file_size(path), old_size);
+  expect_same(io::load_map(path), small);
+  EXPECT_TRUE(test::temporaries_of(path).empty());
+  // With room, the same call succeeds.
+  io::save_map(map, path);
+  expect_same(io::load_map(path), map);
+  EXPECT_TRUE(test::temporaries_of(path).empty());
+}
+
 TEST(MapFile, UnwritableOutputLeavesNoFile) {
   const auto path = temp("no_such_folder") / "map.h5";
   EXPECT_THAT([&] { io::save_map(positioner_map(), path); },
               ThrowsMessage<Error>(HasSubstr("map.h5: cannot create the file")));
   EXPECT_FALSE(std::filesystem::exists(path));
-  EXPECT_FALSE(std::filesystem::exists(io::partial_path(path)));
   EXPECT_THAT([&] { io::check_writable(path); },
               ThrowsMessage<Error>(HasSubstr("cannot create the file")));
   // An inconsistent map is refused before anything is written.

@@ -1,6 +1,10 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "support/positioner.hpp"
 
+#include "reuleaux/analysis/reachability_builder.hpp"
+
+#include <gtest/gtest.h>
+
 #include <cmath>
 #include <numbers>
 
@@ -70,6 +74,19 @@ void PositionerIk::solve(const Pose& T_base_tool, IkWorkspace& /*ws*/, IkResult&
   if (result.count == 0) {
     result.status = IkStatus::NoSolution;
   }
+}
+
+PositionerBuild build_positioner(const PlanOptions& plan_options, bool store_all_solutions) {
+  const RobotModel model = positioner(0.5, 0.3);
+  const KinematicChain chain(model, {"base_link", "tip", Pose::Identity(), {}});
+  const PositionerIk ik(chain, 0.5, 0.3);
+  PositionerBuild b{
+      make_build_plan(plan_options, chain.reach_radius(), 3), {}, chain.joint_names()};
+  b.state = make_build_state(b.plan);
+  BuildOptions options;
+  options.store_all_solutions = store_all_solutions;
+  EXPECT_EQ(run_build(chain, ik, b.plan, b.state, options), BuildStatus::Complete);
+  return b;
 }
 
 }  // namespace reuleaux::test

@@ -8,11 +8,14 @@
 // The reachable positions are the planar 2R annulus |l1 - l2| <= r <= l1 + l2 turned about z: a
 // spherical shell around the base origin.
 
+#include "reuleaux/core/map_build.hpp"
 #include "reuleaux/robot/ik.hpp"
 #include "reuleaux/robot/kinematic_chain.hpp"
 #include "reuleaux/robot/robot_model.hpp"
 
 #include <memory>
+#include <string>
+#include <vector>
 
 namespace reuleaux::test {
 
@@ -38,5 +41,14 @@ class PositionerIk : public IkSolver {
   double l1_;
   double l2_;
 };
+
+/// A finished build of positioner(0.5, 0.3) (base "base_link", tip "tip", no tool offset) with
+/// its closed-form IK: the plan of `plan_options` and every chunk done.
+struct PositionerBuild {
+  BuildPlan plan;
+  BuildState state;
+  std::vector<std::string> joint_names;
+};
+PositionerBuild build_positioner(const PlanOptions& plan_options, bool store_all_solutions);
 
 }  // namespace reuleaux::test

@@ -28,7 +28,8 @@ struct AcmFileInfo {
   std::uint64_t seed = 0;
 };
 
-/// Writes the matrix with link names. Throws reuleaux::Error when the file cannot be written.
+/// Writes the matrix with link names, atomically (io/atomic_file.hpp). Throws reuleaux::Error
+/// naming the file and the reason when it cannot be written (an existing file is then kept).
 void save_acm(const std::filesystem::path& file, const AllowedCollisionMatrix& acm,
               const RobotModel& model, const AcmFileInfo& info = {});
 

@@ -3,7 +3,7 @@
 
 /// @file
 /// Checkpoints of a reachability-map build: the chunks done so far and their results, in an HDF5
-/// file (layout in docs/file-format.md), written atomically (temporary file + rename). A
+/// file (layout in docs/file-format.md), written atomically (io/atomic_file.hpp). A
 /// checkpoint carries a fingerprint of everything the results depend on (robot, chain, solver,
 /// validity checks, grid, sampling, chunking); it is only resumed into a build with the same
 /// fingerprint.
@@ -24,7 +24,8 @@ void save_checkpoint(const std::filesystem::path& path, const BuildPlan& plan,
                      const BuildState& state, std::span<const std::size_t> done,
                      const std::string& fingerprint, std::size_t dof);
 
-/// Fills `state` (from make_build_state(plan)) with the chunks of the checkpoint. Throws
+/// Fills `state` (from make_build_state(plan)) with the chunks of the checkpoint, after removing
+/// temporary files of `path` left by a checkpoint write that was killed. Throws
 /// reuleaux::Error naming the file when it is unreadable, was made for another fingerprint (the
 /// message names both), or does not fit the plan.
 void load_checkpoint(const std::filesystem::path& path, const BuildPlan& plan, BuildState& state,

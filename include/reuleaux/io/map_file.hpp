@@ -9,11 +9,13 @@
 /// compressed group /Reuleaux. Files written by the original tool (no /Reuleaux group, float or
 /// double poses) are read too.
 ///
-/// Writing is atomic: the file is written under a temporary name beside the target and renamed
-/// onto it only when complete, so the target name never holds a half-written file.
+/// Writing is atomic (io/atomic_file.hpp): the file is written under a temporary name beside the
+/// target, flushed to disk and renamed onto it only when complete, so the target name never
+/// holds a half-written file.
 
 #include "reuleaux/core/capability_map.hpp"
 #include "reuleaux/core/reachability_map.hpp"
+#include "reuleaux/io/atomic_file.hpp"  // check_writable
 
 #include <filesystem>
 
@@ -44,11 +46,8 @@ void save_capability_map(const CapabilityMap& map, const std::filesystem::path& 
 /// when it is not a readable HDF5 file.
 [[nodiscard]] bool is_capability_file(const std::filesystem::path& path);
 
-/// The temporary name a file is written under before it is renamed to `path`.
+/// `path` with ".partial" appended: a fixed temporary name for writers that make their own
+/// (the library's writers use unique names, see io/atomic_file.hpp).
 [[nodiscard]] std::filesystem::path partial_path(const std::filesystem::path& path);
-
-/// Throws reuleaux::Error naming `path` when a file cannot be created there (checked by creating
-/// and removing its partial file), so long computations fail before they start.
-void check_writable(const std::filesystem::path& path);
 
 }  // namespace reuleaux::io

@@ -34,7 +34,8 @@ struct PlacementReport {
 /// Writes the report as JSON to `out`.
 void write_placement_json(std::ostream& out, const PlacementReport& report);
 
-/// Writes the report as JSON to `file`. Throws reuleaux::Error when the file cannot be written.
+/// Writes the report as JSON to `file`, atomically (io/atomic_file.hpp). Throws reuleaux::Error
+/// naming the file and the reason when it cannot be written (an existing file is then kept).
 void save_placement_json(const std::filesystem::path& file, const PlacementReport& report);
 
 /// A readable table: one row per base (position, yaw, reached tasks, score), then which tasks
