@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: BSD-3-Clause
 // reuleaux collision analyse: the allowed-collision matrix of a robot, written as YAML.
 
+#include "reuleaux/io/atomic_file.hpp"
 #include "reuleaux/pipeline/collision_analysis.hpp"
 
 #include "commands.hpp"
@@ -25,6 +26,7 @@ struct AnalyseArgs {
 };
 
 int run_analyse(const AnalyseArgs& args) {
+  io::check_output_is_not_input(args.output, {args.robot.urdf, args.robot.srdf, args.robot.acm});
   const auto robot = pipeline::load_robot(robot_request(args.robot));
   print_warnings(robot->warnings);
   CollisionAnalysisOptions options;

@@ -22,6 +22,7 @@ struct InverseArgs {
 };
 
 int run_inverse(const InverseArgs& args) {
+  io::check_output_is_not_input(args.output, {args.input});
   const ReachabilityMap forward = io::load_map(args.input);
   if (forward.kind != MapKind::Reachability) {
     std::cerr << "warning: " << args.input
@@ -51,6 +52,7 @@ bool is_hdf5(const std::string& path) {
 
 int run_capability(const CapabilityArgs& args) {
   const std::string& input = args.build.robot.urdf;
+  io::check_output_is_not_input(args.output, {input, args.build.robot.srdf});
   io::check_writable(args.output);
   std::optional<ReachabilityMap> map;
   if (is_hdf5(input)) {

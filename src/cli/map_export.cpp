@@ -2,12 +2,12 @@
 // reuleaux map export: spheres (or poses) of a map as CSV, PLY or JSON.
 
 #include "reuleaux/core/error.hpp"
+#include "reuleaux/io/atomic_file.hpp"
 #include "reuleaux/io/map_file.hpp"
 
 #include "json.hpp"
 #include "map_commands.hpp"
 #include "options.hpp"
-#include "output.hpp"
 
 #include <array>
 #include <iomanip>
@@ -102,6 +102,7 @@ std::string json(const ReachabilityMap& map, bool poses) {
 }
 
 int run_export(const ExportArgs& args) {
+  io::check_output_is_not_input(args.output, {args.file});
   const ReachabilityMap map = io::load_map(args.file);
   std::string text;
   if (args.format == "csv") {
@@ -114,7 +115,7 @@ int run_export(const ExportArgs& args) {
   } else {
     text = json(map, args.poses);
   }
-  write_text_file(args.output, text);
+  io::write_text_file_atomically(args.output, text);
   std::cout << "wrote " << args.output << " ("
             << (args.poses ? map.poses.size() : map.spheres.size())
             << (args.poses ? " poses" : " spheres") << ")\n";

@@ -2,6 +2,7 @@
 #include "map_options.hpp"
 
 #include "reuleaux/core/map_lookup.hpp"
+#include "reuleaux/io/atomic_file.hpp"
 
 #include "format.hpp"
 #include "progress.hpp"
@@ -40,6 +41,7 @@ void add_map_build_options(CLI::App& app, MapBuildArgs& args) {
 std::optional<ReachabilityMap> build_map(const MapBuildArgs& args, const std::string& output,
                                          bool write) {
   require_positive("--max-memory", args.max_memory_gib);
+  io::check_output_is_not_input(output, {args.robot.urdf, args.robot.srdf, args.robot.acm});
   pipeline::MapBuildRequest request;
   request.resolution_m = args.resolution_m;
   request.radius_m = args.radius_m;

@@ -3,6 +3,7 @@
 
 #include "reuleaux/analysis/base_placement.hpp"
 #include "reuleaux/core/error.hpp"
+#include "reuleaux/io/atomic_file.hpp"
 #include "reuleaux/io/scene_loader.hpp"
 #include "reuleaux/io/task_file.hpp"
 #include "reuleaux/pipeline/placement.hpp"
@@ -115,6 +116,11 @@ PlacementOptions placement_options(const PlaceArgs& a) {
 
 int run_place(const PlaceArgs& a) {
   PlacementOptions options = placement_options(a);
+  if (!a.output.empty()) {
+    io::check_output_is_not_input(a.output, {a.robot.urdf, a.robot.srdf, a.robot.acm, a.irm,
+                                             a.tasks, a.bases, a.scene});
+    io::check_writable(a.output);
+  }
   pipeline::PlacementRequest request;
   if (a.place == "root") {
     request.placed = pipeline::PlacedFrame::RobotRoot;

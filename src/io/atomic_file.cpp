@@ -241,7 +241,7 @@ void check_output_is_not_input(const std::filesystem::path& output,
     return !ec_output && !ec_input && a == b;
   };
   for (const std::filesystem::path& input : inputs) {
-    if (same_file(input)) {
+    if (!input.empty() && same_file(input)) {
       throw Error(output.string() + ": the output would replace the input file " + input.string() +
                   "; choose another output name");
     }

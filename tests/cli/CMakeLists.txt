@@ -217,3 +217,7 @@ target_link_libraries(reuleaux_cli_tests PRIVATE reuleaux_cli_lib GTest::gtest G
 reuleaux_target_warnings(reuleaux_cli_tests)
 reuleaux_target_sanitizers(reuleaux_cli_tests)
 gtest_discover_tests(reuleaux_cli_tests DISCOVERY_TIMEOUT 60)
+reuleaux_map_test(map_inverse_over_input ARGS map inverse ${TEST_MAP} -o ${TEST_MAP}
+                  FAIL "the output would replace the input file")
+reuleaux_cli_test(place_output_over_tasks ARGS ${PLACE_ARGS} --tasks ${CLI_TEST_DATA}/tasks/two_tasks.yaml
+                  -o ${CLI_TEST_DATA}/tasks/two_tasks.yaml FAIL "the output would replace the input file")
