@@ -69,11 +69,28 @@ set_target_properties(reuleaux PROPERTIES POSITION_INDEPENDENT_CODE ON)
 reuleaux_target_warnings(reuleaux)
 reuleaux_target_sanitizers(reuleaux)
 
+# Pictures (src/plot, include/reuleaux/plot): map slices, D histograms and placement top views
+# drawn with cairo as PNG or SVG. Its own target, above the library: nothing else depends on it
+# except the command-line tool.
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(CAIRO REQUIRED IMPORTED_TARGET cairo)
+file(GLOB REULEAUX_PLOT_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/src/plot/*.cpp)
+add_library(reuleaux_plot ${REULEAUX_PLOT_SOURCES})
+add_library(reuleaux::plot ALIAS reuleaux_plot)
+target_link_libraries(reuleaux_plot PUBLIC reuleaux::reuleaux PRIVATE PkgConfig::CAIRO)
+set_target_properties(reuleaux_plot PROPERTIES POSITION_INDEPENDENT_CODE ON EXPORT_NAME plot)
+reuleaux_target_warnings(reuleaux_plot)
+reuleaux_target_sanitizers(reuleaux_plot)
+install(TARGETS reuleaux_plot EXPORT reuleauxTargets
+        ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
+        LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
+        RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+
 # The command-line tool.
 file(GLOB REULEAUX_CLI_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/src/cli/*.cpp)
 add_executable(reuleaux_cli ${REULEAUX_CLI_SOURCES})
 set_target_properties(reuleaux_cli PROPERTIES OUTPUT_NAME reuleaux)
-target_link_libraries(reuleaux_cli PRIVATE reuleaux::reuleaux CLI11::CLI11)
+target_link_libraries(reuleaux_cli PRIVATE reuleaux::reuleaux reuleaux::plot CLI11::CLI11)
 reuleaux_target_warnings(reuleaux_cli)
 reuleaux_target_sanitizers(reuleaux_cli)
 

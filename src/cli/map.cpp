@@ -17,6 +17,7 @@ void add_map_command(CLI::App& app, Action& run) {
   add_map_export(*map, run);
   add_map_query(*map, run);
   add_map_evaluate(*map, run);
+  add_map_plot(*map, run);
 }
 
 }  // namespace reuleaux::cli

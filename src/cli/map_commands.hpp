@@ -14,5 +14,6 @@ void add_map_info(CLI::App& map, Action& run);
 void add_map_export(CLI::App& map, Action& run);
 void add_map_query(CLI::App& map, Action& run);
 void add_map_evaluate(CLI::App& map, Action& run);
+void add_map_plot(CLI::App& map, Action& run);
 
 }  // namespace reuleaux::cli

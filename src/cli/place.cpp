@@ -9,6 +9,7 @@
 
 #include "commands.hpp"
 #include "place_adapters.hpp"
+#include "place_plot.hpp"
 #include "robot_args.hpp"
 
 #include <cstdlib>
@@ -45,6 +46,7 @@ struct PlaceArgs {
   bool no_refine = false;
   std::size_t threads = 0;
   std::string output;
+  std::string plot;
 };
 
 PlacementOptions placement_options(const PlaceArgs& a) {
@@ -117,6 +119,7 @@ PlacementOptions placement_options(const PlaceArgs& a) {
 
 int run_place(const PlaceArgs& a) {
   PlacementOptions options = placement_options(a);
+  check_placement_plot_path(a.plot);
   const LoadedRobot robot = load_robot(a.robot);
   for (const std::string& w : robot.warnings) {
     std::cerr << "warning: " << w << '\n';
@@ -164,6 +167,11 @@ int run_place(const PlaceArgs& a) {
   if (!a.output.empty()) {
     io::save_placement_json(a.output, report);
     std::cout << "wrote " << a.output << '\n';
+  }
+  if (!a.plot.empty()) {
+    write_placement_plot(a.plot, problem, irm, options, result,
+                         robot.model.name() + ": " + a.method + " base placement, top view");
+    std::cout << "wrote " << a.plot << '\n';
   }
   return result.bases.empty() || result.bases.front().reached == 0 ? 2 : 0;
 }
@@ -215,6 +223,7 @@ void add_place_command(CLI::App& app, Action& run) {
   sub->add_flag("--no-refine", a->no_refine, "Skip the local refinement of the bases");
   sub->add_option("--threads", a->threads, "Worker threads (0 = all cores)");
   sub->add_option("-o,--output", a->output, "Result file (JSON)");
+  sub->add_option("--plot", a->plot, "Top view of tasks, union map and bases (.png or .svg)");
   sub->callback([&run, a] {
     run = [a] {
       if (a->irm.empty() && a->method != "user") {

@@ -1,0 +1,25 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#pragma once
+
+// `reuleaux place --plot FILE`: the top view of a placement (tasks, union-map density, bases).
+
+#include "reuleaux/analysis/base_placement.hpp"
+#include "reuleaux/core/reachability_map.hpp"
+
+#include <filesystem>
+#include <string>
+
+namespace reuleaux::cli {
+
+/// Throws reuleaux::Error when `path` is not empty and not a .png or .svg file name: checked
+/// before the placement runs.
+void check_placement_plot_path(const std::filesystem::path& path);
+
+/// Draws the top view of `result` into `path` (PNG or SVG). The union map's density is that of
+/// the placement: built again from `problem`, `irm` and `options` with every occupied voxel
+/// kept and summed over z (none for the user method). `title` heads the picture.
+void write_placement_plot(const std::filesystem::path& path, const PlacementProblem& problem,
+                          const ReachabilityMap& irm, const PlacementOptions& options,
+                          const PlacementResult& result, const std::string& title);
+
+}  // namespace reuleaux::cli
