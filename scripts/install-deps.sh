@@ -12,6 +12,7 @@ packages=(
   libassimp-dev libfcl-dev libccd-dev libqhull-dev
   libhdf5-dev hdf5-tools libcli11-dev libyaml-cpp-dev
   libgtest-dev libgmock-dev libbenchmark-dev liborocos-kdl-dev
+  libcairo2-dev fonts-dejavu-core
 )
 
 missing=()
