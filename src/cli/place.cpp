@@ -169,7 +169,7 @@ int run_place(const PlaceArgs& a) {
     std::cout << "wrote " << a.output << '\n';
   }
   if (!a.plot.empty()) {
-    write_placement_plot(a.plot, problem, irm, options, result,
+    write_placement_plot(a.plot, problem, irm, options, result, a.scene,
                          robot.model.name() + ": " + a.method + " base placement, top view");
     std::cout << "wrote " << a.plot << '\n';
   }

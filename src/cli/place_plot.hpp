@@ -17,9 +17,12 @@ void check_placement_plot_path(const std::filesystem::path& path);
 
 /// Draws the top view of `result` into `path` (PNG or SVG). The union map's density is that of
 /// the placement: built again from `problem`, `irm` and `options` with every occupied voxel
-/// kept and summed over z (none for the user method). `title` heads the picture.
+/// kept and summed over z (none for the user method). The objects of `scene_file` (when not
+/// empty) placed in the world frame are drawn as the convex hulls of their outlines seen from
+/// above. `title` heads the picture.
 void write_placement_plot(const std::filesystem::path& path, const PlacementProblem& problem,
                           const ReachabilityMap& irm, const PlacementOptions& options,
-                          const PlacementResult& result, const std::string& title);
+                          const PlacementResult& result, const std::string& scene_file,
+                          const std::string& title);
 
 }  // namespace reuleaux::cli

@@ -18,6 +18,7 @@ constexpr double kBaseRadiusPx = 8.0;
 constexpr double kArrowPx = 30.0;
 constexpr double kTaskPx = 7.0;
 constexpr Rgb kInk{40, 40, 40};
+constexpr Rgb kObstacle{90, 90, 90};
 
 std::string at(double x, double y) {
   return "(" + detail::fixed(x, 3) + ", " + detail::fixed(y, 3) + ")";
@@ -43,6 +44,17 @@ void validate(const PlacementPlotData& d) {
       throw Error("placement picture: density cell " + std::to_string(i) + " at " +
                   at(c.x_m, c.y_m) + " has count " + std::to_string(c.count) +
                   " (expected finite coordinates and a positive count)");
+    }
+  }
+  for (const Footprint& o : d.obstacles) {
+    if (o.corners_m.size() < 3) {
+      throw Error("placement picture: obstacle '" + o.name + "' has " +
+                  std::to_string(o.corners_m.size()) + " corners (at least 3 needed)");
+    }
+    for (const Eigen::Vector2d& c : o.corners_m) {
+      if (!c.allFinite()) {
+        throw Error("placement picture: obstacle '" + o.name + "' has a non-finite corner");
+      }
     }
   }
   for (std::size_t i = 0; i < d.bases.size(); ++i) {
@@ -145,6 +157,11 @@ PlotFrame placement_frame(const PlacementPlotData& data, const PictureSize& size
   for (const PlotBase& b : data.bases) {
     grow(b.x_m, b.y_m, 0.0);
   }
+  for (const Footprint& o : data.obstacles) {
+    for (const Eigen::Vector2d& c : o.corners_m) {
+      grow(c.x(), c.y(), 0.0);
+    }
+  }
   // Room around the outermost items for the markers and arrows; at least 0.5 m shown.
   const double margin = std::max({0.08 * std::max(x_hi - x_lo, y_hi - y_lo), 0.1,
                                   0.25 - 0.5 * (x_hi - x_lo), 0.25 - 0.5 * (y_hi - y_lo)});
@@ -170,6 +187,19 @@ void plot_placement(const PlacementPlotData& data, const PictureSize& size,
   for (const DensityCell& c : data.density) {
     detail::fill_data_rect(cr, frame, c.x_m - h, c.y_m - h, c.x_m + h, c.y_m + h,
                            density_colour(c.count / max_count), snap);
+  }
+
+  for (const Footprint& o : data.obstacles) {
+    for (const Eigen::Vector2d& c : o.corners_m) {
+      const Eigen::Vector2d p = frame.to_pixel(c.x(), c.y());
+      cairo_line_to(cr, p.x(), p.y());
+    }
+    cairo_close_path(cr);
+    cairo_set_source_rgba(cr, kObstacle.r / 255.0, kObstacle.g / 255.0, kObstacle.b / 255.0, 0.35);
+    cairo_fill_preserve(cr);
+    detail::set_colour(cr, kObstacle);
+    cairo_set_line_width(cr, 2.0);
+    cairo_stroke(cr);
   }
 
   for (const Pose& T : data.T_world_tasks) {
@@ -233,6 +263,17 @@ void plot_placement(const PlacementPlotData& data, const PictureSize& size,
   }
   detail::draw_swatch(cr, x, y, base_colour(0, n_tasks), "base: no task");
   y += detail::kLegendStepPx;
+  if (!data.obstacles.empty()) {
+    cairo_rectangle(cr, x, y, 14.0, 14.0);
+    cairo_set_source_rgba(cr, kObstacle.r / 255.0, kObstacle.g / 255.0, kObstacle.b / 255.0, 0.35);
+    cairo_fill_preserve(cr);
+    detail::set_colour(cr, kObstacle);
+    cairo_set_line_width(cr, 2.0);
+    cairo_stroke(cr);
+    detail::draw_text(cr, x + 22.0, y + 7.0, "obstacle (scene)", detail::Align::Start,
+                      detail::Align::Centre, 12.5);
+    y += detail::kLegendStepPx;
+  }
   detail::set_colour(cr, kInk);
   detail::draw_text(cr, x, y, "arrow: base heading (x axis)", detail::Align::Start,
                     detail::Align::Start, 11.5);

@@ -64,6 +64,7 @@ reuleaux_plot_test(inverse_slice ${PLOT_DIR}/inverse.png 900 700 classes 2 FIXTU
 reuleaux_plot_test(place ${PLOT_DIR}/place.png 900 700 placement 3 FIXTURE plot_irm
                    ARGS place --robot ${UR5} --irm ${PLOT_DIR}/ur5_inverse.h5
                         --tasks ${CMAKE_CURRENT_SOURCE_DIR}/data/ur5_tasks.yaml -n 3 -m 20
+                        --scene ${CMAKE_CURRENT_SOURCE_DIR}/data/ur5_scene.yaml
                         --plot ${PLOT_DIR}/place.png)
 
 # Bad input: non-zero exit and a message naming the file and the value.

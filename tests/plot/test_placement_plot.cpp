@@ -78,6 +78,32 @@ TEST(PlacementPlot, DrawsDensityTasksAndBasesWhereTheyAre) {
   }
 }
 
+TEST(PlacementPlot, ObstaclesShadeTheirOutline) {
+  plot::PlacementPlotData data = example();
+  const plot::PictureSize size{800, 600};
+  const auto dir = std::filesystem::path(::testing::TempDir());
+  plot::plot_placement(data, size, dir / "reuleaux_no_obstacle.png");
+  // A 0.3 m square around (1.0, 0.6), where no density cell lies.
+  data.obstacles.push_back({"box", {{0.85, 0.45}, {1.15, 0.45}, {1.15, 0.75}, {0.85, 0.75}}});
+  plot::plot_placement(data, size, dir / "reuleaux_obstacle.png");
+  const auto without = test::load_png(dir / "reuleaux_no_obstacle.png");
+  const auto with = test::load_png(dir / "reuleaux_obstacle.png");
+  ASSERT_TRUE(without.has_value() && with.has_value());
+  const plot::PlotFrame f = plot::placement_frame(data, size);
+  EXPECT_DOUBLE_EQ(plot::placement_frame(example(), size).u_scale, f.u_scale);
+  const Eigen::Vector2d inside = f.to_pixel(1.0, 0.6);
+  const plot::Rgb a = without->at_point(inside.x(), inside.y());
+  const plot::Rgb b = with->at_point(inside.x(), inside.y());
+  EXPECT_LT(b.r + 40, a.r);  // darker grey over the light background
+  EXPECT_NEAR(b.r, b.g, 2);
+  EXPECT_NEAR(b.g, b.b, 3);
+  const Eigen::Vector2d outside = f.to_pixel(1.0, 0.9);
+  EXPECT_EQ(with->at_point(outside.x(), outside.y()), without->at_point(outside.x(), outside.y()));
+  data.obstacles.front().corners_m.resize(2);
+  EXPECT_THAT([&] { plot::plot_placement(data, size, dir / "reuleaux_obstacle.png"); },
+              ThrowsMessage<Error>(HasSubstr("obstacle 'box' has 2 corners")));
+}
+
 TEST(PlacementPlot, SvgParses) {
   const auto path = std::filesystem::path(::testing::TempDir()) / "reuleaux_placement.svg";
   plot::plot_placement(example(), {640, 480}, path);

@@ -32,11 +32,19 @@ struct PlotBase {
   std::size_t reached = 0;  ///< tasks it reaches
 };
 
+/// An obstacle seen from above: the polygon of its outline (world x, y, m), e.g. the convex hull
+/// of its projected shape.
+struct Footprint {
+  std::string name;
+  std::vector<Eigen::Vector2d> corners_m;  ///< at least 3, in order around the outline
+};
+
 struct PlacementPlotData {
   std::vector<Pose> T_world_tasks;   ///< the task poses (tool frames), world frame
   std::vector<DensityCell> density;  ///< may be empty (no union map, e.g. user bases)
   double cell_m = 0.0;               ///< edge of a density cell, m (> 0 with density)
   std::vector<PlotBase> bases;       ///< best first
+  std::vector<Footprint> obstacles;  ///< scene objects seen from above, drawn over the density
   std::string title;                 ///< first line of the title (e.g. the robot and method)
 };
 
@@ -46,12 +54,13 @@ struct PlacementPlotData {
 [[nodiscard]] PlotFrame placement_frame(const PlacementPlotData& data, const PictureSize& size);
 
 /// Draws the top view into `path` (.png or .svg): density cells (squares of edge cell_m coloured
-/// by density_colour(count / largest count)), tasks as magenta diamonds with the direction of
-/// their tool z axis, bases as discs (green: every task reached, orange: some, red: none) with
-/// an arrow along their heading and their rank (1 = best); axes in metres and a legend. Throws
-/// reuleaux::Error naming the item and the value when there are no tasks, a value is not finite,
-/// a density count is not positive, the cell edge is not positive with density cells, a base
-/// reaches more tasks than there are, for an unknown extension or a file that cannot be written.
+/// by density_colour(count / largest count)), obstacles as translucent grey outlines, tasks as
+/// magenta diamonds with the direction of their tool z axis, bases as discs (green: every task
+/// reached, orange: some, red: none) with an arrow along their heading and their rank (1 = best);
+/// axes in metres and a legend. Throws reuleaux::Error naming the item and the value when there are
+/// no tasks, a value is not finite, a density count is not positive, an obstacle has fewer than 3
+/// corners, the cell edge is not positive with density cells, a base reaches more tasks than there
+/// are, for an unknown extension or a file that cannot be written.
 void plot_placement(const PlacementPlotData& data, const PictureSize& size,
                     const std::filesystem::path& path);
 
