@@ -7,6 +7,7 @@
 #include "draw.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <limits>
 #include <numbers>
@@ -18,7 +19,6 @@ constexpr double kBaseRadiusPx = 8.0;
 constexpr double kArrowPx = 30.0;
 constexpr double kTaskPx = 7.0;
 constexpr Rgb kInk{40, 40, 40};
-constexpr Rgb kObstacle{90, 90, 90};
 
 std::string at(double x, double y) {
   return "(" + detail::fixed(x, 3) + ", " + detail::fixed(y, 3) + ")";
@@ -98,6 +98,18 @@ void draw_arrow(cairo_t* cr, const Eigen::Vector2d& from, const Eigen::Vector2d&
   cairo_line_to(cr, b.x(), b.y());
   cairo_close_path(cr);
   cairo_fill(cr);
+}
+
+// The current path as an obstacle: lightened inside, dashed dark outline.
+void fill_obstacle(cairo_t* cr) {
+  cairo_set_source_rgba(cr, 1.0, 1.0, 1.0, 0.55);
+  cairo_fill_preserve(cr);
+  detail::set_colour(cr, kInk);
+  cairo_set_line_width(cr, 2.0);
+  const std::array<double, 2> dash{6.0, 3.0};
+  cairo_set_dash(cr, dash.data(), static_cast<int>(dash.size()), 0.0);
+  cairo_stroke(cr);
+  cairo_set_dash(cr, nullptr, 0, 0.0);
 }
 
 void draw_density_bar(cairo_t* cr, double x, double y, double max_count) {
@@ -190,16 +202,18 @@ void plot_placement(const PlacementPlotData& data, const PictureSize& size,
   }
 
   for (const Footprint& o : data.obstacles) {
+    Eigen::Vector2d top_left(std::numeric_limits<double>::infinity(),
+                             std::numeric_limits<double>::infinity());
     for (const Eigen::Vector2d& c : o.corners_m) {
       const Eigen::Vector2d p = frame.to_pixel(c.x(), c.y());
       cairo_line_to(cr, p.x(), p.y());
+      top_left = top_left.cwiseMin(p);
     }
     cairo_close_path(cr);
-    cairo_set_source_rgba(cr, kObstacle.r / 255.0, kObstacle.g / 255.0, kObstacle.b / 255.0, 0.35);
-    cairo_fill_preserve(cr);
-    detail::set_colour(cr, kObstacle);
-    cairo_set_line_width(cr, 2.0);
-    cairo_stroke(cr);
+    fill_obstacle(cr);
+    detail::set_colour(cr, kInk);
+    detail::draw_text(cr, top_left.x() + 4.0, top_left.y() + 4.0, o.name, detail::Align::Start,
+                      detail::Align::Start, 12.0);
   }
 
   for (const Pose& T : data.T_world_tasks) {
@@ -265,11 +279,8 @@ void plot_placement(const PlacementPlotData& data, const PictureSize& size,
   y += detail::kLegendStepPx;
   if (!data.obstacles.empty()) {
     cairo_rectangle(cr, x, y, 14.0, 14.0);
-    cairo_set_source_rgba(cr, kObstacle.r / 255.0, kObstacle.g / 255.0, kObstacle.b / 255.0, 0.35);
-    cairo_fill_preserve(cr);
-    detail::set_colour(cr, kObstacle);
-    cairo_set_line_width(cr, 2.0);
-    cairo_stroke(cr);
+    fill_obstacle(cr);
+    detail::set_colour(cr, kInk);
     detail::draw_text(cr, x + 22.0, y + 7.0, "obstacle (scene)", detail::Align::Start,
                       detail::Align::Centre, 12.5);
     y += detail::kLegendStepPx;

@@ -94,9 +94,10 @@ TEST(PlacementPlot, ObstaclesShadeTheirOutline) {
   const Eigen::Vector2d inside = f.to_pixel(1.0, 0.6);
   const plot::Rgb a = without->at_point(inside.x(), inside.y());
   const plot::Rgb b = with->at_point(inside.x(), inside.y());
-  EXPECT_LT(b.r + 40, a.r);  // darker grey over the light background
-  EXPECT_NEAR(b.r, b.g, 2);
-  EXPECT_NEAR(b.g, b.b, 3);
+  // Lighter than the background, towards white.
+  EXPECT_GT(b.r, a.r);
+  EXPECT_GT(b.g, a.g);
+  EXPECT_GE(b.b, a.b);
   const Eigen::Vector2d outside = f.to_pixel(1.0, 0.9);
   EXPECT_EQ(with->at_point(outside.x(), outside.y()), without->at_point(outside.x(), outside.y()));
   data.obstacles.front().corners_m.resize(2);

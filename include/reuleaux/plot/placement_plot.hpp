@@ -54,13 +54,13 @@ struct PlacementPlotData {
 [[nodiscard]] PlotFrame placement_frame(const PlacementPlotData& data, const PictureSize& size);
 
 /// Draws the top view into `path` (.png or .svg): density cells (squares of edge cell_m coloured
-/// by density_colour(count / largest count)), obstacles as translucent grey outlines, tasks as
-/// magenta diamonds with the direction of their tool z axis, bases as discs (green: every task
-/// reached, orange: some, red: none) with an arrow along their heading and their rank (1 = best);
-/// axes in metres and a legend. Throws reuleaux::Error naming the item and the value when there are
-/// no tasks, a value is not finite, a density count is not positive, an obstacle has fewer than 3
-/// corners, the cell edge is not positive with density cells, a base reaches more tasks than there
-/// are, for an unknown extension or a file that cannot be written.
+/// by density_colour(count / largest count)), obstacles lightened inside a dashed outline with
+/// their name, tasks as magenta diamonds with the direction of their tool z axis, bases as discs
+/// (green: every task reached, orange: some, red: none) with an arrow along their heading and their
+/// rank (1 = best); axes in metres and a legend. Throws reuleaux::Error naming the item and the
+/// value when there are no tasks, a value is not finite, a density count is not positive, an
+/// obstacle has fewer than 3 corners, the cell edge is not positive with density cells, a base
+/// reaches more tasks than there are, for an unknown extension or a file that cannot be written.
 void plot_placement(const PlacementPlotData& data, const PictureSize& size,
                     const std::filesystem::path& path);
 
