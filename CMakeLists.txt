@@ -93,7 +93,14 @@ reuleaux_add_layer(pipeline)
 target_link_libraries(reuleaux_pipeline PUBLIC reuleaux_io reuleaux_analysis
                       PRIVATE nlohmann_json::nlohmann_json)
 
-set(REULEAUX_LAYERS reuleaux_core reuleaux_robot reuleaux_io reuleaux_analysis reuleaux_pipeline)
+# Pictures (map slices, D histograms, placement top views) drawn with cairo as PNG or SVG.
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(CAIRO REQUIRED IMPORTED_TARGET cairo)
+reuleaux_add_layer(plot)
+target_link_libraries(reuleaux_plot PUBLIC reuleaux_io PRIVATE PkgConfig::CAIRO)
+
+set(REULEAUX_LAYERS reuleaux_core reuleaux_robot reuleaux_io reuleaux_analysis reuleaux_pipeline
+                    reuleaux_plot)
 add_library(reuleaux INTERFACE)
 add_library(reuleaux::reuleaux ALIAS reuleaux)
 target_link_libraries(reuleaux INTERFACE ${REULEAUX_LAYERS})
@@ -102,7 +109,7 @@ target_link_libraries(reuleaux INTERFACE ${REULEAUX_LAYERS})
 file(GLOB REULEAUX_CLI_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/src/cli/*.cpp)
 list(FILTER REULEAUX_CLI_SOURCES EXCLUDE REGEX "/main\\.cpp$")
 add_library(reuleaux_cli_lib STATIC ${REULEAUX_CLI_SOURCES})
-target_link_libraries(reuleaux_cli_lib PUBLIC reuleaux::pipeline CLI11::CLI11
+target_link_libraries(reuleaux_cli_lib PUBLIC reuleaux::pipeline reuleaux::plot CLI11::CLI11
                       nlohmann_json::nlohmann_json)
 reuleaux_target_warnings(reuleaux_cli_lib)
 reuleaux_target_sanitizers(reuleaux_cli_lib)

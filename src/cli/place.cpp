@@ -11,6 +11,7 @@
 
 #include "commands.hpp"
 #include "options.hpp"
+#include "place_plot.hpp"
 
 #include <cstdlib>
 #include <iostream>
@@ -44,6 +45,7 @@ struct PlaceArgs {
   bool no_refine = false;
   std::size_t threads = 0;
   std::string output;
+  std::string plot;
 };
 
 PlacementOptions placement_options(const PlaceArgs& a) {
@@ -116,6 +118,7 @@ PlacementOptions placement_options(const PlaceArgs& a) {
 
 int run_place(const PlaceArgs& a) {
   PlacementOptions options = placement_options(a);
+  check_placement_plot_path(a.plot);
   if (!a.output.empty()) {
     io::check_output_is_not_input(a.output, {a.robot.urdf, a.robot.srdf, a.robot.acm, a.irm,
                                              a.tasks, a.bases, a.scene});
@@ -163,6 +166,11 @@ int run_place(const PlaceArgs& a) {
     pipeline::save_placement_json(a.output, report);
     std::cout << "wrote " << a.output << '\n';
   }
+  if (!a.plot.empty()) {
+    write_placement_plot(a.plot, setup.problem(), irm, options, result, a.scene,
+                         arm->robot().model.name() + ": " + a.method + " base placement, top view");
+    std::cout << "wrote " << a.plot << '\n';
+  }
   return result.bases.empty() || result.bases.front().reached == 0 ? kExitNoAnswer : kExitOk;
 }
 
@@ -206,6 +214,7 @@ void add_place_command(CLI::App& app, Action& run) {
   sub->add_flag("--no-refine", a->no_refine, "Skip the local refinement of the bases");
   sub->add_option("--threads", a->threads, "Worker threads (0: all cores)");
   sub->add_option("-o,--output", a->output, "Result file (JSON; schema in docs/json.md)");
+  sub->add_option("--plot", a->plot, "Top view of tasks, union map and bases (.png or .svg)");
   set_house_style(*sub);
   sub->callback([&run, a] {
     run = [a] {
