@@ -75,6 +75,54 @@ void atomic_write(const std::filesystem::path& path, Write&& write) {
   }
 }
 
+/// Recorded evaluations as attributes of /Reuleaux: set names, seeds and exact-answer texts one
+/// per line, and the confusion counts (TP, FP, TN, FN per set). Written only when there are
+/// any, so files without an evaluation read as before.
+void write_evaluations(File& f, const std::vector<MapEvaluationRecord>& records) {
+  if (records.empty()) {
+    return;
+  }
+  std::vector<std::string> sets;
+  std::vector<std::string> exact;
+  std::vector<std::uint64_t> counts;
+  std::vector<std::uint64_t> seeds;
+  for (const MapEvaluationRecord& r : records) {
+    sets.push_back(r.pose_set);
+    exact.push_back(r.exact);
+    seeds.push_back(r.seed);
+    const ConfusionCounts& c = r.counts;
+    counts.insert(counts.end(),
+                  {c.true_positive, c.false_positive, c.true_negative, c.false_negative});
+  }
+  f.write_attribute(kOurs, "evaluation_sets", join_lines(sets));
+  f.write_attribute(kOurs, "evaluation_exact", join_lines(exact));
+  f.write_attribute(kOurs, "evaluation_seeds", Element::UInt64, seeds.data(), seeds.size());
+  f.write_attribute(kOurs, "evaluation_counts", Element::UInt64, counts.data(), counts.size());
+}
+
+std::vector<MapEvaluationRecord> read_evaluations(const File& f) {
+  std::vector<MapEvaluationRecord> records;
+  if (!f.has_attribute(kOurs, "evaluation_sets")) {
+    return records;
+  }
+  const std::vector<std::string> sets =
+      split_lines(f.read_string_attribute(kOurs, "evaluation_sets"));
+  std::vector<std::string> exact = split_lines(f.read_string_attribute(kOurs, "evaluation_exact"));
+  exact.resize(sets.size());
+  std::vector<std::uint64_t> seeds(sets.size());
+  std::vector<std::uint64_t> counts(4 * sets.size());
+  f.read_attribute(kOurs, "evaluation_seeds", Element::UInt64, seeds.data(), seeds.size());
+  f.read_attribute(kOurs, "evaluation_counts", Element::UInt64, counts.data(), counts.size());
+  for (std::size_t i = 0; i < sets.size(); ++i) {
+    MapEvaluationRecord& r = records.emplace_back();
+    r.pose_set = sets[i];
+    r.exact = exact[i];
+    r.seed = seeds[i];
+    r.counts = {counts[4 * i], counts[4 * i + 1], counts[4 * i + 2], counts[4 * i + 3]};
+  }
+  return records;
+}
+
 void write_metadata(File& f, const MapMetadata& m, const std::string& kind, double resolution) {
   f.write_attribute(kOurs, "format", "reuleaux");
   f.write_attribute(kOurs, "format_version", Element::UInt32, &kFormatVersion, 1);
@@ -95,6 +143,7 @@ void write_metadata(File& f, const MapMetadata& m, const std::string& kind, doub
   f.write_attribute(kOurs, "tool_version", m.tool_version);
   f.write_attribute(kOurs, "region", m.region);
   f.write_attribute(kOurs, "voxels_sampled", Element::UInt64, &m.voxels_sampled, 1);
+  write_evaluations(f, m.evaluations);
 }
 
 MapMetadata read_metadata(const File& f) {
@@ -116,6 +165,7 @@ MapMetadata read_metadata(const File& f) {
   m.tool_version = f.read_string_attribute(kOurs, "tool_version");
   m.region = f.read_string_attribute(kOurs, "region");
   f.read_attribute(kOurs, "voxels_sampled", Element::UInt64, &m.voxels_sampled, 1);
+  m.evaluations = read_evaluations(f);
   return m;
 }
 

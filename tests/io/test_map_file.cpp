@@ -90,6 +90,7 @@ void expect_same(const ReachabilityMap& a, const ReachabilityMap& b) {
   EXPECT_EQ(x.tool_version, y.tool_version);
   EXPECT_EQ(x.region, y.region);
   EXPECT_EQ(x.voxels_sampled, y.voxels_sampled);
+  EXPECT_EQ(x.evaluations, y.evaluations);
 }
 
 TEST(MapFile, SaveLoadRoundTrips) {
@@ -103,6 +104,21 @@ TEST(MapFile, SaveLoadRoundTrips) {
   const ReachabilityMap inverse = invert_map(map);
   io::save_map(inverse, path);
   expect_same(io::load_map(path), inverse);
+  std::filesystem::remove(path);
+}
+
+TEST(MapFile, RecordedEvaluationsRoundTrip) {
+  ReachabilityMap map = positioner_map();
+  const auto path = temp("evaluated.h5");
+  // Without an evaluation the file has none of its attributes and reads back none.
+  io::save_map(map, path);
+  EXPECT_TRUE(io::load_map(path).metadata.evaluations.empty());
+  map.metadata.evaluations = {{"uniform", {950, 12, 9000, 38}, 5, "ik=positioner,collision=none"},
+                              {"fk", {7000, 0, 1, 3000}, 5, ""}};
+  io::save_map(map, path);
+  const ReachabilityMap back = io::load_map(path);
+  EXPECT_EQ(back.metadata.evaluations, map.metadata.evaluations);
+  expect_same(back, map);
   std::filesystem::remove(path);
 }
 

@@ -11,6 +11,7 @@
 /// base frame; for an inverse map (kind InverseReachability) it is the chain's base frame in the
 /// tool frame (T^-1), and the spheres bin those inverted positions.
 
+#include "reuleaux/core/confusion_counts.hpp"
 #include "reuleaux/core/types.hpp"
 
 #include <cstdint>
@@ -52,6 +53,17 @@ struct MapSphere {
   }
 };
 
+/// The outcome of evaluating a map against exact IK on one set of random poses (see
+/// analysis/map_evaluation.hpp), as recorded in the map's file.
+struct MapEvaluationRecord {
+  std::string pose_set;  ///< "uniform" or "fk" (forward kinematics of random configurations)
+  ConfusionCounts counts;
+  std::uint64_t seed = 0;  ///< the evaluation's random seed
+  std::string exact;       ///< how the exact answer was computed, e.g. "ik=opw,collision=none"
+
+  friend bool operator==(const MapEvaluationRecord&, const MapEvaluationRecord&) = default;
+};
+
 /// What produced a map; stored in its file.
 struct MapMetadata {
   std::string robot_name;
@@ -67,6 +79,8 @@ struct MapMetadata {
   /// The sampled workspace, e.g. "cube:half_width=1,lattice=centred" (empty when unknown).
   std::string region;
   std::uint64_t voxels_sampled = 0;  ///< voxels whose spheres were sampled (0 when unknown)
+  /// Evaluations against exact IK recorded with the map (empty when it was not evaluated).
+  std::vector<MapEvaluationRecord> evaluations;
 };
 
 struct ReachabilityMap {
