@@ -3,22 +3,21 @@
 
 #include "reuleaux/analysis/reachability_builder.hpp"
 #include "reuleaux/core/error.hpp"
+#include "reuleaux/robot/kinematics.hpp"
 
 #include <algorithm>
 #include <atomic>
 #include <exception>
+#include <iomanip>
 #include <mutex>
 #include <optional>
 #include <random>
+#include <sstream>
 #include <string>
 #include <thread>
 
 namespace reuleaux {
 namespace {
-
-double ratio(std::size_t a, std::size_t b) noexcept {
-  return b == 0 ? 0.0 : static_cast<double>(a) / static_cast<double>(b);
-}
 
 /// The number after `key` in a region text such as "cube:half_width=1,lattice=centred".
 std::optional<double> region_value(const std::string& region, const std::string& key) {
@@ -33,20 +32,68 @@ std::optional<double> region_value(const std::string& region, const std::string&
   }
 }
 
-}  // namespace
+/// `n` poses with positions uniform in [lo, hi] and orientations uniform on SO(3) (normalised
+/// 4-D Gaussian quaternions), appended to `poses`.
+void draw_uniform_poses(const Vector3& lo, const Vector3& hi, std::size_t n, std::mt19937_64& rng,
+                        std::vector<Pose>& poses) {
+  std::uniform_real_distribution<double> unit(0.0, 1.0);
+  std::normal_distribution<double> gauss;
+  for (std::size_t i = 0; i < n; ++i) {
+    Vector3 p;
+    for (int a = 0; a < 3; ++a) {
+      p[a] = lo[a] + unit(rng) * (hi[a] - lo[a]);
+    }
+    Eigen::Quaterniond q(gauss(rng), gauss(rng), gauss(rng), gauss(rng));
+    q.normalize();
+    Pose& T = poses.emplace_back(Pose::Identity());
+    T.linear() = q.toRotationMatrix();
+    T.translation() = p;
+  }
+}
 
-double EvaluationResult::accuracy() const noexcept {
-  return ratio(true_positive + true_negative, total());
+/// Up to `n` tool poses of uniformly random in-limit configurations whose positions lie in
+/// [lo, hi], from at most 100 n draws, appended to `poses`. Returns the draws.
+std::size_t draw_fk_poses(const KinematicChain& chain, const Vector3& lo, const Vector3& hi,
+                          std::size_t n, std::mt19937_64& rng, std::vector<Pose>& poses) {
+  std::uniform_real_distribution<double> unit(0.0, 1.0);
+  KinematicsWorkspace fk(chain);
+  const JointVector& lower = chain.lower_limits();
+  const JointVector& upper = chain.upper_limits();
+  JointVector q(lower.size());
+  std::size_t found = 0;
+  std::size_t drawn = 0;
+  for (; found < n && drawn < 100 * n; ++drawn) {
+    for (Eigen::Index j = 0; j < q.size(); ++j) {
+      q[j] = lower[j] + unit(rng) * (upper[j] - lower[j]);
+    }
+    const Pose T = forward_kinematics(chain, q, fk);
+    const Vector3& p = T.translation();
+    if ((p.array() >= lo.array()).all() && (p.array() <= hi.array()).all()) {
+      poses.push_back(T);
+      ++found;
+    }
+  }
+  return drawn;
 }
-double EvaluationResult::precision() const noexcept {
-  return ratio(true_positive, true_positive + false_positive);
+
+ConfusionCounts count_outcomes(const std::vector<std::uint8_t>& predicted,
+                               const std::vector<std::uint8_t>& truth, std::size_t begin,
+                               std::size_t end) {
+  ConfusionCounts c;
+  for (std::size_t i = begin; i < end; ++i) {
+    c.add(predicted[i] != 0, truth[i] != 0);
+  }
+  return c;
 }
-double EvaluationResult::recall() const noexcept {
-  return ratio(true_positive, true_positive + false_negative);
+
+std::string rate_text(const char* name, double rate, const Interval& ci) {
+  std::ostringstream s;
+  s << std::fixed << std::setprecision(3) << name << ' ' << rate << " (95 % interval " << ci.lower
+    << ".." << ci.upper << ')';
+  return s.str();
 }
-double EvaluationResult::false_positive_rate() const noexcept {
-  return ratio(false_positive, false_positive + true_negative);
-}
+
+}  // namespace
 
 void evaluation_box(const ReachabilityMap& map, Vector3& lo, Vector3& hi) {
   const std::string& region = map.metadata.region;
@@ -86,19 +133,14 @@ EvaluationResult evaluate_map(const ReachabilityMap& map, const KinematicChain& 
 
   // Draw every pose first, from one seeded generator: the set does not depend on threads.
   std::mt19937_64 rng(options.seed);
-  std::uniform_real_distribution<double> unit(0.0, 1.0);
-  std::normal_distribution<double> gauss;
-  std::vector<Pose> poses(options.samples, Pose::Identity());
-  for (Pose& T : poses) {
-    Vector3 p;
-    for (int a = 0; a < 3; ++a) {
-      p[a] = result.box_min[a] + unit(rng) * (result.box_max[a] - result.box_min[a]);
-    }
-    Eigen::Quaterniond q(gauss(rng), gauss(rng), gauss(rng), gauss(rng));
-    q.normalize();
-    T.linear() = q.toRotationMatrix();
-    T.translation() = p;
-  }
+  std::vector<Pose> poses;
+  poses.reserve(options.samples + options.fk_samples);
+  draw_uniform_poses(result.box_min, result.box_max, options.samples, rng, poses);
+  const std::size_t uniform_end = poses.size();
+  // A generator of its own, so the set does not depend on the uniform set's size.
+  std::mt19937_64 fk_rng(options.seed ^ 0x9E3779B97F4A7C15ULL);
+  result.fk_drawn =
+      draw_fk_poses(chain, result.box_min, result.box_max, options.fk_samples, fk_rng, poses);
 
   std::vector<std::uint8_t> truth(poses.size(), 0);
   std::vector<std::uint8_t> predicted(poses.size(), 0);
@@ -137,14 +179,48 @@ EvaluationResult evaluate_map(const ReachabilityMap& map, const KinematicChain& 
   if (error) {
     std::rethrow_exception(error);
   }
-  for (std::size_t i = 0; i < poses.size(); ++i) {
-    if (predicted[i] != 0) {
-      (truth[i] != 0 ? result.true_positive : result.false_positive)++;
-    } else {
-      (truth[i] != 0 ? result.false_negative : result.true_negative)++;
+  result.uniform = count_outcomes(predicted, truth, 0, uniform_end);
+  result.forward_kinematics = count_outcomes(predicted, truth, uniform_end, poses.size());
+  return result;
+}
+
+}  // namespace reuleaux
+
+namespace reuleaux {
+
+std::vector<MapEvaluationRecord> evaluation_records(const EvaluationResult& result,
+                                                    std::uint64_t seed, const std::string& exact) {
+  std::vector<MapEvaluationRecord> records;
+  if (result.uniform.total() > 0) {
+    records.push_back({"uniform", result.uniform, seed, exact});
+  }
+  if (result.forward_kinematics.total() > 0) {
+    records.push_back({"fk", result.forward_kinematics, seed, exact});
+  }
+  return records;
+}
+
+std::vector<std::string> evaluation_warnings(const std::vector<MapEvaluationRecord>& records,
+                                             double min_rate) {
+  std::vector<std::string> warnings;
+  for (const MapEvaluationRecord& r : records) {
+    const ConfusionCounts& c = r.counts;
+    std::string weak;
+    if (c.precision() < min_rate) {
+      weak = rate_text("precision", c.precision(), c.precision_interval());
+    }
+    if (c.recall() < min_rate) {
+      weak += (weak.empty() ? "" : ", ") + rate_text("recall", c.recall(), c.recall_interval());
+    }
+    if (!weak.empty() && c.total() > 0) {
+      std::ostringstream s;
+      s << "map evaluation on the " << r.pose_set << " poses (" << c.total() << "): " << weak
+        << ", below " << min_rate << ": the map's answers are unreliable; a finer resolution or "
+        << "sampling helps";
+      warnings.push_back(s.str());
     }
   }
-  return result;
+  return warnings;
 }
 
 }  // namespace reuleaux

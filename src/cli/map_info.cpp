@@ -10,6 +10,7 @@
 #include <iostream>
 #include <memory>
 #include <numbers>
+#include <sstream>
 
 namespace reuleaux::cli {
 namespace {
@@ -37,6 +38,21 @@ void print_metadata(const MapMetadata& m) {
   line("solver", m.solver);
   line("collision", m.collision);
   line("written by", m.tool_version);
+  for (const MapEvaluationRecord& r : m.evaluations) {
+    const ConfusionCounts& c = r.counts;
+    const auto rate = [](double value, const Interval& ci) {
+      std::ostringstream s;
+      s << std::fixed << std::setprecision(3) << value << " [" << ci.lower << ", " << ci.upper
+        << ']';
+      return s.str();
+    };
+    std::cout << "evaluation (" << r.pose_set << " poses, " << c.total() << ", seed " << r.seed
+              << ", exact " << (r.exact.empty() ? "-" : r.exact) << "; Wilson 95 %):\n";
+    line("accuracy", rate(c.accuracy(), c.accuracy_interval()));
+    line("precision", rate(c.precision(), c.precision_interval()));
+    line("recall", rate(c.recall(), c.recall_interval()));
+    line("false pos", rate(c.false_positive_rate(), c.false_positive_rate_interval()));
+  }
 }
 
 int run_info(const std::string& file) {

@@ -2,11 +2,18 @@
 #pragma once
 
 /// @file
-/// Accuracy of a reachability map against exact IK (as RM4D reports it): random tool poses off the
-/// sampling grid (positions uniform in the map's workspace, orientations uniform on SO(3)), the
-/// map's prediction (estimate_pose) compared with the exact answer (IK within the limits, then the
-/// validator). Positive = reachable.
+/// Accuracy of a reachability map against exact IK (as RM4D reports it): the map's prediction
+/// (estimate_pose) compared with the exact answer (IK within the limits, then the validator) on
+/// two sets of random tool poses off the sampling grid. Positive = reachable.
+///
+/// - Uniform: positions uniform in the map's box (evaluation_box), orientations uniform on SO(3).
+///   Most such poses are unreachable; the set measures how well the map rejects.
+/// - Forward kinematics ("fk"): the tool poses of uniformly random joint vectors within the
+///   limits whose positions lie in the box. All of them are reachable in principle; the exact
+///   answer still decides (a configuration may be invalid by collision, and the validator judges
+///   every solution IK finds). The set measures how well the map accepts the work the robot can do.
 
+#include "reuleaux/core/confusion_counts.hpp"
 #include "reuleaux/core/map_lookup.hpp"
 #include "reuleaux/core/reachability_map.hpp"
 #include "reuleaux/robot/ik.hpp"
@@ -15,31 +22,28 @@
 
 #include <cstddef>
 #include <cstdint>
+#include <string>
+#include <vector>
 
 namespace reuleaux {
 
 struct EvaluationOptions {
-  std::size_t samples = 100000;
+  std::size_t samples = 100000;  ///< poses per set (0 skips the uniform set)
+  /// Poses of the forward-kinematics set (0 skips it).
+  std::size_t fk_samples = 100000;
   std::uint64_t seed = 1;
   std::size_t threads = 0;                    ///< 0: hardware_concurrency
   const StateValidator* validator = nullptr;  ///< the exact answer's validity check
 };
 
 struct EvaluationResult {
-  std::size_t true_positive = 0;
-  std::size_t false_positive = 0;
-  std::size_t true_negative = 0;
-  std::size_t false_negative = 0;
+  ConfusionCounts uniform;             ///< the uniform set
+  ConfusionCounts forward_kinematics;  ///< the forward-kinematics set
+  /// Random configurations drawn for the forward-kinematics set; those whose tool lies outside
+  /// the box are not used, so this can exceed forward_kinematics.total().
+  std::size_t fk_drawn = 0;
   Vector3 box_min = Vector3::Zero();  ///< the sampled position box (m)
   Vector3 box_max = Vector3::Zero();
-
-  [[nodiscard]] std::size_t total() const noexcept {
-    return true_positive + false_positive + true_negative + false_negative;
-  }
-  [[nodiscard]] double accuracy() const noexcept;
-  [[nodiscard]] double precision() const noexcept;            ///< TP / (TP + FP); 0 when undefined
-  [[nodiscard]] double recall() const noexcept;               ///< TP / (TP + FN); 0 when undefined
-  [[nodiscard]] double false_positive_rate() const noexcept;  ///< FP / (FP + TN)
 };
 
 /// The position box sampled for a map: the cube (or ball's bounding cube) of its recorded region,
@@ -47,10 +51,23 @@ struct EvaluationResult {
 void evaluation_box(const ReachabilityMap& map, Vector3& lo, Vector3& hi);
 
 /// Evaluates `map` (a forward map of `chain`) with `solver`. Deterministic for a seed, whatever
-/// the thread count. Throws reuleaux::Error for an inverse map, an empty map without a region, or
-/// a map whose sampling cannot be parsed.
+/// the thread count. The forward-kinematics set draws at most 100 configurations per pose it
+/// needs, so a box that the tool rarely enters yields fewer poses. Throws reuleaux::Error for an
+/// inverse map, an empty map without a region, or a map whose sampling cannot be parsed.
 [[nodiscard]] EvaluationResult evaluate_map(const ReachabilityMap& map, const KinematicChain& chain,
                                             const IkSolver& solver,
                                             const EvaluationOptions& options = {});
+
+/// The records of `result` for MapMetadata::evaluations: one per set that has poses, with the
+/// seed and a text saying how the exact answer was computed (e.g. "ik=opw,collision=none").
+[[nodiscard]] std::vector<MapEvaluationRecord> evaluation_records(const EvaluationResult& result,
+                                                                  std::uint64_t seed,
+                                                                  const std::string& exact);
+
+/// One warning per set whose precision or recall is below `min_rate`, naming the set, the rate
+/// and its 95 % interval (e.g. for a build that evaluates its map). Empty when all are at least
+/// `min_rate` or a set has no poses.
+[[nodiscard]] std::vector<std::string> evaluation_warnings(
+    const std::vector<MapEvaluationRecord>& records, double min_rate = 0.9);
 
 }  // namespace reuleaux
