@@ -33,10 +33,10 @@ TEST(WilsonInterval, BoundsSolveTheScoreTestEquation) {
   const Interval empty = wilson_interval(0, 0);
   EXPECT_EQ(empty.lower, 0.0);
   EXPECT_EQ(empty.upper, 1.0);
-  // It narrows like 1 / sqrt(n).
+  // It narrows like 1 / sqrt(n) (up to the z^2 / n terms).
   const Interval a = wilson_interval(500, 1000);
   const Interval b = wilson_interval(50000, 100000);
-  EXPECT_NEAR((a.upper - a.lower) / (b.upper - b.lower), 10.0, 0.01);
+  EXPECT_NEAR((a.upper - a.lower) / (b.upper - b.lower), 10.0, 0.05);
 }
 
 TEST(ConfusionCounts, RatesAndIntervalsFollowTheCounts) {

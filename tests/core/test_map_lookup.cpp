@@ -149,7 +149,7 @@ TEST(MapLookup, SmallPerturbationsKeepTheNearestSample) {
 }
 
 // The nearest sample found is the nearest of all samples of all voxels (brute force over the
-// grid and one ring of voxels around it), for random poses in and around the grid.
+// grid and two rings of voxels around it), for random poses in and around the grid.
 TEST(MapLookup, NearestSampleMatchesBruteForce) {
   const SphereSampling sampling = parse_sampling("fibonacci:20,rotations=4");
   const Synthetic s = synthetic(sampling);
@@ -168,9 +168,10 @@ TEST(MapLookup, NearestSampleMatchesBruteForce) {
     q.normalize();
     T.linear() = q.toRotationMatrix();
     double best = 1e9;
-    for (int i = -1; i <= 4; ++i) {
-      for (int j = -1; j <= 3; ++j) {
-        for (int k = -1; k <= 3; ++k) {
+    // Every centre within one radius of the sampled positions' box.
+    for (int i = -2; i <= 5; ++i) {
+      for (int j = -2; j <= 4; ++j) {
+        for (int k = -2; k <= 4; ++k) {
           const Vector3 c = s.grid.centre({i, j, k});
           for (std::size_t n = 0; n < s.offsets.direction.size(); ++n) {
             const Pose S = sample_pose(s.offsets, n, c, r);
