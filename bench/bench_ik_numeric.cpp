@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: BSD-3-Clause
 // Numeric IK: time per solve and success rate on random reachable poses (FK of random in-limit
-// configurations), time on unreachable poses, and Orocos KDL's position solvers on the same
+// configurations), on reachable poses of configurations with joints at their limits, time on
+// unreachable poses, and Orocos KDL's position solvers on the same
 // poses as a baseline. Each benchmark runs exactly once over its pose set, so the "success"
 // counter is the fraction of that set solved.
 
@@ -38,8 +39,10 @@ struct Problem {
   std::unique_ptr<KinematicChain> chain;
   std::unique_ptr<reuleaux::IkSolver> solver;
   std::vector<Pose> reachable;
-  std::vector<Pose> far;   ///< beyond the reach bound: rejected at once
-  std::vector<Pose> hard;  ///< random poses near the reach bound: mostly unreachable
+  std::vector<Pose> some_at_limits;  ///< FK of configurations with about half the joints at limits
+  std::vector<Pose> all_at_limits;   ///< FK of configurations with every bounded joint at a limit
+  std::vector<Pose> far;             ///< beyond the reach bound: rejected at once
+  std::vector<Pose> hard;            ///< random poses near the reach bound: mostly unreachable
 };
 
 Pose random_rotation(std::mt19937_64& rng) {
@@ -63,6 +66,7 @@ std::unique_ptr<Problem> make_problem(const std::string& name, const std::filesy
   const reuleaux::Vector3 centre = p->chain->fixed_transforms().front().translation();
   reuleaux::KinematicsWorkspace kin(*p->chain);
   std::mt19937_64 rng(2024);
+  std::mt19937_64 limit_rng(7);  // apart, so the other sets stay as they were
   for (int k = 0; k < kPoses; ++k) {
     JointVector q(static_cast<Eigen::Index>(p->chain->dof()));
     for (Eigen::Index i = 0; i < q.size(); ++i) {
@@ -71,6 +75,23 @@ std::unique_ptr<Problem> make_problem(const std::string& name, const std::filesy
       q[i] = u(rng);
     }
     p->reachable.push_back(reuleaux::forward_kinematics(*p->chain, q, kin));
+    // The same configuration with joints moved to a limit (lower or upper at random): each
+    // joint with probability 1/2, then all of them. Continuous joints have no limit to sit at.
+    for (const double probability : {0.5, 1.0}) {
+      JointVector q_limit = q;
+      std::uniform_real_distribution<double> u(0.0, 1.0);
+      for (Eigen::Index i = 0; i < q.size(); ++i) {
+        const bool bounded =
+            p->chain->joints()[static_cast<std::size_t>(i)].type != reuleaux::JointType::Continuous;
+        const bool at_limit = u(limit_rng) < probability;
+        const bool upper = u(limit_rng) < 0.5;
+        if (bounded && at_limit) {
+          q_limit[i] = upper ? p->chain->upper_limits()[i] : p->chain->lower_limits()[i];
+        }
+      }
+      (probability < 1.0 ? p->some_at_limits : p->all_at_limits)
+          .push_back(reuleaux::forward_kinematics(*p->chain, q_limit, kin));
+    }
     for (double scale : {1.5, 0.95}) {
       Pose T = random_rotation(rng);
       const reuleaux::Vector3 dir = random_rotation(rng).linear().col(0);
@@ -96,6 +117,7 @@ std::vector<std::unique_ptr<Problem>> make_problems() {
       {"iiwa14", shared / "iiwa14/iiwa14.urdf", "iiwa_link_0", "iiwa_link_ee"},
       {"ur5", shared / "ur5/ur5.urdf", "base_link", "tool0"},
       {"fetch_arm", shared / "fetch/fetch.urdf", "torso_lift_link", "gripper_link"},
+      {"pr2_arm", shared / "pr2/pr2.urdf", "torso_lift_link", "r_wrist_roll_link"},
       {"arm7", data / "arm7/arm7.urdf", "arm7_link_0", "arm7_link_ee"},
   };
   for (const Case& c : cases) {
@@ -230,6 +252,14 @@ int main(int argc, char** argv) {
     const auto n = static_cast<benchmark::IterationCount>(p->reachable.size());
     benchmark::RegisterBenchmark(("numeric_ik/" + p->name + "/reachable").c_str(), bm_numeric,
                                  p.get(), &p->reachable)
+        ->Iterations(n)
+        ->Unit(benchmark::kMicrosecond);
+    benchmark::RegisterBenchmark(("numeric_ik/" + p->name + "/some_at_limits").c_str(), bm_numeric,
+                                 p.get(), &p->some_at_limits)
+        ->Iterations(n)
+        ->Unit(benchmark::kMicrosecond);
+    benchmark::RegisterBenchmark(("numeric_ik/" + p->name + "/all_at_limits").c_str(), bm_numeric,
+                                 p.get(), &p->all_at_limits)
         ->Iterations(n)
         ->Unit(benchmark::kMicrosecond);
     benchmark::RegisterBenchmark(("numeric_ik/" + p->name + "/unreachable_far").c_str(), bm_numeric,

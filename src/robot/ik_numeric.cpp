@@ -87,6 +87,13 @@ void validate(const NumericIkOptions& o) {
   at_least("reach_samples", o.reach_samples, 0);
 }
 
+/// The 2 pi equivalent of a revolute joint value v nearest to the middle of [lo, hi], when it
+/// lies in that range; else v.
+double equivalent_in_range(double v, double lo, double hi) noexcept {
+  const double shifted = v + kTwoPi * std::round(((lo + hi) / 2.0 - v) / kTwoPi);
+  return shifted >= lo && shifted <= hi ? shifted : v;
+}
+
 /// Puts q_i back into joint i's range: continuous joints wrap to [-pi, pi]; a revolute joint
 /// outside its range takes the 2 pi equivalent inside it when there is one (the pose is the
 /// same), else the nearest limit; prismatic joints clamp.
@@ -99,10 +106,7 @@ void project_into_limits(const KinematicChain& chain, Eigen::Ref<JointVector> q)
     if (type == JointType::Continuous) {
       v = std::remainder(v, kTwoPi);
     } else if (type == JointType::Revolute && (v < lo[i] || v > hi[i])) {
-      const double shifted = v + kTwoPi * std::round(((lo[i] + hi[i]) / 2.0 - v) / kTwoPi);
-      if (shifted >= lo[i] && shifted <= hi[i]) {
-        v = shifted;
-      }
+      v = equivalent_in_range(v, lo[i], hi[i]);
     }
     q[i] = std::clamp(v, lo[i], hi[i]);
   }
@@ -294,6 +298,7 @@ struct NumericWorkspace final : IkWorkspace {
       : J(6, static_cast<Eigen::Index>(dof)),
         axes(3, static_cast<Eigen::Index>(dof)),
         origins(3, static_cast<Eigen::Index>(dof)),
+        J_free(6, static_cast<Eigen::Index>(dof)),
         A(static_cast<Eigen::Index>(dof), static_cast<Eigen::Index>(dof)),
         llt(static_cast<Eigen::Index>(dof)),
         q(static_cast<Eigen::Index>(dof)),
@@ -303,6 +308,7 @@ struct NumericWorkspace final : IkWorkspace {
   Jacobian J;  ///< weighted: angular rows scaled by the rotation weight
   Eigen::Matrix3Xd axes;
   Eigen::Matrix3Xd origins;
+  Jacobian J_free;  ///< J with the columns of joints held at a limit zeroed
   Eigen::Matrix3d R = Eigen::Matrix3d::Identity();
   Vector3 p = Vector3::Zero();
   Eigen::MatrixXd A;
@@ -427,6 +433,7 @@ class NumericSolver final : public IkSolver {
       ws.dq.noalias() = ws.J.transpose().lazyProduct(current.e);
       ws.llt.compute(ws.A);
       ws.llt.solveInPlace(ws.dq);
+      hold_joints_at_limits(current, lambda, ws);
       const double longest = ws.dq.cwiseAbs().maxCoeff();
       if (!std::isfinite(longest)) {
         return false;
@@ -459,6 +466,59 @@ class NumericSolver final : public IkSolver {
       }
     }
     return false;
+  }
+
+  /// Whether the step dq_i would push joint i, which sits at a limit, further out (so the
+  /// projection would cut the step back to where it is). Revolute joints whose 2 pi equivalent
+  /// of the target value lies within the limits are not held.
+  [[nodiscard]] bool pushes_out(Eigen::Index i, double q, double dq) const noexcept {
+    const double lo = chain_.lower_limits()[i];
+    const double hi = chain_.upper_limits()[i];
+    constexpr double kAt = 1e-9;
+    const bool out = (q <= lo + kAt && dq < 0.0) || (q >= hi - kAt && dq > 0.0);
+    if (!out) {
+      return false;
+    }
+    const JointType type = chain_.joints()[static_cast<std::size_t>(i)].type;
+    if (type == JointType::Continuous) {
+      return false;
+    }
+    if (type == JointType::Revolute) {
+      const double v = equivalent_in_range(q + dq, lo, hi);
+      return v < lo || v > hi;
+    }
+    return true;
+  }
+
+  /// Active-set step: joints at a limit that the step pushes outward are held there and the
+  /// damped system is solved again for the others (repeated while that holds more joints). A
+  /// plain projection would clip such a joint and keep the others' share of a step planned
+  /// with its motion, which stalls the descent when the solution has joints at their limits.
+  void hold_joints_at_limits(const Residual& current, double lambda,
+                             NumericWorkspace& ws) const noexcept {
+    const Eigen::Index n = ws.q.size();
+    bool held_any = false;
+    for (int round = 0; round < 3; ++round) {
+      bool more = false;
+      for (Eigen::Index i = 0; i < n; ++i) {
+        if (ws.dq[i] != 0.0 && pushes_out(i, ws.q[i], ws.dq[i])) {
+          if (!held_any) {
+            ws.J_free = ws.J;
+            held_any = true;
+          }
+          ws.J_free.col(i).setZero();
+          more = true;
+        }
+      }
+      if (!more) {
+        return;
+      }
+      ws.A.noalias() = ws.J_free.transpose().lazyProduct(ws.J_free);
+      ws.A.diagonal().array() += lambda;
+      ws.dq.noalias() = ws.J_free.transpose().lazyProduct(current.e);
+      ws.llt.compute(ws.A);
+      ws.llt.solveInPlace(ws.dq);
+    }
   }
 
   KinematicChain chain_;

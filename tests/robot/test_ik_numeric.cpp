@@ -96,6 +96,80 @@ TEST(NumericIk, RealArmsSolveRandomReachablePoses) {
   }
 }
 
+/// `config` with joints moved to a limit (lower or upper at random): each bounded joint with
+/// probability `probability`. Continuous joints have no limit to sit at and stay.
+JointVector at_limits(const KinematicChain& chain, JointVector q, double probability,
+                      std::mt19937_64& rng) {
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  for (Eigen::Index i = 0; i < q.size(); ++i) {
+    const bool at_limit = u(rng) < probability;
+    const bool upper = u(rng) < 0.5;
+    if (at_limit && chain.joints()[static_cast<std::size_t>(i)].type != JointType::Continuous) {
+      q[i] = upper ? chain.upper_limits()[i] : chain.lower_limits()[i];
+    }
+  }
+  return q;
+}
+
+// Reachable poses whose configurations have joints at their limits (half of them, then all):
+// the solution lies on the boundary of the joint box, where a projected descent stalls unless
+// it holds the blocked joints.
+TEST(NumericIk, PosesWithJointsAtTheirLimitsAreSolved) {
+  REULEAUX_REQUIRE_SHARED_ROBOTS();
+  const std::vector<NamedChain> arms{
+      {"pr2_arm", test::shared_robot("pr2/pr2.urdf"), "torso_lift_link", "r_wrist_roll_link"},
+      {"panda", test::shared_robot("panda/panda.urdf"), "panda_link0", "panda_link8"},
+      {"iiwa14", test::shared_robot("iiwa14/iiwa14.urdf"), "iiwa_link_0", "iiwa_link_ee"},
+  };
+  const int poses = test::scaled(400);
+  std::uint64_t seed = 31;
+  for (const NamedChain& arm : arms) {
+    const RobotModel model = io::load_urdf(arm.urdf).model;
+    const KinematicChain chain(model, {arm.base, arm.tip, Pose::Identity(), {}});
+    const auto solver = make_numeric_solver(chain);
+    const auto ws = solver->make_workspace();
+    KinematicsWorkspace kin(chain);
+    IkResult result;
+    for (const double probability : {0.5, 1.0}) {
+      SCOPED_TRACE(arm.name + (probability < 1.0 ? ", some joints at limits" : ", all"));
+      std::mt19937_64 rng(seed++);
+      int solved = 0;
+      for (int k = 0; k < poses; ++k) {
+        const JointVector q =
+            at_limits(chain, test::random_configuration(chain, rng), probability, rng);
+        const Pose target = forward_kinematics(chain, q, kin);
+        solver->solve(target, *ws, result);
+        if (result.status == IkStatus::Solved) {
+          ++solved;
+          EXPECT_TRUE(all_solutions_valid(chain, result, target, kin));
+        }
+      }
+      EXPECT_GE(solved, static_cast<int>(std::ceil(0.995 * poses)))
+          << "solved " << solved << " of " << poses;
+    }
+  }
+}
+
+// A configuration from the field that the solver used to miss: several PR2 arm joints close
+// to their limits.
+TEST(NumericIk, Pr2ArmConfigurationNearItsLimitsIsSolved) {
+  REULEAUX_REQUIRE_SHARED_ROBOTS();
+  const RobotModel model = io::load_urdf(test::shared_robot("pr2/pr2.urdf")).model;
+  const KinematicChain chain(model, {"torso_lift_link", "r_wrist_roll_link", Pose::Identity(), {}});
+  ASSERT_EQ(chain.dof(), 7U);
+  JointVector q(7);
+  q << -2.16638, 1.394709, -3.773656, -0.805619, -0.307331, -0.344661, 0.188242;
+  ASSERT_TRUE(chain.within_limits(q, 0.0));
+  KinematicsWorkspace kin(chain);
+  const Pose target = forward_kinematics(chain, q, kin);
+  const auto solver = make_numeric_solver(chain);
+  const auto ws = solver->make_workspace();
+  IkResult result;
+  solver->solve(target, *ws, result);
+  ASSERT_EQ(result.status, IkStatus::Solved);
+  EXPECT_TRUE(all_solutions_valid(chain, result, target, kin));
+}
+
 TEST(NumericIk, BundledArm7SolvesRandomReachablePoses) {
   const RobotModel model = io::load_urdf(test::bundled("robots/arm7/arm7.urdf")).model;
   const KinematicChain chain(model, {"arm7_link_0", "arm7_link_ee", Pose::Identity(), {}});

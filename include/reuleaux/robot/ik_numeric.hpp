@@ -7,11 +7,14 @@
 /// Damped least squares (Levenberg-Marquardt) on the 6-D pose error, with the rotation error
 /// taken as the so(3) logarithm of R_target R(q)^T, weighted against the position error by a
 /// length (`rotation_weight_m`). Every step is projected back into the joint limits (continuous
-/// joints wrap to [-pi, pi]). When an attempt stalls (at a limit, a singularity or a local
-/// minimum) the solver restarts from the next seed of a deterministic sequence: the mid-range
-/// configuration first, then uniform random configurations drawn from `seed`. Converged
-/// configurations are de-duplicated (append_solution) and the search stops once
-/// `max_solutions` distinct solutions are found or the iteration budget is spent.
+/// joints wrap to [-pi, pi]); a joint that sits at a limit and that a step would push further
+/// out is held there and the step is solved again for the other joints (an active set), so
+/// poses whose configurations have joints at their limits converge as well as interior ones.
+/// When an attempt stalls (at a limit, a singularity or a local minimum) the solver restarts
+/// from the next seed of a deterministic sequence: the mid-range configuration first, then
+/// uniform random configurations drawn from `seed`. Converged configurations are de-duplicated
+/// (append_solution) and the search stops once `max_solutions` distinct solutions are found or
+/// the iteration budget is spent.
 ///
 /// The budget counts iterations, not wall-clock time, so a query gives the same answer on any
 /// machine and under any load. A target farther from the first joint's axis point than the
