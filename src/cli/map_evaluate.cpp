@@ -10,6 +10,7 @@
 #include "map_options.hpp"
 
 #include <chrono>
+#include <iomanip>
 #include <iostream>
 #include <memory>
 
@@ -23,11 +24,45 @@ struct EvaluateArgs {
   std::size_t samples = 100000;
   std::uint64_t seed = 1;
   std::size_t threads = 0;
+  bool record = false;
   bool json = false;
 };
 
+Json interval_json(const Interval& ci) { return Json{ci.lower, ci.upper}; }
+
+Json set_json(const ConfusionCounts& c) {
+  return Json{{"poses", c.total()},
+              {"true_positive", c.true_positive},
+              {"false_positive", c.false_positive},
+              {"true_negative", c.true_negative},
+              {"false_negative", c.false_negative},
+              {"accuracy", c.accuracy()},
+              {"accuracy_ci95", interval_json(c.accuracy_interval())},
+              {"precision", c.precision()},
+              {"precision_ci95", interval_json(c.precision_interval())},
+              {"recall", c.recall()},
+              {"recall_ci95", interval_json(c.recall_interval())},
+              {"false_positive_rate", c.false_positive_rate()},
+              {"false_positive_rate_ci95", interval_json(c.false_positive_rate_interval())}};
+}
+
+void print_rate(const char* name, double rate, const Interval& ci) {
+  std::cout << "  " << std::left << std::setw(16) << name << std::right << format_fixed(rate, 4)
+            << "  [" << format_fixed(ci.lower, 4) << ", " << format_fixed(ci.upper, 4) << "]\n";
+}
+
+void print_set(const char* title, const ConfusionCounts& c) {
+  std::cout << title << " (" << count(c.total(), "pose") << "):\n  confusion:      TP "
+            << c.true_positive << "  FP " << c.false_positive << "  TN " << c.true_negative
+            << "  FN " << c.false_negative << '\n';
+  print_rate("accuracy:", c.accuracy(), c.accuracy_interval());
+  print_rate("precision:", c.precision(), c.precision_interval());
+  print_rate("recall:", c.recall(), c.recall_interval());
+  print_rate("false pos rate:", c.false_positive_rate(), c.false_positive_rate_interval());
+}
+
 int run_evaluate(const EvaluateArgs& args) {
-  const ReachabilityMap map = io::load_map(args.file);
+  ReachabilityMap map = io::load_map(args.file);
   std::vector<std::string> notes;
   const auto arm = pipeline::make_arm_for_map(robot_request(args.robot), map.metadata,
                                               arm_options(args.solver), notes);
@@ -35,45 +70,47 @@ int run_evaluate(const EvaluateArgs& args) {
   print_warnings(notes);
   MapEvaluationOptions options;
   options.samples = args.samples;
+  options.fk_samples = args.samples;
   options.seed = args.seed;
   options.threads = args.threads;
   const auto t0 = std::chrono::steady_clock::now();
   const EvaluationResult r = pipeline::evaluate_accuracy(*arm, map, options);
   const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  const std::string exact =
+      "ik=" + std::string(arm->solver().name()) + ",collision=" + arm->collision();
+  if (args.record) {
+    map.metadata.evaluations = evaluation_records(r, args.seed, exact);
+    io::save_map(map, args.file);
+  }
   if (args.json) {
     Json j;
     j["file"] = args.file;
-    j["samples"] = r.total();
     j["seed"] = args.seed;
     j["box_min"] = {r.box_min.x(), r.box_min.y(), r.box_min.z()};
     j["box_max"] = {r.box_max.x(), r.box_max.y(), r.box_max.z()};
     j["solver"] = std::string(arm->solver().name());
     j["collision"] = arm->collision();
-    j["true_positive"] = r.true_positive;
-    j["false_positive"] = r.false_positive;
-    j["true_negative"] = r.true_negative;
-    j["false_negative"] = r.false_negative;
-    j["accuracy"] = r.accuracy();
-    j["precision"] = r.precision();
-    j["recall"] = r.recall();
-    j["false_positive_rate"] = r.false_positive_rate();
+    j["uniform"] = set_json(r.uniform);
+    j["forward_kinematics"] = set_json(r.forward_kinematics);
+    j["recorded"] = args.record;
     j["seconds"] = s;
     std::cout << j.dump(2) << '\n';
     return kExitOk;
   }
   const auto box = [](const Vector3& v) {
-    return format_number(v.x(), 4) + " " + format_number(v.y(), 4) + " " + format_number(v.z(), 4);
+    return format_number(v.x(), 4) + " " + format_number(v.y(), 4) + " " +
+           format_number(v.z(), 4);
   };
-  std::cout << "samples:        " << r.total() << " random poses, positions in [" << box(r.box_min)
-            << "] .. [" << box(r.box_max) << "] m, orientations uniform\n"
+  std::cout << "positions:      [" << box(r.box_min) << "] .. [" << box(r.box_max) << "] m\n"
             << "exact answer:   IK " << arm->solver().name() << ", collision " << arm->collision()
-            << "\nconfusion:      TP " << r.true_positive << "  FP " << r.false_positive << "  TN "
-            << r.true_negative << "  FN " << r.false_negative
-            << "\naccuracy:       " << format_fixed(r.accuracy(), 4)
-            << "\nprecision:      " << format_fixed(r.precision(), 4)
-            << "\nrecall:         " << format_fixed(r.recall(), 4)
-            << "\nfalse pos rate: " << format_fixed(r.false_positive_rate(), 4)
-            << "\ntime:           " << format_fixed(s, 2) << " s\n";
+            << "\nintervals:      Wilson 95 %\n";
+  print_set("uniform poses (positions uniform in the box, orientations uniform)", r.uniform);
+  print_set("fk poses (forward kinematics of random in-limit configurations)",
+            r.forward_kinematics);
+  std::cout << "time:           " << format_fixed(s, 2) << " s\n";
+  if (args.record) {
+    std::cout << "recorded in:    " << args.file << '\n';
+  }
   return kExitOk;
 }
 
@@ -86,9 +123,12 @@ void add_map_evaluate(CLI::App& map, Action& run) {
   sub->add_option("file", args->file, "Reachability map (HDF5)")->required();
   add_robot_options(*sub, args->robot, RobotPositional::Allowed);
   add_solver_options(*sub, args->solver);
-  sub->add_option("--samples", args->samples, "Random poses")->check(CLI::PositiveNumber);
+  sub->add_option("--samples", args->samples, "Random poses per set (uniform and fk)")
+      ->check(CLI::PositiveNumber);
   sub->add_option("--seed", args->seed, "Random seed");
   sub->add_option("--threads", args->threads, "Worker threads (0: all cores)");
+  sub->add_flag("--record", args->record,
+                "Record the evaluation in the map file (shown by map info)");
   sub->add_flag("--json", args->json, "Print JSON (schema in docs/json.md)");
   set_house_style(*sub);
   sub->callback([&run, args] { run = [args] { return run_evaluate(*args); }; });

@@ -13,6 +13,7 @@
 #include <iostream>
 #include <memory>
 #include <numbers>
+#include <sstream>
 
 namespace reuleaux::cli {
 namespace {
@@ -33,7 +34,25 @@ Json metadata_json(const MapMetadata& m) {
               {"region", m.region},
               {"solver", m.solver},
               {"collision", m.collision},
-              {"tool_version", m.tool_version}};
+              {"tool_version", m.tool_version},
+              {"evaluations", [&] {
+                 Json list = Json::array();
+                 for (const MapEvaluationRecord& r : m.evaluations) {
+                   const ConfusionCounts& c = r.counts;
+                   list.push_back({{"pose_set", r.pose_set},
+                                   {"seed", r.seed},
+                                   {"exact", r.exact},
+                                   {"poses", c.total()},
+                                   {"true_positive", c.true_positive},
+                                   {"false_positive", c.false_positive},
+                                   {"true_negative", c.true_negative},
+                                   {"false_negative", c.false_negative},
+                                   {"accuracy", c.accuracy()},
+                                   {"precision", c.precision()},
+                                   {"recall", c.recall()}});
+                 }
+                 return list;
+               }()}};
 }
 
 void print_metadata(const MapMetadata& m) {
@@ -54,6 +73,21 @@ void print_metadata(const MapMetadata& m) {
   line("solver", m.solver);
   line("collision", m.collision);
   line("written by", m.tool_version);
+  for (const MapEvaluationRecord& r : m.evaluations) {
+    const ConfusionCounts& c = r.counts;
+    const auto rate = [](double value, const Interval& ci) {
+      std::ostringstream s;
+      s << std::fixed << std::setprecision(3) << value << " [" << ci.lower << ", " << ci.upper
+        << ']';
+      return s.str();
+    };
+    std::cout << "evaluation (" << r.pose_set << " poses, " << c.total() << ", seed " << r.seed
+              << ", exact " << (r.exact.empty() ? "-" : r.exact) << "; Wilson 95 %):\n";
+    line("accuracy", rate(c.accuracy(), c.accuracy_interval()));
+    line("precision", rate(c.precision(), c.precision_interval()));
+    line("recall", rate(c.recall(), c.recall_interval()));
+    line("false pos", rate(c.false_positive_rate(), c.false_positive_rate_interval()));
+  }
 }
 
 int capability_info(const std::string& file, bool json) {

@@ -201,7 +201,7 @@ set_tests_properties(cli.map_create_ur5_like PROPERTIES FIXTURES_SETUP ur5_like_
 reuleaux_cli_test(map_evaluate_robot_option
                   ARGS map evaluate ${MAP_DIR}/ur5_like.h5 --robot ${UR5_LIKE} --no-collision
                        --samples 300 --json
-                  PASS "\"samples\": 300,.*\"accuracy\": 0\\.[0-9]+")
+                  PASS "\"uniform\": {\n +\"poses\": 300,.*\"accuracy\": [01]\\.?[0-9]*")
 reuleaux_cli_test(map_query_exact
                   ARGS map query ${MAP_DIR}/ur5_like.h5 --robot ${UR5_LIKE} --no-collision
                        --pose 0.4 0.2 0.3 1 0 0 0
