@@ -3,6 +3,7 @@
 
 #include "reuleaux/core/error.hpp"
 
+#include "yaml_message.hpp"
 #include <yaml-cpp/yaml.h>
 
 #include <fstream>
@@ -49,8 +50,7 @@ AllowedCollisionMatrix parse_acm(const std::string& yaml, const std::string& sou
   try {
     root = YAML::Load(yaml);
   } catch (const YAML::Exception& e) {
-    throw Error(source + ": malformed YAML at line " + std::to_string(e.mark.line + 1) + ": " +
-                e.msg);
+    throw Error(yaml_error(source, e));
   }
   if (!root.IsMap() || !root["disabled"].IsDefined() || !root["disabled"].IsSequence()) {
     throw Error(source + ": an allowed-collision file needs a list 'disabled'");

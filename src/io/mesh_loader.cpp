@@ -89,6 +89,12 @@ TriangleMesh load_mesh(const fs::path& file, const Vector3& scale, const std::st
   if (mesh.triangles.empty()) {
     throw Error(context + ": mesh file " + name + " holds no triangles");
   }
+  for (std::size_t v = 0; v < mesh.vertices.size(); ++v) {
+    if (!mesh.vertices[v].allFinite()) {
+      throw Error(context + ": mesh file " + name + " has vertex " + std::to_string(v) +
+                  " with a non-finite coordinate");
+    }
+  }
   return mesh;
 }
 

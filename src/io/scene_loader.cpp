@@ -5,6 +5,8 @@
 #include "reuleaux/io/mesh_loader.hpp"
 #include "reuleaux/io/urdf_loader.hpp"
 
+#include "number_text.hpp"
+#include "yaml_message.hpp"
 #include <yaml-cpp/yaml.h>
 
 #include <cmath>
@@ -15,6 +17,8 @@ namespace reuleaux::io {
 namespace {
 
 namespace fs = std::filesystem;
+
+constexpr double kMaxSceneValue = 1e6;
 
 /// Reads the fields of one scene entry, each error naming the file and the object.
 class EntryReader {
@@ -37,11 +41,17 @@ class EntryReader {
   }
 
   [[nodiscard]] double number(const YAML::Node& v, const std::string& key) const {
-    try {
-      return v.as<double>();
-    } catch (const YAML::Exception&) {
-      fail("'" + key + "' must be a number, got '" + (v.IsScalar() ? v.Scalar() : "?") + "'");
+    const std::string text = v.IsScalar() ? v.Scalar() : "?";
+    const std::optional<double> x = parse_double(text);
+    if (!x) {
+      fail("'" + key + "' must be a number, got '" + text + "'");
     }
+    // Scenes are metres around a robot: beyond 1000 km the collision library loses all precision.
+    if (!(std::abs(*x) <= kMaxSceneValue)) {
+      fail("'" + key + "' must be finite and within +-" + number_text(kMaxSceneValue) + ", got " +
+           number_text(*x));
+    }
+    return *x;
   }
 
   [[nodiscard]] double number(const char* key) const {
@@ -67,7 +77,7 @@ class EntryReader {
   [[nodiscard]] double positive(const char* key) const {
     const double v = number(key);
     if (!(v > 0.0)) {
-      fail(std::string("'") + key + "' must be > 0, got " + std::to_string(v));
+      fail(std::string("'") + key + "' must be > 0, got " + number_text(v));
     }
     return v;
   }
@@ -170,8 +180,7 @@ Scene parse_scene(const std::string& yaml, const std::string& source, const fs::
   try {
     root = YAML::Load(yaml);
   } catch (const YAML::Exception& e) {
-    throw Error(source + ": malformed YAML at line " + std::to_string(e.mark.line + 1) + ": " +
-                e.msg);
+    throw Error(yaml_error(source, e));
   }
   Scene scene;
   scene.source = source;
@@ -209,7 +218,7 @@ Scene parse_scene(const std::string& yaml, const std::string& source, const fs::
       const auto s = r.numbers(node["size"], "size", 3);
       for (double v : s) {
         if (!(v > 0.0)) {
-          r.fail("box 'size' must be > 0, got " + std::to_string(v));
+          r.fail("box 'size' must be > 0, got " + number_text(v));
         }
       }
       g.size = Vector3(s[0], s[1], s[2]);

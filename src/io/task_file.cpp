@@ -4,6 +4,8 @@
 #include "reuleaux/core/base_placement.hpp"
 #include "reuleaux/core/error.hpp"
 
+#include "number_text.hpp"
+#include "yaml_message.hpp"
 #include <yaml-cpp/yaml.h>
 
 #include <algorithm>
@@ -34,11 +36,7 @@ TaskFrames robot_frames(const RobotModel& model) {
 
 namespace {
 
-std::string number(double v) {
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%g", v);
-  return buf;
-}
+std::string number(double v) { return number_text(v); }
 
 // Where an item is, for messages: "tasks.yaml: line 7: task 2 ('pick')".
 struct Where {
@@ -119,15 +117,11 @@ Where at(const Where& w, const YAML::Node& n) {
 
 double scalar_number(const YAML::Node& n, std::string_view field, const Where& here) {
   const std::string text = n.IsScalar() ? n.Scalar() : std::string();
-  // Accept YAML's .nan/.inf spellings and the common nan/inf ones, so that they are reported
-  // as non-finite rather than as unreadable.
-  const char* s = text.c_str();
-  char* end = nullptr;
-  const double x = std::strtod(*s == '.' ? s + 1 : s, &end);
-  if (text.empty() || end == nullptr || *end != '\0') {
+  const std::optional<double> x = parse_double(text);
+  if (!x) {
     throw Error(here(std::string(field) + ": '" + text + "' is not a number"));
   }
-  return x;
+  return *x;
 }
 
 std::vector<double> numbers(const YAML::Node& n, std::size_t count, std::string_view field,
@@ -218,8 +212,14 @@ void read_tasks(const YAML::Node& list, const std::string& default_frame, const 
     const YAML::Node t = list[i];
     Where w = at(file, t);
     w.item = item_name(t, "task", i, file);
+    if (!t.IsMap()) {
+      throw Error(w("expected a map with 'position' and 'orientation' or 'rpy'"));
+    }
     const std::string frame =
         t.IsMap() && t["frame"] ? scalar(t["frame"], "frame", w) : default_frame;
+    if (out.T_world_task.size() >= opt.max_tasks) {
+      throw Error(w("more than " + std::to_string(opt.max_tasks) + " tasks, the limit"));
+    }
     const Pose& T_world_frame = lookup_frame(frames, frame, at(w, t["frame"] ? t["frame"] : t));
     out.T_world_task.push_back(T_world_frame * pose_of(t, w, opt.unit_tolerance));
     out.names.push_back(t["name"] ? t["name"].Scalar() : "task" + std::to_string(i));
@@ -282,7 +282,14 @@ void read_paths(const YAML::Node& list, const std::string& default_frame, double
         throw Error(ws("expected a 'line' or an 'arc' segment"));
       }
     }
-    const std::vector<Pose> poses = sample_path(path, step, opt.path_step_rad);
+    std::vector<Pose> poses;
+    try {
+      const std::size_t room =
+          opt.max_tasks > out.T_world_task.size() ? opt.max_tasks - out.T_world_task.size() : 0;
+      poses = sample_path(path, step, opt.path_step_rad, room);
+    } catch (const Error& e) {
+      throw Error(w(e.what()));
+    }
     const std::string base = p["name"] ? p["name"].Scalar() : "path" + std::to_string(i);
     for (std::size_t k = 0; k < poses.size(); ++k) {
       out.T_world_task.push_back(T_world_frame * poses[k]);
@@ -361,7 +368,8 @@ TaskSet parse_task_yaml(std::string_view text, std::string_view source, const Ta
       throw Error(file("expected a map with 'tasks' and/or 'paths', or a list of tasks"));
     }
   } catch (const YAML::Exception& e) {
-    throw Error(file.source + ": line " + std::to_string(e.mark.line + 1) + ": " + e.msg);
+    throw Error(file.source + ": line " + std::to_string(e.mark.line + 1) + ": " +
+                yaml_structure_message(e));
   }
   if (out.T_world_task.empty()) {
     throw Error(file("no tasks (give a non-empty 'tasks' or 'paths' list)"));
@@ -418,6 +426,9 @@ TaskSet parse_task_csv(std::string_view text, std::string_view source, const Tas
     }
     const std::size_t index = out.T_world_task.size();
     Where w{src, line_no, "task " + std::to_string(index)};
+    if (index >= options.max_tasks) {
+      throw Error(w("more than " + std::to_string(options.max_tasks) + " tasks, the limit"));
+    }
     if (cells.size() != header.size()) {
       throw Error(w("expected " + std::to_string(header.size()) +
                     " values (as the header on line " + std::to_string(header_line) + "), got " +
@@ -430,13 +441,12 @@ TaskSet parse_task_csv(std::string_view text, std::string_view source, const Tas
     }
     auto value = [&](int c) {
       const std::string& s = cells[static_cast<std::size_t>(c)];
-      char* end = nullptr;
-      const double v = std::strtod(s.c_str(), &end);
-      if (s.empty() || end != s.c_str() + s.size()) {
+      const std::optional<double> v = parse_double(s);
+      if (!v) {
         throw Error(
             w("column '" + header[static_cast<std::size_t>(c)] + "': '" + s + "' is not a number"));
       }
-      return v;
+      return *v;
     };
     const std::array<double, 3> p{value(cx), value(cy), value(cz)};
     check_finite(p, "position", w);

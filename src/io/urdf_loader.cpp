@@ -3,6 +3,7 @@
 
 #include "reuleaux/core/error.hpp"
 
+#include "xml_numbers.hpp"
 #include <tinyxml2.h>
 #include <urdf_parser/urdf_parser.h>
 
@@ -42,6 +43,7 @@ void prevalidate(const tinyxml2::XMLDocument& doc, const std::string& source) {
   if (robot->Attribute("name") == nullptr) {
     throw Error(source + ": <robot> has no name attribute");
   }
+  check_urdf_numbers(*robot, source);
   for (const auto* joint = robot->FirstChildElement("joint"); joint != nullptr;
        joint = joint->NextSiblingElement("joint")) {
     const std::string name = attribute_or(joint, "name", "");

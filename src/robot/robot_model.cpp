@@ -4,10 +4,21 @@
 #include "reuleaux/core/error.hpp"
 
 #include <algorithm>
+#include <cmath>
+#include <cstdio>
 #include <unordered_map>
 #include <utility>
 
 namespace reuleaux {
+namespace {
+
+std::string vector_text(const Vector3& v) {
+  char buf[96];
+  std::snprintf(buf, sizeof buf, "%g %g %g", v.x(), v.y(), v.z());
+  return buf;
+}
+
+}  // namespace
 
 std::string_view to_string(JointType type) noexcept {
   switch (type) {
@@ -54,6 +65,17 @@ RobotModel::RobotModel(std::string name, std::vector<Link> links, std::vector<Jo
   }
   std::unordered_map<std::string, std::size_t> link_names;
   for (std::size_t i = 0; i < links_.size(); ++i) {
+    for (const auto* list : {&links_[i].collision, &links_[i].visual}) {
+      for (const Geometry& g : *list) {
+        if (!g.size.allFinite() || !g.mesh_scale.allFinite() ||
+            !g.T_link_geometry.matrix().allFinite()) {
+          throw Error(source_ + ": link '" + links_[i].name + "' has a geometry with size (" +
+                      vector_text(g.size) + "), scale (" + vector_text(g.mesh_scale) +
+                      ") and origin (" + vector_text(g.T_link_geometry.translation()) +
+                      "): all must be finite");
+        }
+      }
+    }
     if (!link_names.emplace(links_[i].name, i).second) {
       throw Error(source_ + ": link '" + links_[i].name + "' is defined twice");
     }
@@ -77,11 +99,23 @@ RobotModel::RobotModel(std::string name, std::vector<Link> links, std::vector<Jo
     child.parent_joint = j;
     links_[joint.parent_link].child_joints.push_back(j);
     if (is_single_dof(joint.type) || joint.type == JointType::Planar) {
-      const double n = joint.axis.norm();
-      if (!(n > 1e-12)) {
-        throw Error(source_ + ": joint '" + joint.name + "' has a zero axis");
+      // Scaled by the largest entry first: the norm of (0 0 1e200) overflows, of 1e-200 underflows.
+      const double largest = joint.axis.cwiseAbs().maxCoeff();
+      if (!std::isfinite(largest) || !(largest > 0.0)) {
+        throw Error(source_ + ": joint '" + joint.name + "' has axis (" + vector_text(joint.axis) +
+                    "); it must be finite and non-zero");
       }
-      joint.axis /= n;
+      joint.axis = (joint.axis / largest).normalized();
+    }
+    if (!joint.T_parent_joint.matrix().allFinite()) {
+      throw Error(source_ + ": joint '" + joint.name + "' has a non-finite origin (xyz " +
+                  vector_text(joint.T_parent_joint.translation()) + ")");
+    }
+    if (joint.limits.has_position_limits &&
+        (!std::isfinite(joint.limits.lower) || !std::isfinite(joint.limits.upper))) {
+      throw Error(source_ + ": joint '" + joint.name + "' has non-finite limits [" +
+                  std::to_string(joint.limits.lower) + ", " + std::to_string(joint.limits.upper) +
+                  "]");
     }
     if (joint.limits.has_position_limits && !(joint.limits.lower <= joint.limits.upper)) {
       throw Error(source_ + ": joint '" + joint.name + "' has lower limit " +

@@ -182,5 +182,55 @@ TEST(TaskFile, LoadsByExtension) {
               ThrowsMessage<Error>(HasSubstr("missing.yaml: task file does not exist")));
 }
 
+TEST(TaskFile, DecimalsWithALeadingDotAreReadAsWritten) {
+  // YAML floats may start with a dot; .inf and .nan are YAML's spellings (and are refused).
+  const io::TaskSet t = yaml("tasks:\n  - {position: [.4, -.2, +.3], orientation: [0, 0, 0, 1]}\n");
+  ASSERT_EQ(t.T_world_task.size(), 1U);
+  EXPECT_EQ(t.T_world_task[0].translation(), Vector3(0.4, -0.2, 0.3));
+  const io::TaskSet c = csv("x,y,z,roll,pitch,yaw\n.5,-.25,1e-1,0,0,0\n");
+  EXPECT_EQ(c.T_world_task[0].translation(), Vector3(0.5, -0.25, 0.1));
+  EXPECT_THAT(
+      [] { (void)yaml("tasks:\n  - {position: [.4, -.inf, 0], orientation: [0, 0, 0, 1]}\n"); },
+      ThrowsMessage<Error>(HasSubstr("position has a non-finite value (-inf)")));
+  EXPECT_THAT(
+      [] { (void)yaml("tasks:\n  - {position: [.4, 0x10, 0], orientation: [0, 0, 0, 1]}\n"); },
+      ThrowsMessage<Error>(HasSubstr("'0x10' is not a number")));
+}
+
+TEST(TaskFile, PathsThatWouldNeedTooManySamplesAreRefusedBeforeSampling) {
+  const std::string start =
+      "paths:\n  - name: p\n    start: {position: [1, 0, 0], rpy: [0, 0, 0]}\n";
+  for (const std::string& bad :
+       {start + "    step: 1e-300\n    segments: [{line: {to: [2, 0, 0]}}]\n",
+        start + "    step: 1e-9\n    segments: [{line: {to: [2, 0, 0]}}]\n",
+        start + "    segments: [{arc: {centre: [0, 0, 0], angle: 1e300}}]\n",
+        start + "    segments: [{arc: {centre: [0, 0, 0], angle: 1e7}}]\n"}) {
+    EXPECT_THAT([&] { (void)yaml(bad); },
+                ThrowsMessage<Error>(AllOf(HasSubstr("tasks.yaml: line 3: path 0 ('p')"),
+                                           HasSubstr("samples"), HasSubstr("use a larger step"))))
+        << bad;
+  }
+  // The same path at a sensible step: 1 m at 0.25 m gives the start and 4 samples.
+  EXPECT_EQ(
+      yaml(start + "    step: 0.25\n    segments: [{line: {to: [2, 0, 0]}}]\n").T_world_task.size(),
+      5U);
+}
+
+TEST(TaskFile, TheTaskCountIsBounded) {
+  io::TaskFileOptions options;
+  options.max_tasks = 2;
+  std::string text = "tasks:\n";
+  for (int i = 0; i < 3; ++i) {
+    text += "  - {position: [0, 0, 0], orientation: [0, 0, 0, 1]}\n";
+  }
+  EXPECT_THAT([&] { (void)io::parse_task_yaml(text, "many.yaml", io::world_frames(), options); },
+              ThrowsMessage<Error>(HasSubstr("many.yaml: line 4: task 2: more than 2 tasks")));
+}
+
+TEST(TaskFile, TasksThatAreNotMapsAreNamed) {
+  EXPECT_THAT([] { (void)yaml("tasks:\n  - 5\n"); },
+              ThrowsMessage<Error>(HasSubstr("line 2: task 0: expected a map")));
+}
+
 }  // namespace
 }  // namespace reuleaux

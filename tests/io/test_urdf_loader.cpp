@@ -105,6 +105,49 @@ TEST(UrdfLoader, ReadsLimitsAxisAndOrigin) {
   EXPECT_TRUE((j.T_parent_joint.linear() * Vector3::UnitX()).isApprox(Vector3::UnitY(), 1e-12));
 }
 
+TEST(UrdfLoader, AxesAreNormalisedWithoutOverflowAndZeroAxesAreRefused) {
+  const auto joint = [](const std::string& axis) {
+    return "<link name='a'/><link name='b'/><joint name='j' type='revolute'><parent link='a'/>"
+           "<child link='b'/><axis xyz='" +
+           axis + "'/><limit lower='-1' upper='1'/></joint>";
+  };
+  // |(0 0 1e200)| overflows to infinity and 1e-200^2 underflows: both are still directions.
+  EXPECT_TRUE(parse(joint("0 0 1e200")).model.joints()[0].axis.isApprox(Vector3::UnitZ()));
+  EXPECT_TRUE(parse(joint("1e-200 0 0")).model.joints()[0].axis.isApprox(Vector3::UnitX()));
+  EXPECT_THAT([&] { (void)parse(joint("0 0 0")); },
+              ThrowsMessage<Error>(HasSubstr("joint 'j' has axis (0 0 0); it must be finite "
+                                             "and non-zero")));
+}
+
+TEST(UrdfLoader, EveryNumberIsCheckedFiniteAndInRangeWithItsLine) {
+  const auto with = [](const std::string& body) {
+    return "<link name='a'><collision><geometry>" + body +
+           "</geometry></collision></link><link name='b'/>"
+           "<joint name='j' type='revolute'><parent link='a'/><child link='b'/>"
+           "<axis xyz='0 0 1'/><limit lower='-1' upper='1'/></joint>";
+  };
+  // urdfdom drops a collision element whose number it cannot read; it must be an error.
+  EXPECT_THAT(
+      [&] { (void)parse(with("<sphere radius='nan'/>")); },
+      ThrowsMessage<Error>(HasSubstr("<sphere radius=\"nan\">: nan is not a finite number")));
+  EXPECT_THAT([&] { (void)parse(with("<mesh filename='x.stl' scale='1 nan 1'/>")); },
+              ThrowsMessage<Error>(HasSubstr("<mesh scale=\"1 nan 1\">: nan is not a finite")));
+  EXPECT_THAT([&] { (void)parse(with("<box size='1e300 1 1'/>")); },
+              ThrowsMessage<Error>(HasSubstr("1e+300 is outside +-1e+06")));
+  EXPECT_THAT([&] { (void)parse(with("<box size='1 1'/>")); },
+              ThrowsMessage<Error>(HasSubstr("<box size=\"1 1\">: expected 3 numbers")));
+  EXPECT_THAT([&] { (void)parse(with("<cylinder radius='.1' length='two'/>")); },
+              ThrowsMessage<Error>(HasSubstr("<cylinder length=\"two\">: expected 1 number")));
+  EXPECT_THAT(
+      [&] {
+        (void)parse(
+            "<link name='a'/><link name='b'/><joint name='j' type='revolute'>"
+            "<parent link='a'/><child link='b'/><axis xyz='0 0 1'/>"
+            "<limit lower='-1e9' upper='1'/></joint>");
+      },
+      ThrowsMessage<Error>(HasSubstr("<limit lower=\"-1e9\">: -1e+09 is outside")));
+}
+
 TEST(UrdfLoader, MalformedXmlNamesFileAndLine) {
   EXPECT_THAT(
       [] { (void)parse_urdf("<robot name='r'>\n<link name='a'>\n</robot>", "bad.urdf", "."); },

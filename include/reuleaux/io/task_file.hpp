@@ -54,6 +54,8 @@ struct TaskFileOptions {
   double path_step_m = 0.05;     ///< default path step when the file gives none, m
   double path_step_rad = 0.1;    ///< largest tool rotation between path samples, rad
   double unit_tolerance = 1e-3;  ///< allowed | |q| - 1 | of a quaternion
+  /// The most poses a file may give (tasks plus path samples), checked before they are made.
+  std::size_t max_tasks = 1'000'000;
 };
 
 /// Poses read from a file, in the world frame, with a name each (paths give name[k]).
