@@ -90,6 +90,7 @@ std::vector<BaseEvaluation> search(const PlacementProblem& problem, const Reacha
     UnionMapOptions umo;
     umo.resolution_m = opt.resolution_m;
     umo.keep_voxels = opt.keep_voxels;
+    umo.max_candidates = opt.max_candidates;
     umo.T_armbase_base = problem.T_base_chainbase.inverse();
     umo.region = opt.region;
     umo.threads = opt.threads;

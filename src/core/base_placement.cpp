@@ -8,6 +8,7 @@
 #include <algorithm>
 #include <cassert>
 #include <cmath>
+#include <cstdio>
 #include <string>
 
 namespace reuleaux {
@@ -119,27 +120,46 @@ SetCover greedy_set_cover(const std::vector<std::vector<std::size_t>>& sets,
 
 namespace {
 
-std::size_t parts(double length, double step) {
-  return std::max<std::size_t>(1, static_cast<std::size_t>(std::ceil(length / step - 1e-9)));
+std::string number(double v) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%g", v);
+  return buf;
+}
+
+// The number of equal parts of at most `step` in `length`, checked against what the path may
+// still hold before anything is converted or allocated (length / step can be 1e300 or NaN).
+std::size_t parts(double length, double step, std::size_t room, std::size_t segment,
+                  const char* unit) {
+  const double n = std::max(1.0, std::ceil(length / step - 1e-9));
+  if (!(n <= static_cast<double>(room))) {
+    throw Error("task path: segment " + std::to_string(segment) + " of length " + number(length) +
+                " " + unit + " at a step of " + number(step) + " " + unit + " needs " + number(n) +
+                " samples; at most " + std::to_string(room) +
+                " more fit the limit of samples per path (use a larger step)");
+  }
+  return static_cast<std::size_t>(n);
 }
 
 }  // namespace
 
-std::vector<Pose> sample_path(const TaskPath& path, double step_m, double step_rad) {
+std::vector<Pose> sample_path(const TaskPath& path, double step_m, double step_rad,
+                              std::size_t max_samples) {
   if (!(step_m > 0.0) || !std::isfinite(step_m)) {
-    throw Error("task path: step must be > 0, got " + std::to_string(step_m) + " m");
+    throw Error("task path: step must be > 0, got " + number(step_m) + " m");
   }
   if (!(step_rad > 0.0) || !std::isfinite(step_rad)) {
-    throw Error("task path: angular step must be > 0, got " + std::to_string(step_rad) + " rad");
+    throw Error("task path: angular step must be > 0, got " + number(step_rad) + " rad");
   }
   std::vector<Pose> out{path.T_world_start};
   Pose current = path.T_world_start;
-  for (const PathSegment& segment : path.segments) {
+  for (std::size_t index = 0; index < path.segments.size(); ++index) {
+    const PathSegment& segment = path.segments[index];
+    const std::size_t room = max_samples > out.size() ? max_samples - out.size() : 0;
     if (const auto* line = std::get_if<LineSegment>(&segment)) {
       const Vector3 p0 = current.translation();
       const Eigen::Quaterniond q0(current.linear());
       const Eigen::Quaterniond q1 = line->end_orientation.value_or(q0).normalized();
-      const std::size_t n = parts((line->end - p0).norm(), step_m);
+      const std::size_t n = parts((line->end - p0).norm(), step_m, room, index, "m");
       for (std::size_t k = 1; k <= n; ++k) {
         const double s = static_cast<double>(k) / static_cast<double>(n);
         Pose T = Pose::Identity();
@@ -157,7 +177,8 @@ std::vector<Pose> sample_path(const TaskPath& path, double step_m, double step_r
       const Vector3 r = current.translation() - arc.centre;
       const double radius = (r - r.dot(axis) * axis).norm();
       const double angle = std::abs(arc.angle_rad);
-      const std::size_t n = std::max(parts(radius * angle, step_m), parts(angle, step_rad));
+      const std::size_t n = std::max(parts(radius * angle, step_m, room, index, "m"),
+                                     parts(angle, step_rad, room, index, "rad"));
       const Pose start = current;
       for (std::size_t k = 1; k <= n; ++k) {
         const double a = arc.angle_rad * static_cast<double>(k) / static_cast<double>(n);

@@ -7,6 +7,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <numeric>
 #include <string>
 
@@ -223,6 +224,18 @@ UnionMap build_union_map(const std::vector<Pose>& T_world_tasks, const Reachabil
 
   const std::size_t P = inv.position.size();
   const std::size_t T = T_world_tasks.size();
+  const double candidates = static_cast<double>(P) * static_cast<double>(T);
+  if (!(candidates <= options.max_candidates)) {
+    const auto text = [](double v) {
+      char buf[32];
+      std::snprintf(buf, sizeof buf, "%.3g", v);
+      return std::string(buf);
+    };
+    throw Error("union map: " + std::to_string(T) + " tasks x " + std::to_string(P) +
+                " inverse-map poses give " + text(candidates) +
+                " candidate bases, more than the limit of " + text(options.max_candidates) +
+                "; use fewer tasks (a larger path step) or a sparser inverse map");
+  }
   // Each block of consecutive tasks is binned into its own count arrays, so no candidate key is
   // ever stored; blocks are merged by summing (their task sets are disjoint, so per-cell task
   // counts add up too). Fewer blocks when the per-block arrays would take too much memory.

@@ -120,6 +120,21 @@ TEST(UnionMap, MatchesBruteForceBinningForTasksFarFromTheOrigin) {
   EXPECT_LT((um.origin - Vector3(100.0, -50.0, 20.0)).norm(), 3.0);
 }
 
+TEST(UnionMap, RefusesMoreCandidatesThanTheLimitBeforeAnyWork) {
+  ReachabilityMap irm;
+  irm.kind = MapKind::InverseReachability;
+  irm.resolution_m = 0.1;
+  irm.poses.resize(7);
+  const std::vector<Pose> tasks(3, Pose::Identity());
+  UnionMapOptions opt;
+  opt.max_candidates = 20;  // 3 tasks x 7 poses = 21
+  EXPECT_THAT([&] { (void)build_union_map(tasks, irm, opt); },
+              ThrowsMessage<Error>(HasSubstr("3 tasks x 7 inverse-map poses give 21 candidate "
+                                             "bases, more than the limit of 20")));
+  opt.max_candidates = 21;
+  EXPECT_EQ(build_union_map(tasks, irm, opt).candidate_count, 21U);
+}
+
 TEST(UnionMap, RanksVoxelsByContributingTasksBeforeCount) {
   // Task 0 puts 5 candidates in one voxel near (1, 0, 0) and one in the voxel at the origin;
   // task 1 puts one in the voxel at the origin too.

@@ -36,7 +36,9 @@ enum class PlacementMethod { Pca, GraspReachability, IkSolution, Vertical, User 
 
 struct PlacementOptions {
   PlacementMethod method = PlacementMethod::Pca;
-  std::size_t n_bases = 5;       ///< n: bases returned
+  std::size_t n_bases = 5;  ///< n: bases returned
+  /// Refuse union maps of more candidates (tasks x inverse-map poses); see UnionMapOptions.
+  double max_candidates = UnionMapOptions{}.max_candidates;
   std::size_t keep_voxels = 50;  ///< m: union-map voxels searched
   double resolution_m = 0.0;     ///< union map voxel edge, m; 0 = the inverse map's
   BaseRegion region;             ///< allowed base positions and yaw

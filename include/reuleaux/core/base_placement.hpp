@@ -89,6 +89,9 @@ struct ArcSegment {
 using PathSegment = std::variant<LineSegment, ArcSegment>;
 
 /// A task path: a start pose followed by line and arc segments, in the world frame.
+/// The most poses sample_path() makes of one path by default.
+inline constexpr std::size_t kMaxPathSamples = 1'000'000;
+
 struct TaskPath {
   Pose T_world_start = Pose::Identity();
   std::vector<PathSegment> segments;
@@ -97,9 +100,11 @@ struct TaskPath {
 /// Samples `path` into poses no more than `step_m` apart along the path (each segment is
 /// split into equal parts; every segment's end is included, and so is the start). Arcs are
 /// also split so that the tool turns by at most `step_rad` between samples. Throws
-/// reuleaux::Error when a step is not positive or an arc axis is zero.
+/// reuleaux::Error when a step is not positive, an arc axis is zero, or the path would need
+/// more than `max_samples` poses (checked before any is made).
 [[nodiscard]] std::vector<Pose> sample_path(const TaskPath& path, double step_m,
-                                            double step_rad = 0.1);
+                                            double step_rad = 0.1,
+                                            std::size_t max_samples = kMaxPathSamples);
 
 /// An upright pose at (x, y, z) turned by `yaw_rad` about the world z axis.
 [[nodiscard]] Pose upright_pose(double x, double y, double z, double yaw_rad) noexcept;

@@ -78,6 +78,9 @@ struct UnionMapOptions {
   /// Refuse grids larger than this many voxels (the grid is dense); split far-apart tasks or
   /// choose a coarser resolution instead.
   std::size_t max_grid_voxels = std::size_t{1} << 25;
+  /// Refuse more candidate bases than this (tasks x inverse-map poses): the work is linear in
+  /// it (about 10^8 a second per core), so the limit bounds the time before any is spent.
+  double max_candidates = 2e10;
 };
 
 /// One candidate base in a kept voxel.
