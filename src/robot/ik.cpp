@@ -51,6 +51,14 @@ bool same_solution(const Eigen::Ref<const JointVector>& a, const Eigen::Ref<cons
 
 }  // namespace
 
+int equivalents_from(double first, double upper, double tol) noexcept {
+  // Closed form rather than stepping by 2 pi, which never ends once v + 2 pi == v. The chain's
+  // limits bound the count (kMaxRevoluteLimit); the clamp guards against rounding.
+  constexpr double kTwoPi = 2.0 * std::numbers::pi;
+  const double n = std::floor((upper + tol - first) / kTwoPi) + 1.0;
+  return n >= 1.0 ? static_cast<int>(std::min(n, kMaxEquivalentsPerSolution)) : 1;
+}
+
 std::size_t count_equivalents(const KinematicChain& chain, const Eigen::Ref<const JointVector>& q,
                               double tol) noexcept {
   constexpr double kTwoPi = 2.0 * std::numbers::pi;
@@ -68,7 +76,7 @@ std::size_t count_equivalents(const KinematicChain& chain, const Eigen::Ref<cons
     if (first > hi + tol) {
       return 0;
     }
-    total *= static_cast<std::size_t>(std::floor((hi + tol - first) / kTwoPi)) + 1U;
+    total *= static_cast<std::size_t>(equivalents_from(first, hi, tol));
   }
   return total;
 }
@@ -100,12 +108,7 @@ std::size_t append_solution(const KinematicChain& chain, const Eigen::Ref<const 
         return 0;
       }
       first[i] = v;
-      int count = 1;
-      while (v + kTwoPi <= upper[i] + tol) {
-        v += kTwoPi;
-        ++count;
-      }
-      variants[i] = result.expand_equivalents ? count : 1;
+      variants[i] = result.expand_equivalents ? equivalents_from(v, upper[i], tol) : 1;
     }
     digit[i] = 0;
   }

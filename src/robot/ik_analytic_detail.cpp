@@ -220,12 +220,7 @@ std::size_t append_equivalents(const std::array<double, 6>& lower,
       return 0;
     }
     first[i] = v;
-    int n = 1;
-    while (v + kTwoPi <= upper[i] + tol) {
-      v += kTwoPi;
-      ++n;
-    }
-    variants[i] = result.expand_equivalents ? n : 1;
+    variants[i] = result.expand_equivalents ? equivalents_from(v, upper[i], tol) : 1;
   }
   std::size_t total = 1;
   for (const int v : variants) {

@@ -5,10 +5,17 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <numbers>
 
 namespace reuleaux {
 namespace {
+
+std::string number(double v) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%g", v);
+  return buf;
+}
 
 /// Joints from `link` up to the root, nearest first.
 std::vector<std::size_t> joints_to_root(const RobotModel& model, std::size_t link) {
@@ -120,6 +127,7 @@ KinematicChain::KinematicChain(const RobotModel& model, const ChainOptions& opti
                 "' has no moving joints");
   }
 
+  check_joint_ranges();
   lower_.resize(static_cast<Eigen::Index>(joints_.size()));
   upper_.resize(static_cast<Eigen::Index>(joints_.size()));
   for (std::size_t i = 0; i < joints_.size(); ++i) {
@@ -166,6 +174,32 @@ KinematicChain::KinematicChain(const RobotModel& model, const ChainOptions& opti
     anchors_[l].T_anchor_link =
         anchor < 0 ? T_base_link
                    : Pose(T_base_frame0[static_cast<std::size_t>(anchor)].inverse() * T_base_link);
+  }
+}
+
+void KinematicChain::check_joint_ranges() const {
+  double equivalents = 1.0;
+  for (std::size_t i = 0; i < joints_.size(); ++i) {
+    const ChainJoint& cj = joints_[i];
+    const std::string what = source_ + ": joint '" + joint_names_[i] + "' limits [" +
+                             number(cj.lower) + ", " + number(cj.upper) + "]";
+    if (!std::isfinite(cj.lower) || !std::isfinite(cj.upper)) {
+      throw Error(what + " are not finite");
+    }
+    if (cj.type == JointType::Prismatic) {
+      continue;
+    }
+    if (std::max(std::abs(cj.lower), std::abs(cj.upper)) > kMaxRevoluteLimit) {
+      throw Error(what + " exceed +-" + number(kMaxRevoluteLimit) +
+                  " rad, the largest revolute limit supported");
+    }
+    equivalents *= std::floor((cj.upper - cj.lower) / (2.0 * std::numbers::pi)) + 1.0;
+  }
+  if (equivalents > kMaxEquivalentsPerSolution) {
+    throw Error(source_ + ": the joint limits of the chain from '" + base_link_ + "' to '" +
+                tip_link_ + "' give each IK solution " + number(equivalents) +
+                " equivalents (2 pi apart); at most " + number(kMaxEquivalentsPerSolution) +
+                " are supported: narrow the limits");
   }
 }
 

@@ -7,10 +7,15 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include <limits>
 #include <numbers>
 
 namespace reuleaux {
 namespace {
+
+using ::testing::AllOf;
+using ::testing::HasSubstr;
+using ::testing::ThrowsMessage;
 
 constexpr double kPi = std::numbers::pi;
 
@@ -65,6 +70,57 @@ TEST(AppendSolution, EndpointsWithinToleranceAreClampedAndCounted) {
   for (std::size_t k = 0; k < result.count; ++k) {
     EXPECT_TRUE(chain.within_limits(result.solution(k), 0.0));
   }
+}
+
+RobotModel arm_with_limits(double lower, double upper) {
+  RobotModel wide = wide_arm();
+  std::vector<Joint> joints = wide.joints();
+  for (Joint& j : joints) {
+    j.limits.lower = lower;
+    j.limits.upper = upper;
+  }
+  return RobotModel("limits", wide.links(), std::move(joints), "arm_with_limits()");
+}
+
+TEST(ChainLimits, RangesThatGiveTooManyEquivalentsAreRefusedWithTheCount) {
+  // +-1e3 rad: floor(2000 / 2 pi) + 1 = 319 equivalents per joint, 319^2 > 65536.
+  const RobotModel wide = arm_with_limits(-1e3, 1e3);
+  EXPECT_THAT(
+      [&] {
+        (void)KinematicChain(wide, {"a", "c", Pose::Identity(), {}});
+      },
+      ThrowsMessage<Error>(AllOf(HasSubstr("arm_with_limits()"), HasSubstr("101761 equivalents"),
+                                 HasSubstr("narrow the limits"))));
+  // +-60 rad: 20 per joint, 400 in all: accepted, and append_solution adds all 400.
+  const RobotModel ok = arm_with_limits(-60.0, 60.0);
+  const KinematicChain chain(ok, {"a", "c", Pose::Identity(), {}});
+  IkResult result;
+  result.reset(2);
+  const JointVector q = JointVector::Constant(2, 0.25);
+  EXPECT_EQ(append_solution(chain, q, result), 400U);
+  EXPECT_EQ(count_equivalents(chain, q), 400U);
+}
+
+TEST(ChainLimits, LimitsWhereTwoPiIsLostOrNotFiniteAreRefused) {
+  // At 1e17, v + 2 pi == v: stepping by 2 pi would never end.
+  for (const double limit : {1e17, 1e308}) {
+    const RobotModel model = arm_with_limits(limit, limit);
+    EXPECT_THAT(
+        [&] {
+          (void)KinematicChain(model, {"a", "c", Pose::Identity(), {}});
+        },
+        ThrowsMessage<Error>(AllOf(HasSubstr("joint 'j1' limits"), HasSubstr("exceed"))))
+        << limit;
+  }
+}
+
+TEST(EquivalentsFrom, IsAClosedFormThatEndsForAnyInput) {
+  EXPECT_EQ(equivalents_from(0.0, 0.0, 1e-9), 1);
+  EXPECT_EQ(equivalents_from(-kPi, kPi, 1e-9), 2);  // -pi and pi
+  EXPECT_EQ(equivalents_from(0.0, 4 * kPi - 0.1, 1e-9), 2);
+  // v + 2 pi == v here; the count is capped instead of looping.
+  EXPECT_EQ(equivalents_from(1e17, 1e18, 1e-9), static_cast<int>(kMaxEquivalentsPerSolution));
+  EXPECT_EQ(equivalents_from(0.0, std::numeric_limits<double>::quiet_NaN(), 1e-9), 1);
 }
 
 TEST(IkFactory, UnknownSpecificationIsNamed) {

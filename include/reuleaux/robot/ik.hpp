@@ -80,6 +80,10 @@ class IkSolver {
   virtual void solve(const Pose& T_base_tool, IkWorkspace& ws, IkResult& result) const = 0;
 };
 
+/// How many angles first + 2 pi k (k = 0, 1, ...) are at most `upper` + `tol`: at least 1 and at
+/// most kMaxEquivalentsPerSolution. Computed in closed form, so it ends for any input.
+[[nodiscard]] int equivalents_from(double first, double upper, double tol) noexcept;
+
 /// How many joint vectors q + 2 pi k (revolute joints) lie within the chain's limits (to `tol`):
 /// the number of solutions one physical configuration stands for. 0 when q itself cannot be
 /// brought within the limits.

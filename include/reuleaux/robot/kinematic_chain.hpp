@@ -24,6 +24,12 @@ namespace reuleaux {
 
 /// The most moving joints a chain may have.
 inline constexpr int kMaxChainDof = 64;
+/// The largest magnitude of a revolute joint limit, rad: beyond it v + 2 pi loses the 2 pi.
+inline constexpr double kMaxRevoluteLimit = 1e4;
+/// The most 2 pi equivalents one IK solution may have within a chain's limits (the product over
+/// the revolute joints of the equivalents each joint's range holds); chains whose limits allow
+/// more are rejected, so that expanding solutions into their equivalents stays bounded.
+inline constexpr double kMaxEquivalentsPerSolution = 65536.0;
 
 struct ChainOptions {
   std::string base_link;  ///< the frame the tool pose is expressed in
@@ -88,6 +94,8 @@ class KinematicChain {
                                    double tol = 1e-9) const noexcept;
 
  private:
+  /// Throws unless every limit is finite and the revolute ranges keep 2 pi expansions bounded.
+  void check_joint_ranges() const;
   std::vector<ChainJoint> joints_;
   std::vector<Pose> fixed_;
   std::vector<std::string> joint_names_;
