@@ -172,6 +172,17 @@ std::pair<std::size_t, std::size_t> File::shape(const std::string& dataset) cons
   if (H5Sget_simple_extent_dims(space.get(), dims.data(), nullptr) < 0) {
     fail("cannot read the dimensions of " + dataset);
   }
+  // The declared size must be backed by what the file stores (allowing for compression), so
+  // that a small file cannot make a reader allocate and loop over millions of rows.
+  const Handle type(H5Dget_type(ds.get()), H5Tclose);
+  const double element_bytes = type.valid() ? static_cast<double>(H5Tget_size(type.get())) : 0.0;
+  const double declared = static_cast<double>(dims[0]) * static_cast<double>(dims[1]);
+  const auto stored = static_cast<double>(H5Dget_storage_size(ds.get()));
+  if (declared > 0.0 && !(declared * element_bytes <= stored * kMaxCompressionRatio)) {
+    fail("dataset " + dataset + " declares " + std::to_string(dims[0]) + " x " +
+         std::to_string(dims[1]) + " values but the file stores only " +
+         std::to_string(static_cast<std::uint64_t>(stored)) + " bytes of it");
+  }
   return {static_cast<std::size_t>(dims[0]), static_cast<std::size_t>(dims[1])};
 }
 

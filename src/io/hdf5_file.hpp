@@ -55,6 +55,10 @@ class ErrorSilencer {
   void* data_ = nullptr;
 };
 
+/// The most a dataset's values may outnumber its stored bytes: above deflate's limit (about
+/// 1032:1), so that any real file passes while a few bytes cannot declare millions of rows.
+inline constexpr double kMaxCompressionRatio = 1100.0;
+
 /// Element types of the datasets we read and write.
 enum class Element { Float32, Float64, UInt16, UInt32, UInt64 };
 
@@ -87,7 +91,8 @@ class File {
   /// Writes a rows x cols dataset of `element`s from row-major `data` (rows * cols values).
   void write(const std::string& dataset, Element element, std::size_t rows, std::size_t cols,
              const void* data, Storage storage);
-  /// Dimensions (rows, cols) of a 1- or 2-D dataset (cols = 1 for 1-D).
+  /// Dimensions (rows, cols) of a 1- or 2-D dataset (cols = 1 for 1-D). Throws when the
+  /// values declared outnumber the bytes stored by more than kMaxCompressionRatio.
   [[nodiscard]] std::pair<std::size_t, std::size_t> shape(const std::string& dataset) const;
   /// Reads a whole dataset converted to `element` into `out` (rows * cols values, resized).
   template <typename T>

@@ -10,6 +10,7 @@
 #include <array>
 #include <cctype>
 #include <cmath>
+#include <limits>
 #include <map>
 #include <numbers>
 #include <numeric>
@@ -119,7 +120,9 @@ MapMetadata read_metadata(const File& f) {
   return m;
 }
 
-void check_consistent(const ReachabilityMap& map, const std::string& file) {
+// `what` is "cannot save the map" or "the map is inconsistent" (on loading).
+void check_consistent(const ReachabilityMap& map, const std::string& file,
+                      const std::string& what) {
   std::uint64_t next = 0;
   for (std::size_t s = 0; s < map.spheres.size(); ++s) {
     const MapSphere& sphere = map.spheres[s];
@@ -128,24 +131,59 @@ void check_consistent(const ReachabilityMap& map, const std::string& file) {
       ok = map.poses[p].sphere == s;
     }
     if (!ok) {
-      throw Error(file + ": cannot save the map: the poses of sphere " + std::to_string(s) +
+      throw Error(file + ": " + what + ": the poses of sphere " + std::to_string(s) +
                   " are not stored contiguously in sphere order");
     }
     next += sphere.pose_count;
   }
   if (next != map.poses.size()) {
-    throw Error(file + ": cannot save the map: " + std::to_string(map.poses.size() - next) +
+    throw Error(file + ": " + what + ": " + std::to_string(map.poses.size() - next) +
                 " poses belong to no sphere");
   }
   const auto n = static_cast<Eigen::Index>(map.poses.size());
   if (map.joint_solutions.cols() != 0 && map.joint_solutions.cols() != n) {
-    throw Error(file + ": cannot save the map: " + std::to_string(map.joint_solutions.cols()) +
+    throw Error(file + ": " + what + ": " + std::to_string(map.joint_solutions.cols()) +
                 " joint solutions for " + std::to_string(n) + " poses");
   }
   if (!map.all_solution_first.empty() &&
       (map.all_solution_first.size() != map.poses.size() + 1 ||
        map.all_solution_first.back() != static_cast<std::uint64_t>(map.all_solutions.cols()))) {
-    throw Error(file + ": cannot save the map: all-solution offsets do not match the poses");
+    throw Error(file + ": " + what + ": all-solution offsets do not match the poses");
+  }
+  for (std::size_t p = 0; p + 1 < map.all_solution_first.size(); ++p) {
+    if (map.all_solution_first[p] > map.all_solution_first[p + 1]) {
+      throw Error(file + ": " + what + ": all-solution offsets of pose " + std::to_string(p) +
+                  " decrease (" + std::to_string(map.all_solution_first[p]) + " then " +
+                  std::to_string(map.all_solution_first[p + 1]) + ")");
+    }
+  }
+  if (!(map.resolution_m > 0.0) || !std::isfinite(map.resolution_m)) {
+    throw Error(file + ": " + what + ": resolution " + std::to_string(map.resolution_m) +
+                " m is not a positive number");
+  }
+  for (std::size_t s = 0; s < map.spheres.size(); ++s) {
+    const MapSphere& sphere = map.spheres[s];
+    if (!sphere.centre.allFinite()) {
+      throw Error(file + ": " + what + ": sphere " + std::to_string(s) +
+                  " has a non-finite centre");
+    }
+    // D = 100 R / N: a forward map cannot reach more poses than it sampled.
+    if (map.kind == MapKind::Reachability && sphere.reachable > sphere.sampled) {
+      throw Error(file + ": " + what + ": sphere " + std::to_string(s) +
+                  " has R = " + std::to_string(sphere.reachable) + " reachable of N = " +
+                  std::to_string(sphere.sampled) + " sampled poses (D = 100 R / N > 100)");
+    }
+  }
+  for (std::size_t p = 0; p < map.poses.size(); ++p) {
+    const MapPose& pose = map.poses[p];
+    if (!pose.position.allFinite() || !pose.orientation.coeffs().allFinite() ||
+        !(std::abs(pose.orientation.norm() - 1.0) < 1e-3)) {
+      throw Error(file + ": " + what + ": pose " + std::to_string(p) +
+                  " has a non-finite position or an orientation that is not a unit quaternion");
+    }
+  }
+  if (map.joint_solutions.cols() != 0 && !map.joint_solutions.allFinite()) {
+    throw Error(file + ": " + what + ": the joint solutions hold non-finite values");
   }
 }
 
@@ -327,6 +365,10 @@ ReachabilityMap read_ours(const File& f, std::size_t n, std::size_t m) {
   const std::size_t dof = map.metadata.joint_names.size();
   if (f.exists("/Reuleaux/joint_solution")) {
     const auto [rows, cols] = f.shape("/Reuleaux/joint_solution");
+    if (cols != dof) {
+      throw Error(f.name() + ": /Reuleaux/joint_solution has " + std::to_string(cols) +
+                  " columns for a robot of " + std::to_string(dof) + " joints");
+    }
     const auto q = read_table<double>(f, "/Reuleaux/joint_solution", Element::Float64, n, cols);
     (void)rows;
     map.joint_solutions = matrix_of(q, cols, n);
@@ -335,6 +377,10 @@ ReachabilityMap read_ours(const File& f, std::size_t n, std::size_t m) {
   }
   if (f.exists("/Reuleaux/all_solutions")) {
     const auto [rows, cols] = f.shape("/Reuleaux/all_solutions");
+    if (cols != dof) {
+      throw Error(f.name() + ": /Reuleaux/all_solutions has " + std::to_string(cols) +
+                  " columns for a robot of " + std::to_string(dof) + " joints");
+    }
     const auto q = read_table<double>(f, "/Reuleaux/all_solutions", Element::Float64, rows, cols);
     map.all_solutions = matrix_of(q, cols, rows);
     map.all_solution_first =
@@ -376,6 +422,18 @@ ReachabilityMap read_original(const File& f, const std::filesystem::path& path, 
     }
     map.spheres[s].centre =
         Vector3(sphere_rows[s * 4], sphere_rows[s * 4 + 1], sphere_rows[s * 4 + 2]);
+  }
+  for (std::size_t i = 0; i < pose_rows.size(); ++i) {
+    if (!std::isfinite(pose_rows[i])) {
+      throw Error(f.name() + ": pose row " + std::to_string(i / 10) + " of " + kPoses +
+                  " has a non-finite value in column " + std::to_string(i % 10));
+    }
+  }
+  for (std::size_t i = 0; i < sphere_rows.size(); ++i) {
+    if (!std::isfinite(sphere_rows[i])) {
+      throw Error(f.name() + ": sphere row " + std::to_string(i / 4) + " of " + kSpheres +
+                  " has a non-finite value in column " + std::to_string(i % 4));
+    }
   }
   std::vector<std::uint32_t> sphere_of(n);
   for (std::size_t p = 0; p < n; ++p) {
@@ -425,9 +483,19 @@ ReachabilityMap read_original(const File& f, const std::filesystem::path& path, 
     first += sphere.pose_count;
     sphere.reachable = sphere.pose_count;
     const double ri = sphere_rows[s * 4 + 3];
-    sphere.sampled = ri > 0.0
-                         ? static_cast<std::uint32_t>(std::lround(100.0 * sphere.pose_count / ri))
-                         : sphere.pose_count;
+    if (!std::isfinite(ri) || ri < 0.0 || (ri > 100.0 && map.kind == MapKind::Reachability)) {
+      throw Error(f.name() + ": sphere " + std::to_string(s) + " of " + kSpheres +
+                  " has reachability index D = " + std::to_string(ri) +
+                  " (expected 0 to 100 percent)");
+    }
+    // N = 100 R / D, bounded: D >= 100 R / 2^32 or the sphere's N does not fit its counter.
+    const double sampled = ri > 0.0 ? 100.0 * sphere.pose_count / ri : sphere.pose_count;
+    if (!(sampled <= static_cast<double>(std::numeric_limits<std::uint32_t>::max()))) {
+      throw Error(f.name() + ": sphere " + std::to_string(s) + " of " + kSpheres +
+                  " has D = " + std::to_string(ri) + " for " + std::to_string(sphere.pose_count) +
+                  " poses, which gives an impossible number of samples");
+    }
+    sphere.sampled = static_cast<std::uint32_t>(std::lround(sampled));
   }
   if (!all_match) {
     for (MapPose& pose : map.poses) {
@@ -459,7 +527,7 @@ void check_writable(const std::filesystem::path& path) {
 }
 
 void save_map(const ReachabilityMap& map, const std::filesystem::path& path) {
-  check_consistent(map, path.string());
+  check_consistent(map, path.string(), "cannot save the map");
   atomic_write(path, [&](File& f) { write_map(f, map); });
 }
 
@@ -478,10 +546,10 @@ ReachabilityMap load_map(const std::filesystem::path& path) {
     throw Error(path.string() + ": " + kPoses + " must have 10 columns and " + kSpheres +
                 " 4, got " + std::to_string(pose_cols) + " and " + std::to_string(sphere_cols));
   }
-  if (f.has_attribute(kOurs, "kind")) {
-    return read_ours(f, n, m);
-  }
-  return read_original(f, path, n, m);
+  ReachabilityMap map =
+      f.has_attribute(kOurs, "kind") ? read_ours(f, n, m) : read_original(f, path, n, m);
+  check_consistent(map, path.string(), "the map is inconsistent");
+  return map;
 }
 
 void save_capability_map(const CapabilityMap& map, const std::filesystem::path& path) {
@@ -558,10 +626,25 @@ CapabilityMap load_capability_map(const std::filesystem::path& path) {
     angle = read_table<double>(f, "/Reuleaux/capability_half_angle", Element::Float64, k, 1);
     counts = read_table<std::uint32_t>(f, "/Reuleaux/capability_counts", Element::UInt32, k, 3);
   }
+  if (!(map.resolution_m > 0.0) || !std::isfinite(map.resolution_m)) {
+    throw Error(path.string() + ": capability map resolution " + std::to_string(map.resolution_m) +
+                " m is not a positive number");
+  }
   map.shapes.resize(k);
   for (std::size_t i = 0; i < k; ++i) {
     const double* row = &rows[i * 10];
     CapabilityShape& s = map.shapes[i];
+    for (int c = 0; c < 10; ++c) {
+      if (!std::isfinite(row[c])) {
+        throw Error(path.string() + ": capability row " + std::to_string(i) + " column " +
+                    std::to_string(c) + " is not finite");
+      }
+    }
+    if (ours && (!std::isfinite(angle[i]) || !std::isfinite(axis[i * 3]) ||
+                 !std::isfinite(axis[i * 3 + 1]) || !std::isfinite(axis[i * 3 + 2]))) {
+      throw Error(path.string() + ": capability shape " + std::to_string(i) +
+                  " has a non-finite axis or half angle");
+    }
     const int type = static_cast<int>(std::lround(row[0]));
     if (type != 1 && type != 2) {
       throw Error(path.string() + ": capability row " + std::to_string(i) + " has type " +
