@@ -7,6 +7,7 @@
 #include "reuleaux/robot/collision_analysis.hpp"
 
 #include "commands.hpp"
+#include "option_checks.hpp"
 #include "robot_args.hpp"
 
 #include <iostream>
@@ -74,9 +75,10 @@ void add_collision_command(CLI::App& app, Action& run) {
   analyse->add_option("-o,--output", args->output, "Allowed-collision file to write (YAML)")
       ->required();
   analyse->add_option("--samples", args->samples, "Random configurations sampled")
-      ->check(CLI::PositiveNumber);
+      ->check(count_in(1, 100'000'000));
   analyse->add_option("--seed", args->seed, "Seed of the random configurations");
-  analyse->add_option("--threads", args->threads, "Threads (0: all cores)");
+  analyse->add_option("--threads", args->threads, "Threads (0: all cores)")
+      ->check(count_in(0, 4096));
   analyse->add_flag(
       "--hulls", args->hulls,
       "Decide on convex pieces of the meshes instead of the meshes (faster, conservative)");

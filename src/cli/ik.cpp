@@ -6,6 +6,7 @@
 #include "reuleaux/robot/kinematics.hpp"
 
 #include "commands.hpp"
+#include "option_checks.hpp"
 #include "robot_args.hpp"
 
 #include <cmath>
@@ -94,7 +95,7 @@ void add_ik_command(CLI::App& app, Action& run) {
   sub->add_option("--ik", args->solver, "IK solver: auto, ur, opw, numeric or ikfast:LIBRARY");
   sub->add_option("--max-solutions", args->max_solutions,
                   "Distinct solutions a numeric search looks for before it stops")
-      ->check(CLI::PositiveNumber);
+      ->check(count_in(1, 100'000));
   sub->callback([&run, args] { run = [args] { return run_ik(*args); }; });
 }
 

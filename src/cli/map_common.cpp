@@ -13,6 +13,7 @@
 #include "reuleaux/robot/self_collision.hpp"
 
 #include "collision_setup.hpp"
+#include "option_checks.hpp"
 #include "progress.hpp"
 
 #include <array>
@@ -31,7 +32,8 @@ void add_map_build_options(CLI::App& app, MapBuildArgs& args) {
       ->capture_default_str();
   app.add_option("--radius", args.radius_m,
                  "Half-width of the workspace cube or radius of the ball around the base (m); "
-                 "default: the chain's reach + one voxel");
+                 "default: the chain's reach + one voxel")
+      ->check(finite_in(0.0, 1000.0));
   app.add_flag("--ball", args.ball, "Sample a ball of --radius instead of a cube");
   app.add_option("--grid", args.grid,
                  "centred: voxel centres at multiples of the resolution; reuleaux: the original "
@@ -42,15 +44,21 @@ void add_map_build_options(CLI::App& app, MapBuildArgs& args) {
   app.add_option("--samples", args.samples,
                  "Poses per sphere: reuleaux50 or fibonacci:N[,rotations=K]")
       ->capture_default_str();
-  app.add_option("--threads", args.threads, "Worker threads (0: all cores)")->capture_default_str();
+  app.add_option("--threads", args.threads, "Worker threads (0: all cores)")
+      ->check(count_in(0, 4096))
+      ->capture_default_str();
   app.add_flag("--resume", args.resume, "Continue from the output's checkpoint");
   app.add_flag("--all-solutions", args.all_solutions, "Store every valid IK solution per pose");
   app.add_option("--max-memory", args.max_memory_gib,
                  "Refuse builds estimated to need more memory than this (GiB)")
+      ->check(finite_in(1e-6, 1e6))
       ->capture_default_str();
   app.add_option("--checkpoint-every", args.checkpoint_interval_s, "Seconds between checkpoints")
+      ->check(finite_in(0.001, 1e9))
       ->capture_default_str();
-  app.add_option("--chunk", args.chunk_voxels, "Voxels per unit of work")->capture_default_str();
+  app.add_option("--chunk", args.chunk_voxels, "Voxels per unit of work")
+      ->check(count_in(1, 1'000'000))
+      ->capture_default_str();
 }
 
 void add_solver_options(CLI::App& app, std::string& ik, bool& no_collision) {

@@ -53,7 +53,10 @@ int run_capability(const CapabilityArgs& args) {
   const std::string& input = args.build.robot.urdf;
   io::check_writable(args.output);
   std::optional<ReachabilityMap> map;
-  if (is_hdf5(input)) {
+  // A .h5 file is a map even when it is not HDF5, so that the message says so (not "malformed
+  // XML" from reading it as a robot description).
+  const std::string ext = std::filesystem::path(input).extension().string();
+  if (is_hdf5(input) || ext == ".h5" || ext == ".hdf5") {
     map = io::load_map(input);
   } else {
     RobotSetup setup = load_robot_setup(args.build.robot);

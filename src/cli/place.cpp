@@ -8,6 +8,7 @@
 #include "reuleaux/robot/ik_factory.hpp"
 
 #include "commands.hpp"
+#include "option_checks.hpp"
 #include "place_adapters.hpp"
 #include "robot_args.hpp"
 
@@ -37,6 +38,7 @@ struct PlaceArgs {
   double floor = 0.0;
   double tilt = 0.35;
   std::size_t yaw_samples = 36;
+  double max_candidates = PlacementOptions{}.max_candidates;
   double resolution = 0.0;
   double step = 0.05;
   std::vector<std::string> scores;
@@ -57,6 +59,7 @@ PlacementOptions placement_options(const PlaceArgs& a) {
   o.method = *method;
   o.n_bases = a.n;
   o.keep_voxels = a.m;
+  o.max_candidates = a.max_candidates;
   o.resolution_m = a.resolution;
   o.floor_z_m = a.floor;
   o.tilt_tolerance_rad = a.tilt;
@@ -178,15 +181,17 @@ void add_place_command(CLI::App& app, Action& run) {
   sub->add_option("--tasks", a->tasks, "Task poses: YAML, JSON or CSV")->required();
   sub->add_option("--method", a->method,
                   "pca | grasp-reachability | ik-solution | vertical | user (default pca)");
-  sub->add_option("-n", a->n, "Number of bases returned (default 5)");
-  sub->add_option("-m", a->m, "Number of union-map voxels searched (default 50)");
+  sub->add_option("-n", a->n, "Number of bases returned (default 5)")->check(count_in(1, 100'000));
+  sub->add_option("-m", a->m, "Number of union-map voxels searched (default 50)")
+      ->check(count_in(1, 10'000'000));
   sub->add_option("--robot", a->robot.urdf, "Robot description (URDF)")->required();
   sub->add_option("--srdf", a->robot.srdf, "Semantic description (SRDF)");
   sub->add_option("--group", a->robot.group, "SRDF planning group naming the arm chain");
   sub->add_option("--base", a->robot.base, "Base link of the arm chain");
   sub->add_option("--tip", a->robot.tip, "Tip link of the arm chain");
   sub->add_option("--tool", a->robot.tool, "Tool offset after the tip: x y z roll pitch yaw")
-      ->expected(6);
+      ->expected(6)
+      ->check(finite_in(-1e6, 1e6));
   sub->add_option("--package-path", a->robot.package_paths, "Folder for package:// URIs");
   sub->add_option("--joint", a->robot.fixed_joints, "Joint outside the chain, NAME=VALUE");
   sub->add_option("--ik", a->ik, "IK solver: auto, ur, opw, numeric, ikfast:LIB (default auto)");
@@ -199,21 +204,33 @@ void add_place_command(CLI::App& app, Action& run) {
   sub->add_flag("--no-collision", a->no_collision, "Do not check self-collision");
   sub->add_option("--bases", a->bases, "Base poses to score (user method), task-file format");
   sub->add_option("--region", a->region, "Base bounds: xmin xmax ymin ymax zmin zmax (m)")
-      ->expected(6);
-  sub->add_option("--yaw-range", a->yaw_range, "Allowed base yaw: min max (rad)")->expected(2);
-  sub->add_option("--floor", a->floor, "Floor height for the vertical method (m, default 0)");
+      ->expected(6)
+      ->check(finite_in(-1e6, 1e6));
+  sub->add_option("--yaw-range", a->yaw_range, "Allowed base yaw: min max (rad)")
+      ->expected(2)
+      ->check(finite_in(-1e3, 1e3));
+  sub->add_option("--floor", a->floor, "Floor height for the vertical method (m, default 0)")
+      ->check(finite_in(-1e6, 1e6));
   sub->add_option("--tilt-tolerance", a->tilt,
                   "Vertical: how far union-map candidates may tilt from upright (rad, default "
-                  "0.35); returned bases are upright");
-  sub->add_option("--yaw-samples", a->yaw_samples, "Yaws tried per voxel (vertical, default 36)");
-  sub->add_option("--resolution", a->resolution, "Union map voxel edge (m; default the map's)");
-  sub->add_option("--step", a->step, "Path sampling step (m, default 0.05)");
+                  "0.35); returned bases are upright")
+      ->check(finite_in(0.0, 3.15));
+  sub->add_option("--yaw-samples", a->yaw_samples, "Yaws tried per voxel (vertical, default 36)")
+      ->check(count_in(1, 100'000));
+  sub->add_option("--resolution", a->resolution, "Union map voxel edge (m; default the map's)")
+      ->check(finite_in(0.0, 10.0));
+  sub->add_option("--max-candidates", a->max_candidates,
+                  "Refuse union maps of more candidate bases (tasks x inverse-map poses)")
+      ->check(finite_in(1.0, 1e15));
+  sub->add_option("--step", a->step, "Path sampling step (m, default 0.05)")
+      ->check(finite_in(1e-6, 1e3));
   sub->add_option("--score", a->scores,
                   "Solution quality: manipulability[=W], joint-limits[=W] (repeatable)");
   sub->add_option("--combine", a->combine, "Combine scores: product (default) or sum");
   sub->add_flag("--cover", a->cover, "Find a set of bases that together reach every task");
   sub->add_flag("--no-refine", a->no_refine, "Skip the local refinement of the bases");
-  sub->add_option("--threads", a->threads, "Worker threads (0 = all cores)");
+  sub->add_option("--threads", a->threads, "Worker threads (0 = all cores)")
+      ->check(count_in(0, 4096));
   sub->add_option("-o,--output", a->output, "Result file (JSON)");
   sub->callback([&run, a] {
     run = [a] {
