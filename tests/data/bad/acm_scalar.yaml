@@ -1,0 +1,3 @@
+# SPDX-License-Identifier: BSD-3-Clause
+# Hostile input: disabled is a scalar.
+disabled: 7
