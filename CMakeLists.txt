@@ -20,6 +20,9 @@ option(REULEAUX_BUILD_BENCHMARKS "Build the benchmarks in bench/" OFF)
 option(REULEAUX_WARNINGS_AS_ERRORS "Treat compiler warnings as errors" OFF)
 set(REULEAUX_SANITIZERS "" CACHE STRING "Sanitizers to build with, e.g. address;undefined")
 option(REULEAUX_ENABLE_CLANG_TIDY "Run clang-tidy while compiling" OFF)
+option(REULEAUX_BUILD_FUZZERS
+       "Build the libFuzzer targets in fuzz/ (clang; the library gets -fsanitize=fuzzer-no-link)"
+       OFF)
 set(REULEAUX_SHARED_DIR "${PROJECT_SOURCE_DIR}/../shared" CACHE PATH
     "Folder holding robots/ with the real robot descriptions used by tests and benchmarks")
 
@@ -68,6 +71,13 @@ target_link_libraries(reuleaux PRIVATE ${HDF5_C_LIBRARIES})
 set_target_properties(reuleaux PROPERTIES POSITION_INDEPENDENT_CODE ON)
 reuleaux_target_warnings(reuleaux)
 reuleaux_target_sanitizers(reuleaux)
+if(REULEAUX_BUILD_FUZZERS)
+  if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+    message(FATAL_ERROR "REULEAUX_BUILD_FUZZERS needs clang (libFuzzer), not ${CMAKE_CXX_COMPILER_ID}")
+  endif()
+  # Coverage instrumentation only: the library still links into the CLI and the tests.
+  target_compile_options(reuleaux PRIVATE -fsanitize=fuzzer-no-link)
+endif()
 
 # The command-line tool.
 file(GLOB REULEAUX_CLI_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/src/cli/*.cpp)
@@ -101,6 +111,9 @@ if(REULEAUX_BUILD_TESTS)
 endif()
 if(REULEAUX_BUILD_EXAMPLES)
   add_subdirectory(examples)
+endif()
+if(REULEAUX_BUILD_FUZZERS)
+  add_subdirectory(fuzz)
 endif()
 if(REULEAUX_BUILD_BENCHMARKS)
   add_subdirectory(bench)

@@ -1,0 +1,62 @@
+<?xml version="1.0"?>
+<!-- SPDX-License-Identifier: BSD-3-Clause -->
+<!--
+  Test robot: planar 2R arm in the x-y plane of base_link.
+  joint1 (z) at the base_link origin, joint2 (z) 1.0 m along x of link1, tip 0.5 m along x of link2.
+  Limits +-pi. FK: tip = (cos q1 + 0.5 cos(q1+q2), sin q1 + 0.5 sin(q1+q2), 0); q = 0 gives (1.5, 0, 0).
+  Collision boxes are slightly shorter than the links, so no two shapes touch at q = 0.
+-->
+<robot name="planar_2r">
+
+  <link name="base_link">
+    <collision>
+      <origin xyz="0 0 0" rpy="0 0 0"/>
+      <geometry>
+        <cylinder radius="0.03" length="0.05"/>
+      </geometry>
+    </collision>
+  </link>
+
+  <link name="link1">
+    <collision>
+      <origin xyz="0.5 0 0" rpy="0 0 0"/>
+      <geometry>
+        <box size="0.9 0.04 0.04"/>
+      </geometry>
+    </collision>
+  </link>
+
+  <link name="link2">
+    <collision>
+      <origin xyz="0.25 0 0" rpy="0 0 0"/>
+      <geometry>
+        <box size="0.4 0.04 0.04"/>
+      </geometry>
+    </collision>
+  </link>
+
+  <link name="tip"/>
+
+  <joint name="joint1" type="revolute">
+    <parent link="base_link"/>
+    <child link="link1"/>
+    <origin xyz="0 0 0" rpy="0 0 0"/>
+    <axis xyz="0 0 1"/>
+    <limit lower="-3.141592653589793" upper="3.141592653589793" effort="10.0" velocity="1.0"/>
+  </joint>
+
+  <joint name="joint2" type="revolute">
+    <parent link="link1"/>
+    <child link="link2"/>
+    <origin xyz="1.0 0 0" rpy="0 0 0"/>
+    <axis xyz="0 0 1"/>
+    <limit lower="-3.141592653589793" upper="3.141592653589793" effort="10.0" velocity="1.0"/>
+  </joint>
+
+  <joint name="tip_joint" type="fixed">
+    <parent link="link2"/>
+    <child link="tip"/>
+    <origin xyz="0.5 0 0" rpy="0 0 0"/>
+  </joint>
+
+</robot>
