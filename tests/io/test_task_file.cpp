@@ -206,7 +206,7 @@ TEST(TaskFile, PathsThatWouldNeedTooManySamplesAreRefusedBeforeSampling) {
         start + "    segments: [{arc: {centre: [0, 0, 0], angle: 1e300}}]\n",
         start + "    segments: [{arc: {centre: [0, 0, 0], angle: 1e7}}]\n"}) {
     EXPECT_THAT([&] { (void)yaml(bad); },
-                ThrowsMessage<Error>(AllOf(HasSubstr("tasks.yaml: line 3: path 0 ('p')"),
+                ThrowsMessage<Error>(AllOf(HasSubstr("tasks.yaml: line 2: path 0 ('p')"),
                                            HasSubstr("samples"), HasSubstr("use a larger step"))))
         << bad;
   }

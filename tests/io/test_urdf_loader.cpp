@@ -109,7 +109,7 @@ TEST(UrdfLoader, AxesAreNormalisedWithoutOverflowAndZeroAxesAreRefused) {
   const auto joint = [](const std::string& axis) {
     return "<link name='a'/><link name='b'/><joint name='j' type='revolute'><parent link='a'/>"
            "<child link='b'/><axis xyz='" +
-           axis + "'/><limit lower='-1' upper='1'/></joint>";
+           axis + "'/><limit lower='-1' upper='1' effort='1' velocity='1'/></joint>";
   };
   // |(0 0 1e200)| overflows to infinity and 1e-200^2 underflows: both are still directions.
   EXPECT_TRUE(parse(joint("0 0 1e200")).model.joints()[0].axis.isApprox(Vector3::UnitZ()));
@@ -124,7 +124,7 @@ TEST(UrdfLoader, EveryNumberIsCheckedFiniteAndInRangeWithItsLine) {
     return "<link name='a'><collision><geometry>" + body +
            "</geometry></collision></link><link name='b'/>"
            "<joint name='j' type='revolute'><parent link='a'/><child link='b'/>"
-           "<axis xyz='0 0 1'/><limit lower='-1' upper='1'/></joint>";
+           "<axis xyz='0 0 1'/><limit lower='-1' upper='1' effort='1' velocity='1'/></joint>";
   };
   // urdfdom drops a collision element whose number it cannot read; it must be an error.
   EXPECT_THAT(

@@ -91,14 +91,19 @@ TEST(ChainLimits, RangesThatGiveTooManyEquivalentsAreRefusedWithTheCount) {
       },
       ThrowsMessage<Error>(AllOf(HasSubstr("arm_with_limits()"), HasSubstr("101761 equivalents"),
                                  HasSubstr("narrow the limits"))));
-  // +-60 rad: 20 per joint, 400 in all: accepted, and append_solution adds all 400.
+  // +-60 rad: at most 20 per joint, 400 in all: accepted. 0.25 + 2 pi k lies in [-60, 60]
+  // for k = -9 .. 9, so append_solution adds 19 x 19 solutions.
   const RobotModel ok = arm_with_limits(-60.0, 60.0);
   const KinematicChain chain(ok, {"a", "c", Pose::Identity(), {}});
   IkResult result;
   result.reset(2);
   const JointVector q = JointVector::Constant(2, 0.25);
-  EXPECT_EQ(append_solution(chain, q, result), 400U);
-  EXPECT_EQ(count_equivalents(chain, q), 400U);
+  std::size_t per_joint = 0;
+  for (int k = -20; k <= 20; ++k) {
+    per_joint += std::abs(0.25 + 2 * kPi * k) <= 60.0 ? 1U : 0U;
+  }
+  EXPECT_EQ(append_solution(chain, q, result), per_joint * per_joint);
+  EXPECT_EQ(count_equivalents(chain, q), per_joint * per_joint);
 }
 
 TEST(ChainLimits, LimitsWhereTwoPiIsLostOrNotFiniteAreRefused) {
