@@ -58,6 +58,7 @@ add_test(NAME layering.includes_follow_the_layers
 
 add_subdirectory(cli)
 add_subdirectory(plot)
+add_subdirectory(bad_input)
 
 # Allocation counting replaces the global operator new, so it lives in its own binary; the
 # sanitizers replace it too, so it is built only without them.

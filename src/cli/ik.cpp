@@ -7,6 +7,7 @@
 #include "commands.hpp"
 #include "format.hpp"
 #include "json.hpp"
+#include "option_checks.hpp"
 #include "options.hpp"
 
 #include <cstdio>
@@ -104,7 +105,7 @@ void add_ik_command(CLI::App& app, Action& run) {
   sub->add_option("--ik", args->solver, "IK solver: auto, ur, opw, numeric or ikfast:LIBRARY");
   sub->add_option("--max-solutions", args->max_solutions,
                   "Distinct solutions a numeric search looks for before it stops")
-      ->check(CLI::PositiveNumber);
+      ->check(count_in(1, 100'000));
   sub->add_flag("--json", args->json, "Print JSON (schema in docs/json.md)");
   set_house_style(*sub);
   sub->callback([&run, args] { run = [args] { return run_ik(*args); }; });

@@ -55,7 +55,10 @@ int run_capability(const CapabilityArgs& args) {
   io::check_output_is_not_input(args.output, {input, args.build.robot.srdf});
   io::check_writable(args.output);
   std::optional<ReachabilityMap> map;
-  if (is_hdf5(input)) {
+  // A .h5 file is a map even when it is not HDF5, so that the message says so (not "malformed
+  // XML" from reading it as a robot description).
+  const std::string ext = std::filesystem::path(input).extension().string();
+  if (is_hdf5(input) || ext == ".h5" || ext == ".hdf5") {
     map = io::load_map(input);
   } else {
     map = build_map(args.build, args.output, false);

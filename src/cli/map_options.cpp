@@ -5,6 +5,7 @@
 #include "reuleaux/io/atomic_file.hpp"
 
 #include "format.hpp"
+#include "option_checks.hpp"
 #include "progress.hpp"
 
 #include <array>
@@ -19,7 +20,8 @@ void add_map_build_options(CLI::App& app, MapBuildArgs& args) {
   app.add_option("--resolution", args.resolution_m, "Voxel edge = sphere radius (m)");
   app.add_option("--radius", args.radius_m,
                  "Half-width of the workspace cube or radius of the ball around the base (m); "
-                 "0: the chain's reach + one voxel");
+                 "0: the chain's reach + one voxel")
+      ->check(finite_in(0.0, 1000.0));
   app.add_flag("--ball", args.ball, "Sample a ball of --radius instead of a cube");
   app.add_option("--grid", args.grid,
                  "centred: voxel centres at multiples of the resolution; reuleaux: the original "
@@ -28,14 +30,17 @@ void add_map_build_options(CLI::App& app, MapBuildArgs& args) {
   add_solver_options(app, args.solver);
   app.add_option("--samples", args.samples,
                  "Poses per sphere: reuleaux50 or fibonacci:N[,rotations=K]");
-  app.add_option("--threads", args.threads, "Worker threads (0: all cores)");
+  app.add_option("--threads", args.threads, "Worker threads (0: all cores)")
+      ->check(count_in(0, 4096));
   app.add_flag("--resume", args.resume, "Continue from the output's checkpoint");
   app.add_flag("--all-solutions", args.all_solutions, "Store every valid IK solution per pose");
   app.add_option("--max-memory", args.max_memory_gib,
-                 "Refuse builds estimated to need more memory than this (GiB)");
-  app.add_option("--checkpoint-every", args.checkpoint_interval_s, "Seconds between checkpoints");
+                 "Refuse builds estimated to need more memory than this (GiB)")
+      ->check(finite_in(1e-6, 1e6));
+  app.add_option("--checkpoint-every", args.checkpoint_interval_s, "Seconds between checkpoints")
+      ->check(finite_in(0.001, 1e9));
   app.add_option("--chunk", args.chunk_voxels, "Voxels per unit of work")
-      ->check(CLI::PositiveNumber);
+      ->check(count_in(1, 1'000'000));
 }
 
 std::optional<ReachabilityMap> build_map(const MapBuildArgs& args, const std::string& output,

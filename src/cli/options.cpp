@@ -5,6 +5,7 @@
 #include "reuleaux/io/urdf_loader.hpp"
 
 #include "format.hpp"
+#include "option_checks.hpp"
 
 #include <cmath>
 #include <cstdlib>
@@ -28,7 +29,8 @@ void add_robot_options(CLI::App& app, RobotArgs& args, RobotPositional positiona
                  "Tip link of the chain (default: the robot's tool frame, see 'reuleaux info')");
   app.add_option("--tool", args.tool,
                  "Tool offset after the tip: x y z roll pitch yaw (m, rad; fixed-axis XYZ)")
-      ->expected(6);
+      ->expected(6)
+      ->check(finite_in(-1e6, 1e6));
   app.add_option("--package-path", args.package_paths,
                  "Folder searched for package:// URIs (repeatable; ROS_PACKAGE_PATH is appended)");
   app.add_option("--joint", args.fixed_joints,

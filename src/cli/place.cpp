@@ -10,6 +10,7 @@
 #include "reuleaux/pipeline/placement_report.hpp"
 
 #include "commands.hpp"
+#include "option_checks.hpp"
 #include "options.hpp"
 #include "place_plot.hpp"
 
@@ -37,6 +38,7 @@ struct PlaceArgs {
   double floor = 0.0;
   double tilt = 0.35;
   std::size_t yaw_samples = 36;
+  double max_candidates = PlacementOptions{}.max_candidates;
   double resolution = 0.0;
   double step = 0.05;
   std::vector<std::string> scores;
@@ -58,6 +60,7 @@ PlacementOptions placement_options(const PlaceArgs& a) {
   o.method = *method;
   o.n_bases = a.n;
   o.keep_voxels = a.m;
+  o.max_candidates = a.max_candidates;
   o.resolution_m = a.resolution;
   o.floor_z_m = a.floor;
   o.tilt_tolerance_rad = a.tilt;
@@ -187,9 +190,9 @@ void add_place_command(CLI::App& app, Action& run) {
   sub->add_option("--tasks", a->tasks, "Task poses: YAML, JSON or CSV")->required();
   sub->add_option("--method", a->method,
                   "pca | grasp-reachability | ik-solution | vertical | user");
-  sub->add_option("-n,--count", a->n, "Number of bases returned")->check(CLI::PositiveNumber);
+  sub->add_option("-n,--count", a->n, "Number of bases returned")->check(count_in(1, 100'000));
   sub->add_option("-m,--search-voxels", a->m, "Number of union-map voxels searched")
-      ->check(CLI::PositiveNumber);
+      ->check(count_in(1, 10'000'000));
   sub->add_option("--place", a->place,
                   "Frame placed: arm (the chain base) or root (the robot's root link); default: "
                   "root for vertical, arm otherwise");
@@ -197,22 +200,32 @@ void add_place_command(CLI::App& app, Action& run) {
                   "Scene with obstacles the robot must not touch (YAML; objects in frame world)");
   sub->add_option("--bases", a->bases, "Base poses to score (user method), task-file format");
   sub->add_option("--region", a->region, "Base bounds: xmin xmax ymin ymax zmin zmax (m)")
-      ->expected(6);
-  sub->add_option("--yaw-range", a->yaw_range, "Allowed base yaw: min max (rad)")->expected(2);
-  sub->add_option("--floor", a->floor, "Floor height for the vertical method (m)");
+      ->expected(6)
+      ->check(finite_in(-1e6, 1e6));
+  sub->add_option("--yaw-range", a->yaw_range, "Allowed base yaw: min max (rad)")
+      ->expected(2)
+      ->check(finite_in(-1e3, 1e3));
+  sub->add_option("--floor", a->floor, "Floor height for the vertical method (m)")
+      ->check(finite_in(-1e6, 1e6));
   sub->add_option("--tilt-tolerance", a->tilt,
                   "Vertical: how far union-map candidates may tilt from upright (rad); returned "
-                  "bases are upright");
+                  "bases are upright")
+      ->check(finite_in(0.0, 3.15));
   sub->add_option("--yaw-samples", a->yaw_samples, "Yaws tried per voxel (vertical)")
-      ->check(CLI::PositiveNumber);
-  sub->add_option("--resolution", a->resolution, "Union map voxel edge (m; 0: the map's)");
-  sub->add_option("--step", a->step, "Path sampling step (m)");
+      ->check(count_in(1, 100'000));
+  sub->add_option("--resolution", a->resolution, "Union map voxel edge (m; 0: the map's)")
+      ->check(finite_in(0.0, 10.0));
+  sub->add_option("--max-candidates", a->max_candidates,
+                  "Refuse union maps of more candidate bases (tasks x inverse-map poses)")
+      ->check(finite_in(1.0, 1e15));
+  sub->add_option("--step", a->step, "Path sampling step (m)")->check(finite_in(1e-6, 1e3));
   sub->add_option("--score", a->scores,
                   "Solution quality: manipulability[=W], joint-limits[=W] (repeatable)");
   sub->add_option("--combine", a->combine, "Combine scores: product or sum");
   sub->add_flag("--cover", a->cover, "Find a set of bases that together reach every task");
   sub->add_flag("--no-refine", a->no_refine, "Skip the local refinement of the bases");
-  sub->add_option("--threads", a->threads, "Worker threads (0: all cores)");
+  sub->add_option("--threads", a->threads, "Worker threads (0: all cores)")
+      ->check(count_in(0, 4096));
   sub->add_option("-o,--output", a->output, "Result file (JSON; schema in docs/json.md)");
   sub->add_option("--plot", a->plot, "Top view of tasks, union map and bases (.png or .svg)");
   set_house_style(*sub);
