@@ -77,6 +77,80 @@ target_link_libraries(reuleaux_cli PRIVATE reuleaux::reuleaux CLI11::CLI11)
 reuleaux_target_warnings(reuleaux_cli)
 reuleaux_target_sanitizers(reuleaux_cli)
 
+# ---- Web viewer (reuleaux view) ----------------------------------------------------------------
+# The server (src/viewer, its own static library) and the browser front end (viewer/, bundled by
+# esbuild from viewer/node_modules, which scripts/install-deps.sh fills with `npm ci`).
+option(REULEAUX_BUILD_VIEWER "Build the web viewer (reuleaux view) when its dependencies are present" ON)
+set(REULEAUX_VIEWER_ENABLED OFF)
+if(REULEAUX_BUILD_VIEWER)
+  find_package(PkgConfig QUIET)
+  if(PkgConfig_FOUND)
+    pkg_check_modules(CPPHTTPLIB QUIET IMPORTED_TARGET cpp-httplib)
+  endif()
+  find_package(nlohmann_json 3 QUIET)
+  find_program(REULEAUX_NODE node)
+  set(REULEAUX_ESBUILD ${PROJECT_SOURCE_DIR}/viewer/node_modules/.bin/esbuild)
+  set(viewer_missing "")
+  if(NOT CPPHTTPLIB_FOUND)
+    list(APPEND viewer_missing "cpp-httplib (libcpp-httplib-dev)")
+  endif()
+  if(NOT nlohmann_json_FOUND)
+    list(APPEND viewer_missing "nlohmann-json (nlohmann-json3-dev)")
+  endif()
+  if(NOT REULEAUX_NODE)
+    list(APPEND viewer_missing "node (nodejs)")
+  endif()
+  if(NOT EXISTS ${REULEAUX_ESBUILD})
+    list(APPEND viewer_missing "viewer/node_modules (run scripts/install-deps.sh or `npm ci` in viewer/)")
+  endif()
+  if(viewer_missing)
+    string(REPLACE ";" ", " viewer_missing "${viewer_missing}")
+    message(STATUS "Viewer: skipped, missing ${viewer_missing}")
+  else()
+    set(REULEAUX_VIEWER_ENABLED ON)
+    message(STATUS "Viewer: enabled")
+  endif()
+endif()
+
+if(REULEAUX_VIEWER_ENABLED)
+  file(GLOB REULEAUX_VIEWER_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/src/viewer/*.cpp)
+  add_library(reuleaux_viewer STATIC ${REULEAUX_VIEWER_SOURCES})
+  target_include_directories(reuleaux_viewer PUBLIC ${PROJECT_SOURCE_DIR}/src)
+  target_link_libraries(reuleaux_viewer
+    PUBLIC reuleaux::reuleaux
+    PRIVATE PkgConfig::CPPHTTPLIB nlohmann_json::nlohmann_json tinyxml2::tinyxml2 Threads::Threads)
+  set_target_properties(reuleaux_viewer PROPERTIES POSITION_INDEPENDENT_CODE ON)
+  reuleaux_target_warnings(reuleaux_viewer)
+  reuleaux_target_sanitizers(reuleaux_viewer)
+
+  # The front end: one script and one style sheet, with index.html, in build/viewer.
+  set(REULEAUX_VIEWER_ASSETS ${PROJECT_BINARY_DIR}/viewer)
+  file(GLOB REULEAUX_VIEWER_JS CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/viewer/src/*.js)
+  add_custom_command(
+    OUTPUT ${REULEAUX_VIEWER_ASSETS}/assets/viewer.js ${REULEAUX_VIEWER_ASSETS}/assets/viewer.css
+           ${REULEAUX_VIEWER_ASSETS}/index.html
+    COMMAND ${REULEAUX_ESBUILD} ${PROJECT_SOURCE_DIR}/viewer/src/main.js --bundle --format=iife
+            --minify --target=es2020 --log-level=warning
+            --outfile=${REULEAUX_VIEWER_ASSETS}/assets/viewer.js
+    COMMAND ${CMAKE_COMMAND} -E copy ${PROJECT_SOURCE_DIR}/viewer/src/viewer.css
+            ${REULEAUX_VIEWER_ASSETS}/assets/viewer.css
+    COMMAND ${CMAKE_COMMAND} -E copy ${PROJECT_SOURCE_DIR}/viewer/src/index.html
+            ${REULEAUX_VIEWER_ASSETS}/index.html
+    DEPENDS ${REULEAUX_VIEWER_JS} ${PROJECT_SOURCE_DIR}/viewer/src/viewer.css
+            ${PROJECT_SOURCE_DIR}/viewer/src/index.html ${PROJECT_SOURCE_DIR}/viewer/package-lock.json
+    WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}/viewer
+    COMMENT "Bundling the viewer with esbuild"
+    VERBATIM)
+  add_custom_target(reuleaux_viewer_assets ALL DEPENDS ${REULEAUX_VIEWER_ASSETS}/assets/viewer.js)
+
+  target_link_libraries(reuleaux_cli PRIVATE reuleaux_viewer)
+  target_compile_definitions(reuleaux_cli PRIVATE REULEAUX_HAVE_VIEWER
+                             REULEAUX_VIEWER_BUILD_ASSETS="${REULEAUX_VIEWER_ASSETS}")
+  add_dependencies(reuleaux_cli reuleaux_viewer_assets)
+  install(DIRECTORY ${REULEAUX_VIEWER_ASSETS}/ DESTINATION ${CMAKE_INSTALL_DATADIR}/reuleaux/viewer)
+endif()
+# ---- end of the web viewer ---------------------------------------------------------------------
+
 install(TARGETS reuleaux EXPORT reuleauxTargets
         ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
         LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}

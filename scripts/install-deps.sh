@@ -12,7 +12,13 @@ packages=(
   libassimp-dev libfcl-dev libccd-dev libqhull-dev
   libhdf5-dev hdf5-tools libcli11-dev libyaml-cpp-dev
   libgtest-dev libgmock-dev libbenchmark-dev liborocos-kdl-dev
+  libcpp-httplib-dev nlohmann-json3-dev
 )
+# The web viewer's bundler and browser tests: node and npm (any install of them will do, e.g.
+# NodeSource's nodejs, which carries its own npm), and Chromium.
+command -v node >/dev/null || packages+=(nodejs)
+command -v npm >/dev/null || packages+=(npm)
+command -v chromium >/dev/null || packages+=(chromium)
 
 missing=()
 for p in "${packages[@]}"; do
@@ -21,14 +27,21 @@ for p in "${packages[@]}"; do
   fi
 done
 
-if [ ${#missing[@]} -eq 0 ]; then
-  exit 0
+if [ ${#missing[@]} -gt 0 ]; then
+  sudo_cmd=()
+  if [ "$(id -u)" -ne 0 ]; then
+    sudo_cmd=(sudo)
+  fi
+  echo "Installing: ${missing[*]}" >&2
+  "${sudo_cmd[@]}" apt-get update -qq
+  DEBIAN_FRONTEND=noninteractive "${sudo_cmd[@]}" apt-get install -y -qq --no-install-recommends "${missing[@]}" >/dev/null
 fi
 
-sudo_cmd=()
-if [ "$(id -u)" -ne 0 ]; then
-  sudo_cmd=(sudo)
+# The viewer's npm packages, exactly as locked in viewer/package-lock.json (three.js,
+# urdf-loader, esbuild, puppeteer-core). Only when the lock file changed since the last install.
+viewer=$(dirname "$0")/../viewer
+if [ ! -f "$viewer/node_modules/.package-lock.json" ] ||
+   [ "$viewer/package-lock.json" -nt "$viewer/node_modules/.package-lock.json" ]; then
+  echo "Installing the viewer's npm packages (npm ci)" >&2
+  (cd "$viewer" && npm ci --no-audit --no-fund --loglevel=error)
 fi
-echo "Installing: ${missing[*]}" >&2
-"${sudo_cmd[@]}" apt-get update -qq
-DEBIAN_FRONTEND=noninteractive "${sudo_cmd[@]}" apt-get install -y -qq --no-install-recommends "${missing[@]}" >/dev/null

@@ -54,6 +54,7 @@ add_test(NAME layering.core_includes_nothing_outside
          COMMAND ${CMAKE_COMMAND} -DROOT=${PROJECT_SOURCE_DIR} -P ${CMAKE_CURRENT_SOURCE_DIR}/check_layering.cmake)
 
 add_subdirectory(cli)
+add_subdirectory(viewer)
 
 # Allocation counting replaces the global operator new, so it lives in its own binary; the
 # sanitizers replace it too, so it is built only without them.

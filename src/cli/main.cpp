@@ -19,6 +19,7 @@ int main(int argc, char** argv) {
   reuleaux::cli::add_place_command(app, run);
   reuleaux::cli::add_collision_command(app, run);
   reuleaux::cli::add_map_command(app, run);
+  reuleaux::cli::add_view_command(app, run);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

@@ -1,0 +1,144 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// reuleaux view: a local web server showing the robot, maps, tasks, scene and placement result
+// in the browser, or one self-contained HTML page of them (--export).
+
+#include "reuleaux/core/error.hpp"
+
+#include "commands.hpp"
+#include "robot_args.hpp"
+
+#ifdef REULEAUX_HAVE_VIEWER
+#include "viewer/html_export.hpp"
+#include "viewer/http_server.hpp"
+#include "viewer/view_content.hpp"
+
+#include <filesystem>
+#include <iostream>
+#include <memory>
+#include <system_error>
+#endif
+
+#include <string>
+#include <vector>
+
+namespace reuleaux::cli {
+
+namespace {
+
+struct ViewArgs {
+  RobotArgs robot;
+  std::vector<std::string> maps;
+  std::string tasks;
+  std::string scene;
+  std::string placement;
+  std::string place;
+  std::vector<double> base_pose;  ///< x y z roll pitch yaw
+  std::string host = "127.0.0.1";
+  int port = 0;
+  std::string export_file;
+  std::string assets;
+};
+
+#ifdef REULEAUX_HAVE_VIEWER
+
+/// The built viewer: --assets, else next to the program (installed copy), else the build tree.
+std::filesystem::path find_assets(const std::string& given) {
+  if (!given.empty()) {
+    return given;
+  }
+  std::error_code ec;
+  const std::filesystem::path exe = std::filesystem::read_symlink("/proc/self/exe", ec);
+  if (!ec) {
+    const auto installed = exe.parent_path() / ".." / "share" / "reuleaux" / "viewer";
+    if (std::filesystem::is_regular_file(installed / "index.html", ec)) {
+      return installed.lexically_normal();
+    }
+  }
+  const std::filesystem::path built = REULEAUX_VIEWER_BUILD_ASSETS;
+  if (std::filesystem::is_regular_file(built / "index.html", ec)) {
+    return built;
+  }
+  throw Error("view: the viewer's files are not installed (looked in " +
+              (exe.parent_path() / ".." / "share" / "reuleaux" / "viewer").string() + " and " +
+              built.string() + "); give --assets DIR");
+}
+
+int run_view(const ViewArgs& a) {
+  viewer::ViewInputs inputs;
+  if (!a.robot.urdf.empty()) {
+    LoadedRobot robot = load_robot(a.robot);
+    for (const std::string& w : robot.warnings) {
+      std::cerr << "warning: " << w << '\n';
+    }
+    inputs.robot = viewer::ViewRobot{a.robot.urdf, std::move(robot.model), robot.chain_options};
+  }
+  if (!a.base_pose.empty()) {
+    const auto& p = a.base_pose;
+    inputs.T_world_root.translation() = Vector3(p[0], p[1], p[2]);
+    inputs.T_world_root.linear() =
+        (Eigen::AngleAxisd(p[5], Vector3::UnitZ()) * Eigen::AngleAxisd(p[4], Vector3::UnitY()) *
+         Eigen::AngleAxisd(p[3], Vector3::UnitX()))
+            .toRotationMatrix();
+  }
+  inputs.maps.assign(a.maps.begin(), a.maps.end());
+  inputs.tasks = a.tasks;
+  inputs.scene = a.scene;
+  inputs.placement = a.placement;
+  inputs.place = a.place;
+
+  viewer::ResourceTable table = viewer::build_view_content(inputs);
+  viewer::add_asset_folder(table, find_assets(a.assets));
+  if (!a.export_file.empty()) {
+    viewer::save_html(table, a.export_file);
+    std::cout << "wrote " << a.export_file << '\n';
+    return 0;
+  }
+  const std::string shown_host =
+      a.host.find(':') != std::string::npos ? "[" + a.host + "]" : a.host;
+  viewer::serve(table, viewer::ServerOptions{a.host, a.port}, [&shown_host](int port) {
+    std::cout << "serving http://" << shown_host << ':' << port << "/" << std::endl;
+  });
+  return 0;
+}
+
+#endif
+
+}  // namespace
+
+void add_view_command(CLI::App& app, Action& run) {
+  CLI::App* cmd = app.add_subcommand(
+      "view", "Show the robot, maps, tasks, scene and base placement in a web browser");
+  auto args = std::make_shared<ViewArgs>();
+  cmd->add_option("maps", args->maps,
+                  "Map files to show: reachability, inverse reachability, capability");
+  cmd->add_option("--robot", args->robot.urdf, "Robot description (URDF)");
+  add_chain_options(*cmd, args->robot);
+  cmd->add_option("--tasks", args->tasks, "Task poses (YAML, JSON or CSV)");
+  cmd->add_option("--scene", args->scene, "Obstacle scene (YAML)");
+  cmd->add_option("--placement", args->placement, "Result of 'reuleaux place' (JSON)");
+  cmd->add_option("--place", args->place,
+                  "Frame the placement's bases are: arm (the chain base) or root (the robot's root "
+                  "link); default as 'reuleaux place' (root for --method vertical, else arm)");
+  cmd->add_option("--base-pose", args->base_pose,
+                  "Pose of the robot's root link in the world: x y z roll pitch yaw (m, rad)")
+      ->expected(6);
+  cmd->add_option("--host", args->host,
+                  "Address to listen on (default 127.0.0.1: this machine only)");
+  cmd->add_option("--port", args->port, "Port to listen on (0: any free port)")
+      ->check(CLI::Range(0, 65535));
+  cmd->add_option("--export", args->export_file,
+                  "Write one self-contained HTML page (opens with no server) instead of serving");
+  cmd->add_option("--assets", args->assets,
+                  "Folder of the built viewer (default: the installed one)");
+  cmd->callback([args, &run] {
+#ifdef REULEAUX_HAVE_VIEWER
+    run = [args] { return run_view(*args); };
+#else
+    run = [] -> int {
+      throw Error("view: this reuleaux was built without the viewer (REULEAUX_BUILD_VIEWER)");
+    };
+#endif
+  });
+}
+
+}  // namespace reuleaux::cli

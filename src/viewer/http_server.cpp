@@ -1,0 +1,123 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#include "viewer/http_server.hpp"
+
+#include "reuleaux/core/error.hpp"
+
+#include <httplib.h>
+
+#include <string_view>
+
+namespace reuleaux::viewer {
+
+namespace {
+
+bool is_traversal(std::string_view path) {
+  if (path.empty() || path.front() != '/') {
+    return true;
+  }
+  for (const char c : path) {
+    if (c == '\\' || static_cast<unsigned char>(c) < 0x20 || c == 0x7f) {
+      return true;
+    }
+  }
+  // A ".." segment, or "//" (an absolute path after the first slash).
+  for (std::size_t i = 0; i + 1 < path.size(); ++i) {
+    if (path[i] == '/' && path[i + 1] == '/') {
+      return true;
+    }
+    if (path[i] == '.' && path[i + 1] == '.' && (i == 0 || path[i - 1] == '/') &&
+        (i + 2 == path.size() || path[i + 2] == '/')) {
+      return true;
+    }
+  }
+  return false;
+}
+
+/// The host part of a Host header ("127.0.0.1:8080" -> "127.0.0.1", "[::1]:80" -> "[::1]").
+std::string_view host_name(std::string_view host) {
+  if (!host.empty() && host.front() == '[') {
+    const std::size_t end = host.find(']');
+    return end == std::string_view::npos ? host : host.substr(0, end + 1);
+  }
+  return host.substr(0, host.find(':'));
+}
+
+bool allowed_host(std::string_view header, const std::string& listen_host) {
+  const std::string_view name = host_name(header);
+  return name == "127.0.0.1" || name == "localhost" || name == "[::1]" || name == listen_host ||
+         listen_host == "0.0.0.0" || listen_host == "::";
+}
+
+void send_error(httplib::Response& res, int status, const char* text) {
+  res.status = status;
+  res.set_content(std::string(text) + "\n", "text/plain; charset=utf-8");
+}
+
+}  // namespace
+
+int status_of_path(const ResourceTable& table, const std::string& path) {
+  if (is_traversal(path)) {
+    return 403;
+  }
+  return table.find(path) != table.end() ? 200 : 404;
+}
+
+void serve(const ResourceTable& table, const ServerOptions& options,
+           const std::function<void(int port)>& on_listening) {
+  httplib::Server server;
+  server.set_payload_max_length(kMaxBodyBytes);
+  server.set_read_timeout(5, 0);
+  server.set_write_timeout(30, 0);
+  server.set_keep_alive_max_count(100);
+  server.set_default_headers({{"X-Content-Type-Options", "nosniff"},
+                              {"Cache-Control", "no-store"},
+                              {"Referrer-Policy", "no-referrer"}});
+  const std::string listen_host = options.host;
+  server.set_pre_routing_handler(
+      [&listen_host](const httplib::Request& req, httplib::Response& res) {
+        if (!req.has_header("Host")) {
+          send_error(res, 400, "bad request: no Host header");
+          return httplib::Server::HandlerResponse::Handled;
+        }
+        if (!allowed_host(req.get_header_value("Host"), listen_host)) {
+          send_error(res, 403, "forbidden: unknown Host");
+          return httplib::Server::HandlerResponse::Handled;
+        }
+        if (req.get_header_value<std::uint64_t>("Content-Length") > kMaxBodyBytes) {
+          send_error(res, 413, "request body too large");
+          return httplib::Server::HandlerResponse::Handled;
+        }
+        if (req.method != "GET" && req.method != "HEAD") {
+          send_error(res, 405, "method not allowed");
+          res.set_header("Allow", "GET, HEAD");
+          return httplib::Server::HandlerResponse::Handled;
+        }
+        return httplib::Server::HandlerResponse::Unhandled;
+      });
+  server.Get(".*", [&table](const httplib::Request& req, httplib::Response& res) {
+    const int status = status_of_path(table, req.path);
+    if (status == 403) {
+      send_error(res, 403, "forbidden");
+      return;
+    }
+    const auto it = table.find(req.path);
+    if (it == table.end()) {
+      send_error(res, 404, "not found");
+      return;
+    }
+    res.set_content(it->second.body, it->second.content_type);
+  });
+  const int port = options.port == 0
+                       ? server.bind_to_any_port(options.host)
+                       : (server.bind_to_port(options.host, options.port) ? options.port : -1);
+  if (port < 0) {
+    throw Error("view: cannot listen on " + options.host + ":" + std::to_string(options.port));
+  }
+  on_listening(port);
+  if (!server.listen_after_bind()) {
+    throw Error("view: the server on " + options.host + ":" + std::to_string(port) +
+                " stopped with an error");
+  }
+}
+
+}  // namespace reuleaux::viewer

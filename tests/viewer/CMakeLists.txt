@@ -1,0 +1,46 @@
+# SPDX-License-Identifier: BSD-3-Clause
+# Tests of the web viewer: unit tests of the server side, HTTP tests of `reuleaux view`, and the
+# page in headless Chromium (served, and exported to a file).
+if(NOT REULEAUX_VIEWER_ENABLED)
+  message(STATUS "Viewer tests: skipped (the viewer is not built)")
+  return()
+endif()
+
+add_executable(reuleaux_viewer_tests ${CMAKE_CURRENT_SOURCE_DIR}/test_viewer.cpp)
+target_link_libraries(reuleaux_viewer_tests PRIVATE reuleaux_viewer nlohmann_json::nlohmann_json
+                      tinyxml2::tinyxml2 GTest::gtest GTest::gmock GTest::gtest_main)
+target_compile_definitions(reuleaux_viewer_tests PRIVATE
+  REULEAUX_TEST_DATA_DIR="${PROJECT_SOURCE_DIR}/tests/data"
+  REULEAUX_DATA_DIR="${PROJECT_SOURCE_DIR}/data")
+reuleaux_target_warnings(reuleaux_viewer_tests)
+reuleaux_target_sanitizers(reuleaux_viewer_tests)
+gtest_discover_tests(reuleaux_viewer_tests DISCOVERY_TIMEOUT 60)
+
+# End-to-end: the UR5 map, its inverse and a placement result, built once for the tests below.
+set(viewer_data ${CMAKE_CURRENT_BINARY_DIR}/data)
+add_test(NAME viewer.fixtures
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/make_fixtures.sh $<TARGET_FILE:reuleaux_cli>
+                 ${REULEAUX_SHARED_DIR} ${PROJECT_SOURCE_DIR} ${viewer_data})
+set_tests_properties(viewer.fixtures PROPERTIES FIXTURES_SETUP viewer_data TIMEOUT 300)
+
+add_test(NAME viewer.http
+         COMMAND ${REULEAUX_NODE} ${CMAKE_CURRENT_SOURCE_DIR}/http_test.mjs
+                 $<TARGET_FILE:reuleaux_cli> ${viewer_data})
+set_tests_properties(viewer.http PROPERTIES FIXTURES_REQUIRED viewer_data TIMEOUT 120)
+
+find_program(REULEAUX_CHROMIUM NAMES chromium chromium-browser)
+set(puppeteer ${PROJECT_SOURCE_DIR}/viewer/node_modules/puppeteer-core/package.json)
+if(REULEAUX_CHROMIUM AND EXISTS ${puppeteer})
+  add_test(NAME viewer.browser
+           COMMAND ${REULEAUX_NODE} ${CMAKE_CURRENT_SOURCE_DIR}/browser_test.mjs
+                   $<TARGET_FILE:reuleaux_cli> ${viewer_data} ${REULEAUX_CHROMIUM}
+                   ${PROJECT_SOURCE_DIR}/viewer)
+  set_tests_properties(viewer.browser PROPERTIES FIXTURES_REQUIRED viewer_data TIMEOUT 300
+                       RUN_SERIAL ON)
+else()
+  # Reported as skipped by ctest, with the reason in its output.
+  add_test(NAME viewer.browser
+           COMMAND ${CMAKE_COMMAND} -E echo
+                   "viewer.browser skipped: needs chromium and viewer/node_modules/puppeteer-core")
+  set_tests_properties(viewer.browser PROPERTIES SKIP_REGULAR_EXPRESSION "skipped")
+endif()

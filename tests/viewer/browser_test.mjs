@@ -1,0 +1,128 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// The viewer in a real browser (headless Chromium, software WebGL): served by `reuleaux view`
+// and as an exported page from a file:// URL. Checks that the page loads without console
+// errors, reports the scene the files hold (links, spheres, tasks, bases) in window.reuleaux.stats
+// and the data-* attributes of <html>, and that the robot and the spheres are visible in the
+// screenshot. Usage: node browser_test.mjs REULEAUX FIXTURE_DIR CHROMIUM VIEWER_DIR
+// (VIEWER_DIR holds node_modules with puppeteer-core).
+
+import fs from 'node:fs';
+import path from 'node:path';
+import { execFileSync } from 'node:child_process';
+import { createRequire } from 'node:module';
+import { startViewer, fixtureArgs, check } from './server.mjs';
+
+const [binary, dir, chromium, viewerDir] = process.argv.slice(2);
+const require = createRequire(path.resolve(viewerDir, 'package.json'));
+const puppeteer = require('puppeteer-core');
+const fixtures = JSON.parse(fs.readFileSync(`${dir}/fixtures.json`, 'utf8'));
+const placement = JSON.parse(fs.readFileSync(`${dir}/placement.json`, 'utf8'));
+const expected = { links: fixtures.links, spheres: fixtures.spheres, tasks: placement.tasks.length,
+  bases: placement.bases.length };
+
+// Software WebGL (SwiftShader through ANGLE) works in Debian's chromium without a GPU.
+const chromeFlags = ['--no-sandbox', '--use-angle=swiftshader', '--enable-unsafe-swiftshader',
+  '--window-size=1280,800'];
+const failures = [];
+
+async function checkPage(browser, url, label) {
+  const page = await browser.newPage();
+  await page.setViewport({ width: 1280, height: 800 });
+  const errors = [];
+  page.on('console', (m) => { if (m.type() === 'error') errors.push(`console: ${m.text()}`); });
+  page.on('pageerror', (e) => errors.push(`page error: ${e.message}`));
+  page.on('response', (r) => { if (r.status() >= 400) errors.push(`${r.status()} ${r.url()}`); });
+  const t0 = Date.now();
+  await page.goto(url);
+  await page.waitForFunction(() => window.reuleaux && (window.reuleaux.stats.ready || window.reuleaux.stats.error),
+    { timeout: 60000 });
+  const readyMs = Date.now() - t0;
+  const stats = await page.evaluate(() => window.reuleaux.stats);
+  check(failures, !stats.error, `${label}: the page reports an error: ${stats.error}`);
+  check(failures, errors.length === 0, `${label}: ${errors.join('; ')}`);
+  for (const key of Object.keys(expected)) {
+    check(failures, stats[key] === expected[key], `${label}: stats.${key} = ${stats[key]}, expected ${expected[key]}`);
+  }
+  const attrs = await page.evaluate(() => ({ ...document.documentElement.dataset }));
+  check(failures, attrs.ready === 'true', `${label}: data-ready = ${attrs.ready}`);
+  for (const key of Object.keys(expected)) {
+    check(failures, attrs[key] === String(expected[key]), `${label}: data-${key} = ${attrs[key]}, expected ${expected[key]}`);
+  }
+
+  // Cut the map open along y so the robot at its base shows, then look at the picture.
+  await page.evaluate(() => {
+    const map = window.reuleaux.maps[0];
+    map.state.clip.max[1] = 0;
+    map.update();
+  });
+  const robotPixels = await page.evaluate(() => window.reuleaux.layerPixels('robot'));
+  const mapPixels = await page.evaluate(() => window.reuleaux.layerPixels('maps'));
+  check(failures, robotPixels > 2000, `${label}: the robot alone covers ${robotPixels} pixels`);
+  check(failures, mapPixels > 2000, `${label}: the map alone covers ${mapPixels} pixels`);
+  const png = await page.evaluate(() => window.reuleaux.screenshot());
+  check(failures, png.startsWith('data:image/png;base64,'), `${label}: screenshot is not a PNG`);
+  const file = path.join(dir, `${label}.png`);
+  fs.writeFileSync(file, Buffer.from(png.slice(png.indexOf(',') + 1), 'base64'));
+  // Decode the PNG itself and count the pixels of the map's class colours and of the robot's
+  // light grey (brighter than the grid).
+  const census = await page.evaluate(async (dataUrl) => {
+    const image = new Image();
+    image.src = dataUrl;
+    await image.decode();
+    const canvas = document.createElement('canvas');
+    canvas.width = image.width;
+    canvas.height = image.height;
+    const ctx = canvas.getContext('2d');
+    ctx.drawImage(image, 0, 0);
+    const px = ctx.getImageData(0, 0, image.width, image.height).data;
+    const hues = [0, 60, 120, 192, 240];
+    const classes = [0, 0, 0, 0, 0];
+    let grey = 0;
+    for (let i = 0; i < px.length; i += 4) {
+      const r = px[i], g = px[i + 1], b = px[i + 2];
+      const max = Math.max(r, g, b), min = Math.min(r, g, b);
+      if (max - min < 0.1 * max) { if (max > 150) ++grey; continue; }
+      if ((max - min) / max < 0.6 || max < 64) continue;
+      const d = max - min;
+      let h = max === r ? ((g - b) / d) % 6 : max === g ? (b - r) / d + 2 : (r - g) / d + 4;
+      h = (h * 60 + 360) % 360;
+      hues.forEach((c, k) => { if (Math.min(Math.abs(h - c), 360 - Math.abs(h - c)) < 12) ++classes[k]; });
+    }
+    return { width: image.width, height: image.height, classes, grey };
+  }, png);
+  const classesSeen = census.classes.filter((n) => n > 50).length;
+  check(failures, classesSeen >= 3, `${label}: screenshot shows ${classesSeen} of the 5 class colours (${census.classes})`);
+  check(failures, census.grey > 1000, `${label}: screenshot has ${census.grey} robot-grey pixels`);
+  await page.close();
+  return { readyMs, robotPixels, mapPixels, census, stats };
+}
+
+let server = null;
+const browser = await puppeteer.launch({ executablePath: chromium, headless: true, args: chromeFlags });
+try {
+  server = await startViewer(binary, fixtureArgs(dir, fixtures));
+  const served = await checkPage(browser, server.url, 'served');
+  server.stop();
+  server = null;
+  console.log(`served page ready in ${served.readyMs} ms; robot ${served.robotPixels} px, map ${served.mapPixels} px, classes ${served.census.classes}, grey ${served.census.grey}`);
+
+  const page = path.join(dir, 'exported.html');
+  execFileSync(binary, ['view', '--export', page, ...fixtureArgs(dir, fixtures)], { stdio: 'inherit' });
+  const exported = await checkPage(browser, `file://${page}`, 'exported');
+  console.log(`exported page ready in ${exported.readyMs} ms; ${(fs.statSync(page).size / 1e6).toFixed(1)} MB`);
+
+  // A plain `chromium --headless --dump-dom` sees the same attributes.
+  const dom = execFileSync(chromium, ['--headless', ...chromeFlags, '--virtual-time-budget=30000',
+    '--dump-dom', `file://${page}`], { encoding: 'utf8', stdio: ['ignore', 'pipe', 'ignore'], timeout: 90000, maxBuffer: 256 << 20 });
+  const html = /<html[^>]*>/.exec(dom)?.[0] ?? '';
+  check(failures, /data-ready="true"/.test(html), `dump-dom: <html> is ${html}`);
+  check(failures, html.includes(`data-spheres="${expected.spheres}"`), `dump-dom: <html> is ${html}`);
+} finally {
+  if (server) server.stop();
+  await browser.close();
+}
+if (failures.length) {
+  console.error(`FAILED ${failures.length} check(s):\n  ${failures.join('\n  ')}`);
+  process.exit(1);
+}
+console.log('browser checks passed');

@@ -1,0 +1,110 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// HTTP tests of `reuleaux view`: what it serves, and what it refuses. Requests go over raw
+// sockets so that paths reach the server exactly as written (no client-side normalisation).
+// Usage: node http_test.mjs REULEAUX FIXTURE_DIR
+
+import net from 'node:net';
+import fs from 'node:fs';
+import { startViewer, fixtureArgs, check } from './server.mjs';
+
+const [binary, dir] = process.argv.slice(2);
+const fixtures = JSON.parse(fs.readFileSync(`${dir}/fixtures.json`, 'utf8'));
+
+function raw(port, request, { timeoutMs = 10000 } = {}) {
+  return new Promise((resolve, reject) => {
+    const socket = net.connect(port, '127.0.0.1');
+    const chunks = [];
+    const timer = setTimeout(() => { socket.destroy(); resolve({ status: 0, timedOut: true }); }, timeoutMs);
+    socket.on('connect', () => socket.write(request));
+    socket.on('data', (d) => chunks.push(d));
+    socket.on('error', reject);
+    socket.on('close', () => {
+      clearTimeout(timer);
+      const response = Buffer.concat(chunks);
+      const head = response.toString('latin1', 0, Math.max(0, response.indexOf('\r\n\r\n')));
+      const m = /^HTTP\/1\.[01] (\d{3})/.exec(head);
+      resolve({ status: m ? Number(m[1]) : 0, head, body: response.subarray(head.length + 4) });
+    });
+  });
+}
+
+const get = (port, path, headers = '') =>
+  raw(port, `GET ${path} HTTP/1.1\r\nHost: 127.0.0.1:${port}\r\nConnection: close\r\n${headers}\r\n`);
+
+const server = await startViewer(binary, fixtureArgs(dir, fixtures));
+const failures = [];
+try {
+  const { port } = server;
+  // What it serves.
+  for (const path of ['/', '/index.html', '/assets/viewer.js', '/assets/viewer.css', '/api/scene',
+    '/api/map/0', '/api/map/1', '/robot/robot.urdf']) {
+    const r = await get(port, path);
+    check(failures, r.status === 200, `GET ${path}: ${r.status}, expected 200`);
+  }
+  const scene = JSON.parse((await get(port, '/api/scene')).body.toString('utf8'));
+  check(failures, scene.maps[0].count === fixtures.forward_spheres,
+    `/api/scene map 0 has ${scene.maps[0].count} spheres, the map file ${fixtures.forward_spheres}`);
+  const map = (await get(port, '/api/map/0')).body;
+  check(failures, map.toString('latin1', 0, 4) === 'RXMP' && map.readUInt32LE(8) === fixtures.forward_spheres
+    && map.length === 16 + 16 * fixtures.forward_spheres, `/api/map/0: bad header or length ${map.length}`);
+  // The served URDF names only served URLs.
+  const urdf = (await get(port, '/robot/robot.urdf')).body.toString('utf8');
+  const meshes = [...urdf.matchAll(/filename="([^"]*)"/g)].map((m) => m[1]);
+  check(failures, meshes.length > 0 || !fixtures.meshes, 'the served URDF names no mesh');
+  for (const url of meshes) {
+    check(failures, /^\/robot\/mesh\/\d+\.[a-z]+$/.test(url), `served URDF names '${url}'`);
+    const r = await get(port, url);
+    check(failures, r.status === 200 && r.body.length > 0, `GET ${url}: ${r.status}`);
+  }
+
+  // Traversal: 403 or 404, never a file.
+  const traversals = [
+    '/../../../../etc/passwd', '/assets/../../CMakeCache.txt', '/%2e%2e/%2e%2e/etc/passwd',
+    '/assets/%2e%2e%2f%2e%2e%2fCMakeCache.txt', '/robot/mesh/..%2f..%2f..%2fetc%2fpasswd',
+    '/%252e%252e/etc/passwd', '//etc/passwd', '/etc/passwd', '/robot/mesh/0.stl/../../../etc/passwd',
+    '/assets/..\\..\\etc\\passwd', '/assets/%5c..%5c..%5cetc%5cpasswd', '/index.html%00.png',
+    `/${fixtures.urdf}`, '/robot/meshes/ur5/collision/base.stl', '/robot/mesh/999.stl',
+    'http://127.0.0.1/../../etc/passwd',
+  ];
+  for (const path of traversals) {
+    const r = await get(port, path);
+    check(failures, r.status === 403 || r.status === 404 || r.status === 400,
+      `GET ${path}: ${r.status}, expected 403 or 404`);
+    check(failures, !/root:.*:0:0:/.test(r.body ? r.body.toString('latin1') : ''), `GET ${path} leaked /etc/passwd`);
+  }
+  for (const path of ['/../../../../etc/passwd', '/%2e%2e/%2e%2e/etc/passwd', '//etc/passwd',
+    '/assets/..\\..\\etc\\passwd', '/index.html%00.png']) {
+    const r = await get(port, path);
+    check(failures, r.status === 403, `GET ${path}: ${r.status}, expected 403`);
+  }
+
+  // Bad requests: 4xx.
+  const bad = [
+    ['garbage request line', 'GARBAGE\r\n\r\n', 400],
+    ['no HTTP version', 'GET /\r\n\r\n', 400],
+    ['HTTP/1.1 without Host', 'GET / HTTP/1.1\r\nConnection: close\r\n\r\n', 400],
+    ['unknown method', `BREW / HTTP/1.1\r\nHost: 127.0.0.1:${port}\r\n\r\n`, 400],
+    ['POST (no endpoint yet)', `POST /api/scene HTTP/1.1\r\nHost: 127.0.0.1:${port}\r\nContent-Length: 2\r\nConnection: close\r\n\r\n{}`, 405],
+    ['DELETE', `DELETE /api/scene HTTP/1.1\r\nHost: 127.0.0.1:${port}\r\nConnection: close\r\n\r\n`, 405],
+    ['foreign Host header (DNS rebinding)', `GET /api/scene HTTP/1.1\r\nHost: evil.example:${port}\r\nConnection: close\r\n\r\n`, 403],
+    ['oversized URI', `GET /${'a'.repeat(20000)} HTTP/1.1\r\nHost: 127.0.0.1:${port}\r\n\r\n`, 414],
+    ['oversized body', `GET /api/scene HTTP/1.1\r\nHost: 127.0.0.1:${port}\r\nContent-Length: 10000000\r\nConnection: close\r\n\r\n${'x'.repeat(200000)}`, 413],
+    ['oversized POST', `POST /api/scene HTTP/1.1\r\nHost: 127.0.0.1:${port}\r\nContent-Length: 10000000\r\nConnection: close\r\n\r\n${'x'.repeat(200000)}`, 413],
+  ];
+  for (const [what, request, expected] of bad) {
+    const r = await raw(port, request);
+    check(failures, r.status === expected, `${what}: status ${r.status}, expected ${expected}`);
+  }
+  // A header block that never ends is cut off (bounded work), and the server still answers.
+  const slow = await raw(port, `GET / HTTP/1.1\r\nHost: 127.0.0.1:${port}\r\nX-Slow: 1\r\n`, { timeoutMs: 15000 });
+  check(failures, !slow.timedOut, 'an unfinished request was not cut off within 15 s');
+  const after = await get(port, '/api/scene');
+  check(failures, after.status === 200, `GET /api/scene after the bad requests: ${after.status}`);
+} finally {
+  server.stop();
+}
+if (failures.length) {
+  console.error(`FAILED ${failures.length} check(s):\n  ${failures.join('\n  ')}`);
+  process.exit(1);
+}
+console.log('http checks passed');

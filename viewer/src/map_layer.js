@@ -1,0 +1,110 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// A map as instanced spheres (reachability and inverse maps) or cones (capability maps) coloured
+// by D, with a D-range filter, a clipping box (slices along x, y, z) and a size factor. Filtering
+// packs the visible items at the front of the instance buffers, so the GPU draws only those.
+
+import * as THREE from 'three';
+import { colorOf } from './colors.js';
+
+const AXES = ['x', 'y', 'z'];
+
+export function createMapLayer(info, parsed) {
+  const { count, stride, data } = parsed;
+  const capability = info.kind === 'capability';
+  const group = new THREE.Group();
+  group.name = `map ${info.id}`;
+
+  // Spheres: an icosphere of 80 faces is round enough at map scale and cheap for 100k instances.
+  const geometry = capability ? new THREE.ConeGeometry(1, 1, 12, 1, false) : new THREE.IcosahedronGeometry(1, 1);
+  if (capability) {
+    // Apex at the voxel centre, opening along +y (rotated onto the cone axis per instance).
+    geometry.translate(0, -0.5, 0);
+    geometry.rotateX(Math.PI);
+  }
+  const material = new THREE.MeshLambertMaterial({ color: 0xffffff });
+  const mesh = new THREE.InstancedMesh(geometry, material, Math.max(count, 1));
+  mesh.name = `map ${info.id} instances`;
+  mesh.instanceMatrix.setUsage(THREE.DynamicDrawUsage);
+  mesh.frustumCulled = false;
+  group.add(mesh);
+
+  const bounds = { min: [Infinity, Infinity, Infinity], max: [-Infinity, -Infinity, -Infinity] };
+  for (let i = 0; i < count; ++i) {
+    for (let a = 0; a < 3; ++a) {
+      const v = data[i * stride + a];
+      if (v < bounds.min[a]) bounds.min[a] = v;
+      if (v > bounds.max[a]) bounds.max[a] = v;
+    }
+  }
+  const state = {
+    colorMode: 'classes',
+    dMin: 0,
+    dMax: Math.max(100, Math.ceil(info.d_max || 0)),
+    clip: { min: bounds.min.slice(), max: bounds.max.slice() },
+    size: 0.6,
+  };
+
+  const matrix = new THREE.Matrix4();
+  const position = new THREE.Vector3();
+  const quaternion = new THREE.Quaternion();
+  const scale = new THREE.Vector3();
+  const axis = new THREE.Vector3();
+  const up = new THREE.Vector3(0, 1, 0);
+  const color = new THREE.Color();
+  let visible = 0;
+
+  const update = () => {
+    const r = info.resolution_m * 0.5 * state.size;
+    visible = 0;
+    for (let i = 0; i < count; ++i) {
+      const o = i * stride;
+      const d = data[o + 3];
+      if (d < state.dMin || d > state.dMax) continue;
+      let inside = true;
+      for (let a = 0; a < 3 && inside; ++a) {
+        const v = data[o + a];
+        inside = v >= state.clip.min[a] - 1e-6 && v <= state.clip.max[a] + 1e-6;
+      }
+      if (!inside) continue;
+      position.set(data[o], data[o + 1], data[o + 2]);
+      if (capability) {
+        axis.set(data[o + 4], data[o + 5], data[o + 6]);
+        const halfAngle = data[o + 7];
+        if (halfAngle >= Math.PI * 0.999 || axis.lengthSq() === 0) {
+          // A sphere-shaped voxel (reachable from every direction): a flat wide cone reads badly,
+          // so show a short fat one pointing up.
+          quaternion.identity();
+          scale.set(r * 0.9, r * 0.6, r * 0.9);
+        } else {
+          quaternion.setFromUnitVectors(up, axis.normalize());
+          const h = 2 * r;
+          const w = Math.min(Math.tan(Math.min(halfAngle, 1.4)) * h, 2 * r);
+          scale.set(w, h, w);
+        }
+      } else {
+        quaternion.identity();
+        scale.set(r, r, r);
+      }
+      matrix.compose(position, quaternion, scale);
+      mesh.setMatrixAt(visible, matrix);
+      mesh.setColorAt(visible, colorOf(d, state.colorMode, color));
+      ++visible;
+    }
+    mesh.count = visible;
+    mesh.instanceMatrix.needsUpdate = true;
+    if (mesh.instanceColor) mesh.instanceColor.needsUpdate = true;
+  };
+  update();
+
+  return {
+    info,
+    group,
+    mesh,
+    count,
+    bounds,
+    state,
+    get visible() { return visible; },
+    update,
+    axes: AXES,
+  };
+}
