@@ -44,3 +44,21 @@ else()
                    "viewer.browser skipped: needs chromium and viewer/node_modules/puppeteer-core")
   set_tests_properties(viewer.browser PROPERTIES SKIP_REGULAR_EXPRESSION "skipped")
 endif()
+
+# Bad input: a clear message naming the file or option, and a non-zero exit.
+function(viewer_failure name expect)
+  add_test(NAME viewer.fails_${name}
+           COMMAND ${CMAKE_COMMAND} "-DEXE=$<TARGET_FILE:reuleaux_cli>" "-DARGS=${ARGN}"
+                   "-DEXPECT=${expect}" -P ${PROJECT_SOURCE_DIR}/tests/cli/expect_failure.cmake)
+endfunction()
+viewer_failure(missing_map "nothing_here\\.h5" view --export ${CMAKE_CURRENT_BINARY_DIR}/x.html
+               ${CMAKE_CURRENT_BINARY_DIR}/nothing_here.h5)
+viewer_failure(bad_placement "ur5_tasks\\.yaml: not valid JSON" view --export
+               ${CMAKE_CURRENT_BINARY_DIR}/x.html --placement
+               ${CMAKE_CURRENT_SOURCE_DIR}/data/ur5_tasks.yaml)
+viewer_failure(bad_place "--place 'floor': expected arm or root" view --export
+               ${CMAKE_CURRENT_BINARY_DIR}/x.html --place floor --placement
+               ${viewer_data}/placement.json)
+set_tests_properties(viewer.fails_bad_place PROPERTIES FIXTURES_REQUIRED viewer_data)
+viewer_failure(bad_port "port" view --port 70000)
+viewer_failure(bad_host "cannot listen on 203\\.0\\.113\\.7" view --host 203.0.113.7)

@@ -10,6 +10,7 @@ import fs from 'node:fs';
 import path from 'node:path';
 import { execFileSync } from 'node:child_process';
 import { createRequire } from 'node:module';
+import { pathToFileURL } from 'node:url';
 import { startViewer, fixtureArgs, check } from './server.mjs';
 
 const [binary, dir, chromium, viewerDir] = process.argv.slice(2);
@@ -106,14 +107,14 @@ try {
   server = null;
   console.log(`served page ready in ${served.readyMs} ms; robot ${served.robotPixels} px, map ${served.mapPixels} px, classes ${served.census.classes}, grey ${served.census.grey}`);
 
-  const page = path.join(dir, 'exported.html');
+  const page = path.resolve(dir, 'exported.html');
   execFileSync(binary, ['view', '--export', page, ...fixtureArgs(dir, fixtures)], { stdio: 'inherit' });
-  const exported = await checkPage(browser, `file://${page}`, 'exported');
+  const exported = await checkPage(browser, pathToFileURL(page).href, 'exported');
   console.log(`exported page ready in ${exported.readyMs} ms; ${(fs.statSync(page).size / 1e6).toFixed(1)} MB`);
 
   // A plain `chromium --headless --dump-dom` sees the same attributes.
   const dom = execFileSync(chromium, ['--headless', ...chromeFlags, '--virtual-time-budget=30000',
-    '--dump-dom', `file://${page}`], { encoding: 'utf8', stdio: ['ignore', 'pipe', 'ignore'], timeout: 90000, maxBuffer: 256 << 20 });
+    '--dump-dom', pathToFileURL(page).href], { encoding: 'utf8', stdio: ['ignore', 'pipe', 'ignore'], timeout: 90000, maxBuffer: 256 << 20 });
   const html = /<html[^>]*>/.exec(dom)?.[0] ?? '';
   check(failures, /data-ready="true"/.test(html), `dump-dom: <html> is ${html}`);
   check(failures, html.includes(`data-spheres="${expected.spheres}"`), `dump-dom: <html> is ${html}`);

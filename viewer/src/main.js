@@ -6,7 +6,7 @@
 import * as THREE from 'three';
 import { createApi, parseMap } from './api.js';
 import { BACKGROUND, createView, poseMatrix } from './scene.js';
-import { createMapLayer } from './map_layer.js';
+import { createMapLayer, LARGE_MAP } from './map_layer.js';
 import { chainBaseMatrix, loadRobot, makeGhost, movableJoints, setJoints } from './robot_layer.js';
 import { createTasksLayer } from './tasks_layer.js';
 import { createSceneObjects } from './scene_objects.js';
@@ -70,11 +70,13 @@ async function main() {
   const container = el('div', { id: 'view' });
   const panel = el('div', { id: 'panel' });
   document.body.append(panel, container);
-  const view = createView(container);
-  mark('webgl');
   const api = createApi();
   const info = await api.json('/api/scene');
   mark('scene');
+  // Large maps are drawn without multisampling: it would cost more than the map itself.
+  const items = info.maps.reduce((n, m) => n + m.count, 0);
+  const view = createView(container, { antialias: items <= LARGE_MAP });
+  mark('webgl');
   panel.append(el('h1', {}, 'Reuleaux'));
 
   const world = view.scene;
@@ -213,7 +215,14 @@ async function main() {
       });
       slider(controls, 'size', { min: 0.1, max: 2, step: 0.05, value: s.size, format: (v) => `× ${v.toFixed(2)}` },
         (v) => { s.size = v; current.update(); view.requestRender(); });
-      controls.append(el('div', { class: 'note' }, `${current.visible.toLocaleString('en')} of ${current.count.toLocaleString('en')} shown`));
+      const note = el('div', { class: 'note' });
+      const showCount = () => {
+        note.textContent = `${current.visible.toLocaleString('en')} of ${current.count.toLocaleString('en')} shown`
+          + (current.impostors ? ' (large map: sphere sprites)' : '');
+      };
+      showCount();
+      controls.addEventListener('input', showCount);
+      controls.append(note);
       legend(legendBox, s.colorMode);
       metadataTable(metaBox, current.info);
     };

@@ -2,11 +2,70 @@
 // A map as instanced spheres (reachability and inverse maps) or cones (capability maps) coloured
 // by D, with a D-range filter, a clipping box (slices along x, y, z) and a size factor. Filtering
 // packs the visible items at the front of the instance buffers, so the GPU draws only those.
+// Maps of more than LARGE_MAP spheres are drawn as shaded sphere impostors (one point sprite per
+// sphere, lit as a sphere in the fragment shader): the same picture at a fraction of the cost, so
+// the 100,000-sphere maps of real robots stay fluid even with software rendering.
 
 import * as THREE from 'three';
 import { colorOf } from './colors.js';
 
 const AXES = ['x', 'y', 'z'];
+export const LARGE_MAP = 20000;
+
+const IMPOSTOR_VERTEX = `
+uniform float radius;
+uniform float pixelsPerUnit;
+varying vec3 vColor;
+void main() {
+  vec4 mv = modelViewMatrix * vec4(position, 1.0);
+  gl_Position = projectionMatrix * mv;
+  gl_PointSize = max(2.0, 2.0 * radius * pixelsPerUnit / -mv.z);
+  vColor = color;
+}`;
+
+const IMPOSTOR_FRAGMENT = `
+varying vec3 vColor;
+void main() {
+  vec2 p = gl_PointCoord * 2.0 - 1.0;
+  float r2 = dot(p, p);
+  if (r2 > 1.0) discard;
+  vec3 n = vec3(p.x, -p.y, sqrt(1.0 - r2));
+  float light = 0.45 + 0.55 * max(dot(n, normalize(vec3(0.35, 0.5, 0.8))), 0.0);
+  gl_FragColor = vec4(vColor * light, 1.0);
+  #include <colorspace_fragment>
+}`;
+
+/// Spheres as point sprites: {object, setCount, write(i, x, y, z, r, color), finish()}.
+function impostorSpheres(capacity) {
+  const positions = new Float32Array(capacity * 3);
+  const colors = new Float32Array(capacity * 3);
+  const geometry = new THREE.BufferGeometry();
+  geometry.setAttribute('position', new THREE.BufferAttribute(positions, 3).setUsage(THREE.DynamicDrawUsage));
+  geometry.setAttribute('color', new THREE.BufferAttribute(colors, 3).setUsage(THREE.DynamicDrawUsage));
+  const material = new THREE.ShaderMaterial({
+    uniforms: { radius: { value: 0.01 }, pixelsPerUnit: { value: 500 } },
+    vertexShader: IMPOSTOR_VERTEX, fragmentShader: IMPOSTOR_FRAGMENT, vertexColors: true,
+  });
+  const points = new THREE.Points(geometry, material);
+  points.frustumCulled = false;
+  points.onBeforeRender = (renderer, scene, camera) => {
+    const size = renderer.getDrawingBufferSize(new THREE.Vector2());
+    material.uniforms.pixelsPerUnit.value = size.y / (2 * Math.tan((camera.fov * Math.PI) / 360));
+  };
+  return {
+    object: points,
+    write(i, x, y, z, r, color) {
+      positions[3 * i] = x; positions[3 * i + 1] = y; positions[3 * i + 2] = z;
+      colors[3 * i] = color.r; colors[3 * i + 1] = color.g; colors[3 * i + 2] = color.b;
+      material.uniforms.radius.value = r;
+    },
+    finish(n) {
+      geometry.setDrawRange(0, n);
+      geometry.attributes.position.needsUpdate = true;
+      geometry.attributes.color.needsUpdate = true;
+    },
+  };
+}
 
 export function createMapLayer(info, parsed) {
   const { count, stride, data } = parsed;
@@ -21,12 +80,18 @@ export function createMapLayer(info, parsed) {
     geometry.translate(0, -0.5, 0);
     geometry.rotateX(Math.PI);
   }
+  const impostors = !capability && count > LARGE_MAP ? impostorSpheres(count) : null;
   const material = new THREE.MeshLambertMaterial({ color: 0xffffff });
-  const mesh = new THREE.InstancedMesh(geometry, material, Math.max(count, 1));
-  mesh.name = `map ${info.id} instances`;
-  mesh.instanceMatrix.setUsage(THREE.DynamicDrawUsage);
-  mesh.frustumCulled = false;
-  group.add(mesh);
+  const mesh = impostors ? null : new THREE.InstancedMesh(geometry, material, Math.max(count, 1));
+  if (mesh) {
+    mesh.name = `map ${info.id} instances`;
+    mesh.instanceMatrix.setUsage(THREE.DynamicDrawUsage);
+    mesh.frustumCulled = false;
+    group.add(mesh);
+  } else {
+    impostors.object.name = `map ${info.id} impostors`;
+    group.add(impostors.object);
+  }
 
   const bounds = { min: [Infinity, Infinity, Infinity], max: [-Infinity, -Infinity, -Infinity] };
   for (let i = 0; i < count; ++i) {
@@ -66,6 +131,11 @@ export function createMapLayer(info, parsed) {
         inside = v >= state.clip.min[a] - 1e-6 && v <= state.clip.max[a] + 1e-6;
       }
       if (!inside) continue;
+      if (impostors) {
+        impostors.write(visible, data[o], data[o + 1], data[o + 2], r, colorOf(d, state.colorMode, color));
+        ++visible;
+        continue;
+      }
       position.set(data[o], data[o + 1], data[o + 2]);
       if (capability) {
         axis.set(data[o + 4], data[o + 5], data[o + 6]);
@@ -90,6 +160,10 @@ export function createMapLayer(info, parsed) {
       mesh.setColorAt(visible, colorOf(d, state.colorMode, color));
       ++visible;
     }
+    if (impostors) {
+      impostors.finish(visible);
+      return;
+    }
     mesh.count = visible;
     mesh.instanceMatrix.needsUpdate = true;
     if (mesh.instanceColor) mesh.instanceColor.needsUpdate = true;
@@ -100,6 +174,7 @@ export function createMapLayer(info, parsed) {
     info,
     group,
     mesh,
+    impostors: Boolean(impostors),
     count,
     bounds,
     state,

@@ -7,9 +7,10 @@ import { OrbitControls } from 'three/examples/jsm/controls/OrbitControls.js';
 
 export const BACKGROUND = new THREE.Color(0x303030);
 
-export function createView(container) {
+/// `antialias`: multisampling, which multiplies the fill cost of software rendering.
+export function createView(container, { antialias = true } = {}) {
   THREE.Object3D.DEFAULT_UP.set(0, 0, 1);
-  const renderer = new THREE.WebGLRenderer({ antialias: true, preserveDrawingBuffer: true });
+  const renderer = new THREE.WebGLRenderer({ antialias, preserveDrawingBuffer: true });
   renderer.setPixelRatio(window.devicePixelRatio || 1);
   renderer.setClearColor(BACKGROUND, 1);
   container.appendChild(renderer.domElement);

@@ -1,0 +1,66 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// Viewer benchmark in headless Chromium with software WebGL (SwiftShader): page ready time,
+// frame time and filter time with a map, as in BENCHMARKS.md.
+// Usage: node bench/viewer_bench.mjs REULEAUX CHROMIUM MAP.h5 [view options...]
+// REULEAUX_BENCH_SCREENSHOT=FILE.png also saves the last page's screenshot.
+
+import fs from 'node:fs';
+import path from 'node:path';
+import { createRequire } from 'node:module';
+import { fileURLToPath } from 'node:url';
+import { startViewer } from '../tests/viewer/server.mjs';
+
+const here = path.dirname(fileURLToPath(import.meta.url));
+const require = createRequire(path.resolve(here, '../viewer/package.json'));
+const puppeteer = require('puppeteer-core');
+const [binary, chromium, ...viewArgs] = process.argv.slice(2);
+
+const median = (xs) => { const s = [...xs].sort((a, b) => a - b); return s[Math.floor(s.length / 2)]; };
+const server = await startViewer(binary, viewArgs);
+const browser = await puppeteer.launch({ executablePath: chromium, headless: true,
+  args: ['--no-sandbox', '--use-angle=swiftshader', '--enable-unsafe-swiftshader', '--window-size=1280,800'] });
+try {
+  const readies = [];
+  let result = null;
+  for (let run = 0; run < 3; ++run) {
+    const page = await browser.newPage();
+    await page.setViewport({ width: 1280, height: 800 });
+    await page.goto(server.url);
+    await page.waitForFunction(() => window.reuleaux.stats.ready || window.reuleaux.stats.error, { timeout: 300000 });
+    const stats = await page.evaluate(() => window.reuleaux.stats);
+    if (stats.error) throw new Error(stats.error);
+    readies.push(stats.readyMs);
+    if (run === 2) {
+      result = await page.evaluate(() => {
+        const r = window.reuleaux;
+        r.frameTimes(3);
+        const frames = r.frameTimes(20);
+        const map = r.maps[0];
+        map.group.visible = false;
+        const withoutMap = r.frameTimes(10);
+        map.group.visible = true;
+        const t0 = performance.now();
+        for (let i = 0; i < 5; ++i) { map.state.dMin = 10 * i; map.update(); }
+        const filter = (performance.now() - t0) / 5;
+        map.state.dMin = 0;
+        map.update();
+        return { stats: r.stats, frames, filter, withoutMap };
+      });
+      if (process.env.REULEAUX_BENCH_SCREENSHOT) {
+        const png = await page.evaluate(() => window.reuleaux.screenshot());
+        fs.writeFileSync(process.env.REULEAUX_BENCH_SCREENSHOT, Buffer.from(png.slice(png.indexOf(',') + 1), 'base64'));
+      }
+    }
+    await page.close();
+  }
+  const { stats, frames, filter, withoutMap } = result;
+  console.log(`spheres ${stats.spheres}, links ${stats.links}, canvas 980x800`);
+  console.log(`page ready (navigation start to first full frame): median ${median(readies).toFixed(0)} ms of ${readies.map((x) => x.toFixed(0)).join(', ')}`);
+  console.log(`phases of the last load (ms since navigation start): ${JSON.stringify(stats.timings)}`);
+  console.log(`frame time: median ${median(frames).toFixed(1)} ms, min ${Math.min(...frames).toFixed(1)} ms, max ${Math.max(...frames).toFixed(1)} ms (20 frames)`);
+  console.log(`frame time without the map: median ${median(withoutMap).toFixed(1)} ms (10 frames)`);
+  console.log(`D filter re-pack of all spheres: ${filter.toFixed(1)} ms`);
+} finally {
+  server.stop();
+  await browser.close();
+}
