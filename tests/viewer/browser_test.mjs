@@ -1,9 +1,9 @@
 // SPDX-License-Identifier: BSD-3-Clause
 // The viewer in a real browser (headless Chromium, software WebGL): served by `reuleaux view`
 // and as an exported page from a file:// URL. Checks that the page loads without console
-// errors, reports the scene the files hold (links, spheres, tasks, bases) in window.reuleaux.stats
-// and the data-* attributes of <html>, and that the robot and the spheres are visible in the
-// screenshot. Usage: node browser_test.mjs REULEAUX FIXTURE_DIR CHROMIUM VIEWER_DIR
+// errors, reports the scene the files hold (links, spheres, capability cones, tasks, bases) in
+// window.reuleaux.stats and the data-* attributes of <html>, and that the robot and the spheres
+// are visible in the screenshot. Usage: node browser_test.mjs REULEAUX FIXTURE_DIR CHROMIUM VIEWER_DIR
 // (VIEWER_DIR holds node_modules with puppeteer-core).
 
 import fs from 'node:fs';
@@ -18,7 +18,7 @@ const require = createRequire(path.resolve(viewerDir, 'package.json'));
 const puppeteer = require('puppeteer-core');
 const fixtures = JSON.parse(fs.readFileSync(`${dir}/fixtures.json`, 'utf8'));
 const placement = JSON.parse(fs.readFileSync(`${dir}/placement.json`, 'utf8'));
-const expected = { links: fixtures.links, spheres: fixtures.spheres, tasks: placement.tasks.length,
+const expected = { links: fixtures.links, spheres: fixtures.spheres, cones: fixtures.cones, tasks: placement.tasks.length,
   bases: placement.bases.length };
 
 // Software WebGL (SwiftShader through ANGLE) works in Debian's chromium without a GPU.

@@ -37,13 +37,18 @@ try {
   const { port } = server;
   // What it serves.
   for (const path of ['/', '/index.html', '/assets/viewer.js', '/assets/viewer.css', '/api/scene',
-    '/api/map/0', '/api/map/1', '/robot/robot.urdf']) {
+    '/api/map/0', '/api/map/1', '/api/map/2', '/robot/robot.urdf']) {
     const r = await get(port, path);
     check(failures, r.status === 200, `GET ${path}: ${r.status}, expected 200`);
   }
   const scene = JSON.parse((await get(port, '/api/scene')).body.toString('utf8'));
   check(failures, scene.maps[0].count === fixtures.forward_spheres,
     `/api/scene map 0 has ${scene.maps[0].count} spheres, the map file ${fixtures.forward_spheres}`);
+  check(failures, scene.maps[2].kind === 'capability' && scene.maps[2].count === fixtures.cones,
+    `/api/scene map 2 is ${scene.maps[2].kind} with ${scene.maps[2].count} shapes, the file ${fixtures.cones}`);
+  const cap = (await get(port, '/api/map/2')).body;
+  check(failures, cap.readUInt32LE(12) === 8 && cap.length === 16 + 32 * fixtures.cones,
+    `/api/map/2: ${cap.length} bytes for ${fixtures.cones} shapes of 8 floats`);
   const map = (await get(port, '/api/map/0')).body;
   check(failures, map.toString('latin1', 0, 4) === 'RXMP' && map.readUInt32LE(8) === fixtures.forward_spheres
     && map.length === 16 + 16 * fixtures.forward_spheres, `/api/map/0: bad header or length ${map.length}`);

@@ -38,7 +38,7 @@ export function startViewer(binary, args, { timeoutMs = 60000 } = {}) {
 export function fixtureArgs(dir, fixtures) {
   return ['--robot', fixtures.urdf, '--base', fixtures.base, '--tip', fixtures.tip,
     '--tasks', fixtures.tasks, '--scene', fixtures.scene, '--placement', `${dir}/placement.json`,
-    `${dir}/reachability.h5`, `${dir}/inverse_reachability.h5`];
+    `${dir}/reachability.h5`, `${dir}/inverse_reachability.h5`, `${dir}/capability.h5`];
 }
 
 export function check(failures, ok, message) {

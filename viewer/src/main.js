@@ -20,6 +20,7 @@ function publish() {
   root.dataset.ready = String(stats.ready);
   root.dataset.links = String(stats.links);
   root.dataset.spheres = String(stats.spheres);
+  root.dataset.cones = String(stats.cones);
   root.dataset.tasks = String(stats.tasks);
   root.dataset.bases = String(stats.bases);
   if (stats.error) root.dataset.error = stats.error;

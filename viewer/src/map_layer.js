@@ -82,13 +82,19 @@ export function createMapLayer(info, parsed) {
   }
   const impostors = !capability && count > LARGE_MAP ? impostorSpheres(count) : null;
   const material = new THREE.MeshLambertMaterial({ color: 0xffffff });
-  const mesh = impostors ? null : new THREE.InstancedMesh(geometry, material, Math.max(count, 1));
-  if (mesh) {
-    mesh.name = `map ${info.id} instances`;
-    mesh.instanceMatrix.setUsage(THREE.DynamicDrawUsage);
-    mesh.frustumCulled = false;
-    group.add(mesh);
-  } else {
+  const instanced = (g, name) => {
+    const m = new THREE.InstancedMesh(g, material, Math.max(count, 1));
+    m.name = name;
+    m.instanceMatrix.setUsage(THREE.DynamicDrawUsage);
+    m.frustumCulled = false;
+    group.add(m);
+    return m;
+  };
+  // Capability maps: cones where the voxel is reachable from a cone of directions, spheres where
+  // it is reachable from all around.
+  const mesh = impostors ? null : instanced(geometry, `map ${info.id} instances`);
+  const roundMesh = capability ? instanced(new THREE.IcosahedronGeometry(1, 1), `map ${info.id} spheres`) : null;
+  if (impostors) {
     impostors.object.name = `map ${info.id} impostors`;
     group.add(impostors.object);
   }
@@ -117,10 +123,12 @@ export function createMapLayer(info, parsed) {
   const up = new THREE.Vector3(0, 1, 0);
   const color = new THREE.Color();
   let visible = 0;
+  let round = 0;
 
   const update = () => {
     const r = info.resolution_m * 0.5 * state.size;
     visible = 0;
+    round = 0;
     for (let i = 0; i < count; ++i) {
       const o = i * stride;
       const d = data[o + 3];
@@ -141,32 +149,38 @@ export function createMapLayer(info, parsed) {
         axis.set(data[o + 4], data[o + 5], data[o + 6]);
         const halfAngle = data[o + 7];
         if (halfAngle >= Math.PI * 0.999 || axis.lengthSq() === 0) {
-          // A sphere-shaped voxel (reachable from every direction): a flat wide cone reads badly,
-          // so show a short fat one pointing up.
-          quaternion.identity();
-          scale.set(r * 0.9, r * 0.6, r * 0.9);
-        } else {
-          quaternion.setFromUnitVectors(up, axis.normalize());
-          const h = 2 * r;
-          const w = Math.min(Math.tan(Math.min(halfAngle, 1.4)) * h, 2 * r);
-          scale.set(w, h, w);
+          matrix.compose(position, quaternion.identity(), scale.set(r, r, r));
+          roundMesh.setMatrixAt(round, matrix);
+          roundMesh.setColorAt(round, colorOf(d, state.colorMode, color));
+          ++round;
+          ++visible;
+          continue;
         }
+        // Apex at the voxel centre, opening along the axis; wide cones are drawn no wider than
+        // their voxel so that neighbours stay visible.
+        quaternion.setFromUnitVectors(up, axis.normalize());
+        const h = 2 * r;
+        const w = Math.min(Math.tan(Math.min(halfAngle, 1.4)) * h, 1.2 * r);
+        scale.set(w, h, w);
       } else {
         quaternion.identity();
         scale.set(r, r, r);
       }
       matrix.compose(position, quaternion, scale);
-      mesh.setMatrixAt(visible, matrix);
-      mesh.setColorAt(visible, colorOf(d, state.colorMode, color));
+      mesh.setMatrixAt(visible - round, matrix);
+      mesh.setColorAt(visible - round, colorOf(d, state.colorMode, color));
       ++visible;
     }
     if (impostors) {
       impostors.finish(visible);
       return;
     }
-    mesh.count = visible;
-    mesh.instanceMatrix.needsUpdate = true;
-    if (mesh.instanceColor) mesh.instanceColor.needsUpdate = true;
+    for (const [m, n] of [[mesh, visible - round], [roundMesh, round]]) {
+      if (!m) continue;
+      m.count = n;
+      m.instanceMatrix.needsUpdate = true;
+      if (m.instanceColor) m.instanceColor.needsUpdate = true;
+    }
   };
   update();
 

@@ -72,7 +72,7 @@ export function createView(container, { antialias = true } = {}) {
     const centre = box.getCenter(new THREE.Vector3());
     const radius = Math.max(box.getSize(new THREE.Vector3()).length() / 2, 0.2);
     const direction = new THREE.Vector3(1, -1, 0.8).normalize();
-    const distance = radius / Math.sin((camera.fov * Math.PI) / 360);
+    const distance = (0.85 * radius) / Math.sin((camera.fov * Math.PI) / 360);
     controls.target.copy(centre);
     camera.position.copy(centre).addScaledVector(direction, distance);
     camera.near = Math.max(distance / 1000, 0.001);

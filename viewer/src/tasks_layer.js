@@ -21,7 +21,7 @@ function label(text) {
   const texture = new THREE.CanvasTexture(canvas);
   texture.colorSpace = THREE.SRGBColorSpace;
   const sprite = new THREE.Sprite(new THREE.SpriteMaterial({ map: texture, depthTest: false, sizeAttenuation: false }));
-  const h = 0.03; // of the view's height
+  const h = 0.022; // of the view's height
   sprite.scale.set((h * canvas.width) / canvas.height, h, 1);
   sprite.center.set(0, -0.4);
   sprite.renderOrder = 10;
