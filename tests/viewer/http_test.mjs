@@ -14,17 +14,34 @@ function raw(port, request, { timeoutMs = 10000 } = {}) {
   return new Promise((resolve, reject) => {
     const socket = net.connect(port, '127.0.0.1');
     const chunks = [];
-    const timer = setTimeout(() => { socket.destroy(); resolve({ status: 0, timedOut: true }); }, timeoutMs);
-    socket.on('connect', () => socket.write(request));
-    socket.on('data', (d) => chunks.push(d));
-    socket.on('error', reject);
-    socket.on('close', () => {
+    let done = false;
+    const finish = (result) => {
+      if (done) return;
+      done = true;
       clearTimeout(timer);
+      socket.destroy();
+      resolve(result);
+    };
+    const parse = () => {
       const response = Buffer.concat(chunks);
-      const head = response.toString('latin1', 0, Math.max(0, response.indexOf('\r\n\r\n')));
+      const end = response.indexOf('\r\n\r\n');
+      if (end < 0) return null;
+      const head = response.toString('latin1', 0, end);
       const m = /^HTTP\/1\.[01] (\d{3})/.exec(head);
-      resolve({ status: m ? Number(m[1]) : 0, head, body: response.subarray(head.length + 4) });
+      const length = /\r\ncontent-length: *(\d+)/i.exec(head);
+      const body = response.subarray(end + 4);
+      return { status: m ? Number(m[1]) : 0, head, body, complete: length && body.length >= Number(length[1]) };
+    };
+    const timer = setTimeout(() => finish({ status: 0, timedOut: true }), timeoutMs);
+    socket.on('connect', () => socket.write(request));
+    // A response is complete at its Content-Length: the server may keep the connection open.
+    socket.on('data', (d) => {
+      chunks.push(d);
+      const r = parse();
+      if (r && r.complete) finish(r);
     });
+    socket.on('error', (e) => { if (!done) { done = true; clearTimeout(timer); reject(e); } });
+    socket.on('close', () => finish(parse() ?? { status: 0, head: '', body: Buffer.alloc(0) }));
   });
 }
 
@@ -88,16 +105,18 @@ try {
     ['garbage request line', 'GARBAGE\r\n\r\n', 400],
     ['no HTTP version', 'GET /\r\n\r\n', 400],
     ['HTTP/1.1 without Host', 'GET / HTTP/1.1\r\nConnection: close\r\n\r\n', 400],
-    ['unknown method', `BREW / HTTP/1.1\r\nHost: 127.0.0.1:${port}\r\n\r\n`, 400],
+    ['unknown method', `BREW / HTTP/1.1\r\nHost: 127.0.0.1:${port}\r\nConnection: close\r\n\r\n`, 400],
     ['POST (no endpoint yet)', `POST /api/scene HTTP/1.1\r\nHost: 127.0.0.1:${port}\r\nContent-Length: 2\r\nConnection: close\r\n\r\n{}`, 405],
     ['DELETE', `DELETE /api/scene HTTP/1.1\r\nHost: 127.0.0.1:${port}\r\nConnection: close\r\n\r\n`, 405],
     ['foreign Host header (DNS rebinding)', `GET /api/scene HTTP/1.1\r\nHost: evil.example:${port}\r\nConnection: close\r\n\r\n`, 403],
-    ['oversized URI', `GET /${'a'.repeat(20000)} HTTP/1.1\r\nHost: 127.0.0.1:${port}\r\n\r\n`, 414],
+    ['oversized URI', `GET /${'a'.repeat(20000)} HTTP/1.1\r\nHost: 127.0.0.1:${port}\r\nConnection: close\r\n\r\n`, 414],
     ['oversized body', `GET /api/scene HTTP/1.1\r\nHost: 127.0.0.1:${port}\r\nContent-Length: 10000000\r\nConnection: close\r\n\r\n${'x'.repeat(200000)}`, 413],
     ['oversized POST', `POST /api/scene HTTP/1.1\r\nHost: 127.0.0.1:${port}\r\nContent-Length: 10000000\r\nConnection: close\r\n\r\n${'x'.repeat(200000)}`, 413],
   ];
   for (const [what, request, expected] of bad) {
+    const t0 = Date.now();
     const r = await raw(port, request);
+    if (Date.now() - t0 > 2000) console.log(`${what}: answered after ${Date.now() - t0} ms`);
     check(failures, r.status === expected, `${what}: status ${r.status}, expected ${expected}`);
   }
   // A header block that never ends is cut off (bounded work), and the server still answers.
