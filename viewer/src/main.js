@@ -87,6 +87,7 @@ async function main() {
   const taskFrame = new THREE.Group();
   taskFrame.name = 'selected task';
   world.add(chainFrame, taskFrame);
+  const frames = { chain: chainFrame, task: taskFrame, world };
 
   // Robot.
   let robot = null;
@@ -121,7 +122,8 @@ async function main() {
   const maps = [];
   for (const m of info.maps) {
     const layer = createMapLayer(m, parseMap(await api.binary(m.url)));
-    (m.kind === 'inverse_reachability' ? taskFrame : chainFrame).add(layer.group);
+    layer.frame = m.kind === 'inverse_reachability' ? 'task' : robot ? 'chain' : 'world';
+    frames[layer.frame].add(layer.group);
     layer.group.userData.shown = maps.length === 0;
     layer.group.visible = layer.group.userData.shown;
     layers.maps.push(layer.group);
@@ -196,6 +198,8 @@ async function main() {
         current.group.visible = on && layerVisible.maps;
         view.requestRender();
       });
+      select(controls, 'frame', [['chain', 'robot chain base'], ['task', 'selected task'], ['world', 'world origin']],
+        current.frame, (v) => { current.frame = v; frames[v].add(current.group); view.requestRender(); });
       select(controls, 'colours', [['classes', 'five classes'], ['continuous', 'continuous']], s.colorMode,
         (v) => { s.colorMode = v; legend(legendBox, v); current.update(); view.requestRender(); });
       const fmtD = (v) => `${v.toFixed(0)} %`;
