@@ -37,6 +37,7 @@ struct ViewArgs {
   int port = 0;
   std::string export_file;
   std::string assets;
+  bool no_union = false;
 };
 
 #ifdef REULEAUX_HAVE_VIEWER
@@ -85,6 +86,7 @@ int run_view(const ViewArgs& a) {
   inputs.scene = a.scene;
   inputs.placement = a.placement;
   inputs.place = a.place;
+  inputs.union_maps = !a.no_union;
 
   viewer::ResourceTable table = viewer::build_view_content(inputs);
   viewer::add_asset_folder(table, find_assets(a.assets));
@@ -122,6 +124,8 @@ void add_view_command(CLI::App& app, Action& run) {
   cmd->add_option("--base-pose", args->base_pose,
                   "Pose of the robot's root link in the world: x y z roll pitch yaw (m, rad)")
       ->expected(6);
+  cmd->add_flag("--no-union", args->no_union,
+                "Do not show the union map of each inverse map with the tasks");
   cmd->add_option("--host", args->host,
                   "Address to listen on (default 127.0.0.1: this machine only)");
   cmd->add_option("--port", args->port, "Port to listen on (0: any free port)")

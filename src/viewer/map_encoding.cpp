@@ -41,6 +41,14 @@ std::string encode_spheres(const ReachabilityMap& map) {
   return out;
 }
 
+std::string encode_union(const UnionMap& map) {
+  std::string out = header(map.voxels.size(), kSphereFloats);
+  for (const UnionVoxel& v : map.voxels) {
+    put_floats(out, {v.centre.x(), v.centre.y(), v.centre.z(), v.place_base_index});
+  }
+  return out;
+}
+
 std::string encode_capability(const CapabilityMap& map) {
   std::string out = header(map.shapes.size(), kCapabilityFloats);
   out.reserve(out.size() + map.shapes.size() * kCapabilityFloats * sizeof(float));

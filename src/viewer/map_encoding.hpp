@@ -12,10 +12,11 @@
 ///                  (x y z D axis_x axis_y axis_z half_angle); m, percent, rad
 ///
 /// Positions are in the map's frame (the chain base for forward and capability maps, the tool
-/// for inverse maps).
+/// for inverse maps, the world for union maps).
 
 #include "reuleaux/core/capability_map.hpp"
 #include "reuleaux/core/reachability_map.hpp"
+#include "reuleaux/core/union_map.hpp"
 
 #include <cstdint>
 #include <string>
@@ -28,6 +29,9 @@ inline constexpr std::uint32_t kCapabilityFloats = 8;
 
 /// Spheres of a reachability or inverse reachability map.
 [[nodiscard]] std::string encode_spheres(const ReachabilityMap& map);
+
+/// Voxels of a union map as spheres, D = their place-base index (world frame).
+[[nodiscard]] std::string encode_union(const UnionMap& map);
 
 /// Shapes of a capability map.
 [[nodiscard]] std::string encode_capability(const CapabilityMap& map);

@@ -2,6 +2,7 @@
 #include "viewer/view_content.hpp"
 
 #include "reuleaux/core/error.hpp"
+#include "reuleaux/core/union_map.hpp"
 #include "reuleaux/io/map_file.hpp"
 #include "reuleaux/io/scene_loader.hpp"
 #include "reuleaux/io/task_file.hpp"
@@ -126,7 +127,31 @@ std::pair<double, double> d_range(const Range& items, IndexOf index_of) {
   return items.empty() ? std::pair{0.0, 0.0} : std::pair{lo, hi};
 }
 
-json map_json(const fs::path& file, std::size_t id, ResourceTable& table) {
+/// The union map of an inverse map with the tasks, every occupied voxel kept.
+json union_json(const json& irm_entry, const ReachabilityMap& irm, const std::vector<Pose>& tasks,
+                const Pose& T_armbase_base, std::size_t id, ResourceTable& table) {
+  UnionMapOptions options;
+  options.keep_voxels = std::numeric_limits<std::size_t>::max();
+  options.T_armbase_base = T_armbase_base;
+  const UnionMap map = build_union_map(tasks, irm, options);
+  const std::string url = "/api/map/" + std::to_string(id);
+  table[url] = Resource{"application/octet-stream", encode_union(map)};
+  const auto [lo, hi] = d_range(map.voxels, [](const UnionVoxel& v) { return v.place_base_index; });
+  return {{"id", id},
+          {"url", url},
+          {"file", irm_entry["file"].get<std::string>() + " + tasks"},
+          {"kind", "union"},
+          {"count", map.voxels.size()},
+          {"floats_per_item", kSphereFloats},
+          {"resolution_m", map.resolution_m},
+          {"d_min", lo},
+          {"d_max", hi},
+          {"candidates", map.candidate_count},
+          {"metadata", irm_entry["metadata"]}};
+}
+
+json map_json(const fs::path& file, std::size_t id, ResourceTable& table,
+              std::vector<ReachabilityMap>* inverse_maps) {
   const std::string url = "/api/map/" + std::to_string(id);
   json out{{"id", id}, {"url", url}, {"file", file.filename().string()}};
   if (io::is_capability_file(file)) {
@@ -154,6 +179,9 @@ json map_json(const fs::path& file, std::size_t id, ResourceTable& table) {
               {"d_max", hi},
               {"metadata", metadata_json(map.metadata)}});
   table[url] = Resource{"application/octet-stream", encode_spheres(map)};
+  if (map.kind == MapKind::InverseReachability && inverse_maps != nullptr) {
+    inverse_maps->push_back(map);
+  }
   return out;
 }
 
@@ -342,10 +370,15 @@ ResourceTable build_view_content(const ViewInputs& inputs) {
   json scene{{"version", 1}, {"base_pose", pose_json(inputs.T_world_root)}};
   scene["robot"] = inputs.robot ? robot_json(*inputs.robot, table) : json();
   json maps = json::array();
+  std::vector<ReachabilityMap> inverse_maps;
+  std::vector<std::size_t> inverse_ids;
   for (std::size_t i = 0; i < inputs.maps.size(); ++i) {
-    maps.push_back(map_json(inputs.maps[i], i, table));
+    const std::size_t before = inverse_maps.size();
+    maps.push_back(map_json(inputs.maps[i], i, table, inputs.union_maps ? &inverse_maps : nullptr));
+    if (inverse_maps.size() > before) {
+      inverse_ids.push_back(i);
+    }
   }
-  scene["maps"] = std::move(maps);
   const RobotModel* model = inputs.robot ? &inputs.robot->model : nullptr;
   json tasks = json::array();
   if (!inputs.tasks.empty()) {
@@ -353,6 +386,23 @@ ResourceTable build_view_content(const ViewInputs& inputs) {
     tasks = tasks_json(io::load_task_file(inputs.tasks, frames));
   }
   scene["placement"] = inputs.placement.empty() ? json() : placement_json(inputs, tasks);
+  if (!tasks.empty() && !inverse_maps.empty()) {
+    std::vector<Pose> T_world_tasks;
+    for (const json& t : tasks) {
+      T_world_tasks.push_back(read_pose(t, "task '" + t["name"].get<std::string>() + "'"));
+    }
+    const json& placement = scene["placement"];
+    Pose T_armbase_base = Pose::Identity();
+    if (inputs.robot && placement.is_object() && placement["place"] == "root") {
+      T_armbase_base =
+          KinematicChain(inputs.robot->model, inputs.robot->chain).T_root_base().inverse();
+    }
+    for (std::size_t k = 0; k < inverse_maps.size(); ++k) {
+      maps.push_back(union_json(maps[inverse_ids[k]], inverse_maps[k], T_world_tasks,
+                                T_armbase_base, maps.size(), table));
+    }
+  }
+  scene["maps"] = std::move(maps);
   scene["tasks"] = std::move(tasks);
   scene["scene"] = inputs.scene.empty() ? json() : scene_json(inputs.scene, model, table);
   table["/api/scene"] = Resource{"application/json", scene.dump()};

@@ -13,7 +13,8 @@
 /// /api/scene: {"version": 1, "robot": null | {"name", "urdf", "root_link", "base_link",
 /// "tip_link", "chain_joints": [name...], "T_root_chainbase": POSE, "initial_joints": {name: q},
 /// "warnings": [...]}, "base_pose": POSE (the robot root in the world when no base is chosen),
-/// "maps": [{"id", "url", "file", "kind": "reachability"|"inverse_reachability"|"capability",
+/// "maps": [{"id", "url", "file", "kind": "reachability"|"inverse_reachability"|"capability"|
+/// "union" (of an inverse map and the tasks, world frame, D = place-base index),
 /// "count", "floats_per_item", "resolution_m", "d_min", "d_max", "metadata": {...}}],
 /// "tasks": [{"name", "position", "orientation_xyzw"}], "scene": null | {"source", "objects":
 /// [{"name", "type": "box"|"cylinder"|"sphere"|"mesh", "size", "frame", "pose": POSE, "mesh",
@@ -57,6 +58,8 @@ struct ViewInputs {
   /// Which frame the placement's bases are: "arm" (the chain base) or "root" (the robot's root
   /// link); empty: "root" for the vertical method, else "arm", as `reuleaux place` does.
   std::string place;
+  /// With tasks, also show the union map of each inverse map with the tasks (paper eq. 4-5).
+  bool union_maps = true;
 };
 
 /// Loads every input and builds the served resources. Throws reuleaux::Error naming the file,

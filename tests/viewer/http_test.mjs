@@ -54,7 +54,7 @@ try {
   const { port } = server;
   // What it serves.
   for (const path of ['/', '/index.html', '/assets/viewer.js', '/assets/viewer.css', '/api/scene',
-    '/api/map/0', '/api/map/1', '/api/map/2', '/robot/robot.urdf']) {
+    '/api/map/0', '/api/map/1', '/api/map/2', '/api/map/3', '/robot/robot.urdf']) {
     const r = await get(port, path);
     check(failures, r.status === 200, `GET ${path}: ${r.status}, expected 200`);
   }
@@ -63,6 +63,11 @@ try {
     `/api/scene map 0 has ${scene.maps[0].count} spheres, the map file ${fixtures.forward_spheres}`);
   check(failures, scene.maps[2].kind === 'capability' && scene.maps[2].count === fixtures.cones,
     `/api/scene map 2 is ${scene.maps[2].kind} with ${scene.maps[2].count} shapes, the file ${fixtures.cones}`);
+  // The union map of the inverse map and the tasks: every occupied voxel, as `place` counted them.
+  const placement = JSON.parse(fs.readFileSync(`${dir}/placement.json`, 'utf8'));
+  check(failures, scene.maps[3] && scene.maps[3].kind === 'union'
+    && scene.maps[3].count === placement.union_map.occupied_voxels,
+    `/api/scene map 3: ${JSON.stringify(scene.maps[3] && [scene.maps[3].kind, scene.maps[3].count])}, place counted ${placement.union_map.occupied_voxels} occupied voxels`);
   const cap = (await get(port, '/api/map/2')).body;
   check(failures, cap.readUInt32LE(12) === 8 && cap.length === 16 + 32 * fixtures.cones,
     `/api/map/2: ${cap.length} bytes for ${fixtures.cones} shapes of 8 floats`);

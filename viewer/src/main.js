@@ -13,7 +13,7 @@ import { createSceneObjects } from './scene_objects.js';
 import { checkbox, el, legend, metadataTable, section, select, slider } from './panels.js';
 import { CLASSES } from './colors.js';
 
-const stats = { ready: false, links: 0, spheres: 0, cones: 0, tasks: 0, bases: 0, error: null };
+const stats = { ready: false, links: 0, spheres: 0, cones: 0, union: 0, tasks: 0, bases: 0, error: null };
 
 function publish() {
   const root = document.documentElement;
@@ -122,13 +122,14 @@ async function main() {
   const maps = [];
   for (const m of info.maps) {
     const layer = createMapLayer(m, parseMap(await api.binary(m.url)));
-    layer.frame = m.kind === 'inverse_reachability' ? 'task' : robot ? 'chain' : 'world';
+    layer.frame = m.kind === 'inverse_reachability' ? 'task' : m.kind === 'union' || !robot ? 'world' : 'chain';
     frames[layer.frame].add(layer.group);
     layer.group.userData.shown = maps.length === 0;
     layer.group.visible = layer.group.userData.shown;
     layers.maps.push(layer.group);
     maps.push(layer);
     if (m.kind === 'capability') stats.cones += layer.count;
+    else if (m.kind === 'union') stats.union += layer.count;
     else stats.spheres += layer.count;
   }
 
