@@ -49,7 +49,7 @@ endif()
 function(viewer_failure name expect)
   add_test(NAME viewer.fails_${name}
            COMMAND ${CMAKE_COMMAND} "-DEXE=$<TARGET_FILE:reuleaux_cli>" "-DARGS=${ARGN}"
-                   "-DEXPECT=${expect}" -P ${PROJECT_SOURCE_DIR}/tests/cli/expect_failure.cmake)
+                   -DEXIT=1 "-DERR=${expect}" -P ${PROJECT_SOURCE_DIR}/tests/cli/expect.cmake)
 endfunction()
 viewer_failure(missing_map "nothing_here\\.h5" view --export ${CMAKE_CURRENT_BINARY_DIR}/x.html
                ${CMAKE_CURRENT_BINARY_DIR}/nothing_here.h5)
