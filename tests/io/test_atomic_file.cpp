@@ -252,6 +252,7 @@ TEST(AtomicFile, StaleTemporariesOfEndedProgramsAreRemoved) {
   kept.push_back("map.h5.checkpoint");
   std::sort(kept.begin(), kept.end());
   EXPECT_EQ(names_in(dir), kept);
+  fs::remove_all(dir);
 }
 
 TEST(CheckOutputIsNotInput, RefusesTheSameFileUnderAnyName) {

@@ -19,8 +19,6 @@ namespace reuleaux {
 namespace {
 
 namespace fs = std::filesystem;
-using ::testing::HasSubstr;
-using ::testing::ThrowsMessage;
 
 /// A finished build of the closed-form positioner.
 test::PositionerBuild positioner_build() {
@@ -54,11 +52,17 @@ TEST(CheckpointFile, FailedWriteKeepsThePreviousCheckpoint) {
   const std::vector<std::size_t> first(done.begin(), done.begin() + 2);
   io::save_checkpoint(path, b.plan, b.state, first, "test", 3);
   const auto size = fs::file_size(path);
-  {
+  // A full disk, in a child process (see run_in_child).
+  const int outcome = test::run_in_child([&] {
     const test::FileSizeLimit limit(size / 2);
-    EXPECT_THAT([&] { io::save_checkpoint(path, b.plan, b.state, done, "test", 3); },
-                ThrowsMessage<Error>(HasSubstr("map.h5.checkpoint: ")));
-  }
+    try {
+      io::save_checkpoint(path, b.plan, b.state, done, "test", 3);
+    } catch (const Error& e) {
+      return std::string(e.what()).find("map.h5.checkpoint: ") != std::string::npos ? 0 : 2;
+    }
+    return 1;  // no error
+  });
+  EXPECT_EQ(outcome, 0) << "1: saved without an error, 2: an error not naming the file";
   EXPECT_TRUE(test::temporaries_of(path).empty());
   BuildState resumed = make_build_state(b.plan);
   io::load_checkpoint(path, b.plan, resumed, "test", 3);

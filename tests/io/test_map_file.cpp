@@ -336,11 +336,18 @@ TEST(MapFile, FullDiskKeepsTheOldMapAndLeavesNoTemporary) {
   const ReachabilityMap small = invert_map(map);
   io::save_map(small, path);
   const auto old_size = std::filesystem::file_size(path);
-  {
-    // Room for less than the new map: HDF5's writes fail as on a full disk.
+  // Room for less than the new map: HDF5's writes fail as on a full disk. In a child process,
+  // which is left without running HDF5's exit handler (see run_in_child).
+  const int outcome = test::run_in_child([&] {
     const test::FileSizeLimit limit(16 * 1024);
-    EXPECT_THAT([&] { io::save_map(map, path); }, ThrowsMessage<Error>(HasSubstr("map.h5: ")));
-  }
+    try {
+      io::save_map(map, path);
+    } catch (const Error& e) {
+      return std::string(e.what()).find("map.h5: ") != std::string::npos ? 0 : 2;
+    }
+    return 1;  // no error
+  });
+  EXPECT_EQ(outcome, 0) << "1: saved without an error, 2: an error not naming the file";
   EXPECT_EQ(std::filesystem::file_size(path), old_size);
   expect_same(io::load_map(path), small);
   EXPECT_TRUE(test::temporaries_of(path).empty());

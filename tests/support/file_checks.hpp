@@ -53,6 +53,27 @@ inline pid_t ended_process_id() {
   return child;
 }
 
+/// Runs `body` in a child process and returns its result (0..255), or 256 + the signal that
+/// ended the child. The child leaves with _exit(), skipping exit handlers: HDF5 1.10's handler
+/// crashes on a file whose close failed (as after a full disk), which is what the callers test.
+template <typename Body>
+int run_in_child(const Body& body) {
+  const pid_t child = ::fork();
+  if (child == 0) {
+    int result = 255;
+    try {
+      result = body();
+    } catch (...) {
+      result = 254;
+    }
+    ::_exit(result);
+  }
+  int status = 0;
+  EXPECT_GT(child, 0);
+  EXPECT_EQ(::waitpid(child, &status, 0), child);
+  return WIFEXITED(status) ? WEXITSTATUS(status) : 256 + WTERMSIG(status);
+}
+
 /// This machine's host name.
 inline std::string host_name() {
   std::array<char, 256> name{};

@@ -2,8 +2,7 @@
 #include "support/positioner.hpp"
 
 #include "reuleaux/analysis/reachability_builder.hpp"
-
-#include <gtest/gtest.h>
+#include "reuleaux/core/error.hpp"
 
 #include <cmath>
 #include <numbers>
@@ -85,7 +84,9 @@ PositionerBuild build_positioner(const PlanOptions& plan_options, bool store_all
   b.state = make_build_state(b.plan);
   BuildOptions options;
   options.store_all_solutions = store_all_solutions;
-  EXPECT_EQ(run_build(chain, ik, b.plan, b.state, options), BuildStatus::Complete);
+  if (run_build(chain, ik, b.plan, b.state, options) != BuildStatus::Complete) {
+    throw Error("the positioner build was cancelled");
+  }
   return b;
 }
 
