@@ -2,6 +2,7 @@
 #include "reuleaux/pipeline/map_build.hpp"
 
 #include "reuleaux/core/error.hpp"
+#include "reuleaux/io/atomic_file.hpp"
 #include "reuleaux/io/checkpoint_file.hpp"
 #include "reuleaux/io/map_file.hpp"
 #include "reuleaux/robot/body_filter.hpp"
@@ -171,6 +172,8 @@ MapBuildResult build_reachability_map(const Arm& arm, const MapBuildRequest& req
   }
   if (!result.checkpoint.empty()) {
     std::filesystem::remove(result.checkpoint, ec);
+    // A checkpoint write killed before any checkpoint existed leaves only its temporary.
+    io::remove_stale_temporaries(result.checkpoint);
   }
   return result;
 }
