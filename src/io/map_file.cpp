@@ -548,12 +548,6 @@ ReachabilityMap read_original(const File& f, const std::filesystem::path& path, 
 
 }  // namespace
 
-std::filesystem::path partial_path(const std::filesystem::path& path) {
-  std::filesystem::path p = path;
-  p += ".partial";
-  return p;
-}
-
 void save_map(const ReachabilityMap& map, const std::filesystem::path& path) {
   check_consistent(map, path.string(), "cannot save the map");
   write_hdf5_atomically(path, [&](File& f) { write_map(f, map); });

@@ -46,8 +46,4 @@ void save_capability_map(const CapabilityMap& map, const std::filesystem::path& 
 /// when it is not a readable HDF5 file.
 [[nodiscard]] bool is_capability_file(const std::filesystem::path& path);
 
-/// `path` with ".partial" appended: a fixed temporary name for writers that make their own
-/// (the library's writers use unique names, see io/atomic_file.hpp).
-[[nodiscard]] std::filesystem::path partial_path(const std::filesystem::path& path);
-
 }  // namespace reuleaux::io
