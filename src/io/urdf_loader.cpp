@@ -63,6 +63,12 @@ void prevalidate(const tinyxml2::XMLDocument& doc, const std::string& source) {
         throw Error(where + " has no <" + tag + " link=...>");
       }
     }
+    // urdfdom rejects these too, but leaks the links it has linked up by then.
+    const std::string parent = joint->FirstChildElement("parent")->Attribute("link");
+    const std::string child = joint->FirstChildElement("child")->Attribute("link");
+    if (parent == child) {
+      throw Error(where + " has link " + in_quotes(parent) + " as both parent and child");
+    }
     if (type == "revolute" || type == "prismatic") {
       const auto* limit = joint->FirstChildElement("limit");
       if (limit == nullptr) {

@@ -24,6 +24,9 @@ std::string yaml_structure_message(const YAML::Exception& e) {
 }
 
 std::string yaml_error(const std::string& source, const YAML::Exception& e) {
+  if (dynamic_cast<const YAML::ParserException*>(&e) != nullptr) {
+    return source + ": malformed YAML at line " + std::to_string(e.mark.line + 1) + ": " + e.msg;
+  }
   std::string out = source + ": ";
   if (e.mark.line >= 0) {
     out += "line " + std::to_string(e.mark.line + 1) + ": ";

@@ -14,8 +14,8 @@ namespace reuleaux::io {
 /// "expected a map, found a single value").
 [[nodiscard]] std::string yaml_structure_message(const YAML::Exception& e);
 
-/// "SOURCE: line N: " + yaml_structure_message(e), for a file that failed to parse or whose
-/// structure is not the expected one.
+/// "SOURCE: malformed YAML at line N: ..." for a file that failed to parse, else
+/// "SOURCE: line N: " + yaml_structure_message(e) for one whose structure is not the expected one.
 [[nodiscard]] std::string yaml_error(const std::string& source, const YAML::Exception& e);
 
 }  // namespace reuleaux::io
