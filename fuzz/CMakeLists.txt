@@ -5,7 +5,7 @@
 set(REULEAUX_FUZZ_TARGETS fuzz_urdf fuzz_srdf fuzz_tasks fuzz_scene fuzz_acm fuzz_map fuzz_ik)
 foreach(target ${REULEAUX_FUZZ_TARGETS})
   add_executable(${target} ${CMAKE_CURRENT_SOURCE_DIR}/${target}.cpp)
-  target_link_libraries(${target} PRIVATE reuleaux::reuleaux)
+  target_link_libraries(${target} PRIVATE reuleaux::io)
   target_compile_definitions(${target} PRIVATE
     REULEAUX_FUZZ_DATA_DIR="${PROJECT_SOURCE_DIR}/tests/data")
   reuleaux_target_warnings(${target})

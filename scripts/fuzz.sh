@@ -5,6 +5,7 @@
 # Fails on the first target that finds a crash, leak, sanitizer report or time-out; the input is
 # left in BUILD_DIR/fuzz-findings/<target>/ (add it to tests/data/bad with a test).
 #   usage: scripts/fuzz.sh BUILD_DIR SECONDS [TARGET...]
+# FUZZ_SEED=N makes the runs repeatable (libFuzzer's -seed; 0, the default, draws one).
 set -euo pipefail
 if [[ $# -lt 2 ]]; then
   echo "usage: $0 BUILD_DIR SECONDS [TARGET...]" >&2
@@ -34,7 +35,7 @@ for target in "${targets[@]}"; do
   # One process at a time (the machine is shared); 2 GB and 10 s per input bound every run.
   if ! ASAN_OPTIONS="detect_leaks=1:allocator_may_return_null=0" \
       UBSAN_OPTIONS="print_stacktrace=1:halt_on_error=1" \
-      "$exe" -max_total_time="$seconds" -timeout=10 -rss_limit_mb=2048 -max_len=65536 \
+      "$exe" -max_total_time="$seconds" -seed="${FUZZ_SEED:-0}" -timeout=10 -rss_limit_mb=2048 -max_len=65536 \
       -print_final_stats=1 -artifact_prefix="$findings/" "$work" \
       >"$build/fuzz-run/$target.log" 2>&1; then
     echo "$target: FINDING (see $build/fuzz-run/$target.log and $findings/)" >&2

@@ -3,9 +3,11 @@
 // in the browser, or one self-contained HTML page of them (--export).
 
 #include "reuleaux/core/error.hpp"
+#include "reuleaux/pipeline/robot.hpp"
 
 #include "commands.hpp"
-#include "robot_args.hpp"
+#include "option_checks.hpp"
+#include "options.hpp"
 
 #ifdef REULEAUX_HAVE_VIEWER
 #include "viewer/html_export.hpp"
@@ -67,19 +69,13 @@ std::filesystem::path find_assets(const std::string& given) {
 int run_view(const ViewArgs& a) {
   viewer::ViewInputs inputs;
   if (!a.robot.urdf.empty()) {
-    LoadedRobot robot = load_robot(a.robot);
-    for (const std::string& w : robot.warnings) {
-      std::cerr << "warning: " << w << '\n';
-    }
-    inputs.robot = viewer::ViewRobot{a.robot.urdf, std::move(robot.model), robot.chain_options};
+    const auto robot = pipeline::load_robot(robot_request(a.robot));
+    print_warnings(robot->warnings);
+    inputs.robot = viewer::ViewRobot{a.robot.urdf, robot->model, robot->chain_options};
   }
   if (!a.base_pose.empty()) {
     const auto& p = a.base_pose;
-    inputs.T_world_root.translation() = Vector3(p[0], p[1], p[2]);
-    inputs.T_world_root.linear() =
-        (Eigen::AngleAxisd(p[5], Vector3::UnitZ()) * Eigen::AngleAxisd(p[4], Vector3::UnitY()) *
-         Eigen::AngleAxisd(p[3], Vector3::UnitX()))
-            .toRotationMatrix();
+    inputs.T_world_root = pipeline::pose_from_xyz_rpy(p[0], p[1], p[2], p[3], p[4], p[5]);
   }
   inputs.maps.assign(a.maps.begin(), a.maps.end());
   inputs.tasks = a.tasks;
@@ -93,14 +89,14 @@ int run_view(const ViewArgs& a) {
   if (!a.export_file.empty()) {
     viewer::save_html(table, a.export_file);
     std::cout << "wrote " << a.export_file << '\n';
-    return 0;
+    return kExitOk;
   }
   const std::string shown_host =
       a.host.find(':') != std::string::npos ? "[" + a.host + "]" : a.host;
   viewer::serve(table, viewer::ServerOptions{a.host, a.port}, [&shown_host](int port) {
     std::cout << "serving http://" << shown_host << ':' << port << "/" << std::endl;
   });
-  return 0;
+  return kExitOk;
 }
 
 #endif
@@ -113,8 +109,7 @@ void add_view_command(CLI::App& app, Action& run) {
   auto args = std::make_shared<ViewArgs>();
   cmd->add_option("maps", args->maps,
                   "Map files to show: reachability, inverse reachability, capability");
-  cmd->add_option("--robot", args->robot.urdf, "Robot description (URDF)");
-  add_chain_options(*cmd, args->robot);
+  add_robot_options(*cmd, args->robot, RobotPositional::NotAllowed, false);
   cmd->add_option("--tasks", args->tasks, "Task poses (YAML, JSON or CSV)");
   cmd->add_option("--scene", args->scene, "Obstacle scene (YAML)");
   cmd->add_option("--placement", args->placement, "Result of 'reuleaux place' (JSON)");
@@ -123,7 +118,8 @@ void add_view_command(CLI::App& app, Action& run) {
                   "link); default as 'reuleaux place' (root for --method vertical, else arm)");
   cmd->add_option("--base-pose", args->base_pose,
                   "Pose of the robot's root link in the world: x y z roll pitch yaw (m, rad)")
-      ->expected(6);
+      ->expected(6)
+      ->check(finite_in(-1e6, 1e6));
   cmd->add_flag("--no-union", args->no_union,
                 "Do not show the union map of each inverse map with the tasks");
   cmd->add_option("--host", args->host,
@@ -134,6 +130,7 @@ void add_view_command(CLI::App& app, Action& run) {
                   "Write one self-contained HTML page (opens with no server) instead of serving");
   cmd->add_option("--assets", args->assets,
                   "Folder of the built viewer (default: the installed one)");
+  set_house_style(*cmd);
   cmd->callback([args, &run] {
 #ifdef REULEAUX_HAVE_VIEWER
     run = [args] { return run_view(*args); };

@@ -38,14 +38,10 @@ void save_acm(const std::filesystem::path& file, const AllowedCollisionMatrix& a
   write_text_file_atomically(file, format_acm(acm, model, info));
 }
 
-AllowedCollisionMatrix parse_acm(const std::string& yaml, const std::string& source,
-                                 const RobotModel& model) {
-  YAML::Node root;
-  try {
-    root = YAML::Load(yaml);
-  } catch (const YAML::Exception& e) {
-    throw Error(yaml_error(source, e));
-  }
+namespace {
+
+AllowedCollisionMatrix read_acm(const YAML::Node& root, const std::string& source,
+                                const RobotModel& model) {
   if (!root.IsMap() || !root["disabled"].IsDefined() || !root["disabled"].IsSequence()) {
     throw Error(source + ": an allowed-collision file needs a list 'disabled'");
   }
@@ -85,6 +81,19 @@ AllowedCollisionMatrix parse_acm(const std::string& yaml, const std::string& sou
     disable(acm, links[0], links[1], names[2].empty() ? "User" : names[2]);
   }
   return acm;
+}
+
+}  // namespace
+
+AllowedCollisionMatrix parse_acm(const std::string& yaml, const std::string& source,
+                                 const RobotModel& model) {
+  // Every yaml-cpp exception, from parsing or from reading a node of another shape than
+  // expected, becomes a message naming the file.
+  try {
+    return read_acm(YAML::Load(yaml), source, model);
+  } catch (const YAML::Exception& e) {
+    throw Error(yaml_error(source, e));
+  }
 }
 
 AllowedCollisionMatrix load_acm(const std::filesystem::path& file, const RobotModel& model) {

@@ -132,7 +132,9 @@ void File::write(const std::string& dataset, Element element, std::size_t rows, 
     if (storage == Storage::ChunkedHalf) {
       chunk[0] = std::max<hsize_t>(1, (rows + 1) / 2);
     } else {
-      const std::size_t row_bytes = cols * element_size(element);
+      // A dataset of no columns (e.g. the joint solutions of a map that stores none) has
+      // empty rows: chunk it as rows of one byte.
+      const std::size_t row_bytes = std::max<std::size_t>(1, cols * element_size(element));
       chunk[0] = std::clamp<hsize_t>(rows, 1, std::max<std::size_t>(1, (1U << 20U) / row_bytes));
     }
     ok = ok && H5Pset_chunk(dcpl.get(), rank, chunk.data()) >= 0;

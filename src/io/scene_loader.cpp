@@ -174,14 +174,10 @@ void add_urdf_objects(const fs::path& file, const std::string& prefix, const Pos
 
 }  // namespace
 
-Scene parse_scene(const std::string& yaml, const std::string& source, const fs::path& base_dir,
-                  const RobotModel* model) {
-  YAML::Node root;
-  try {
-    root = YAML::Load(yaml);
-  } catch (const YAML::Exception& e) {
-    throw Error(yaml_error(source, e));
-  }
+namespace {
+
+Scene read_scene(const YAML::Node& root, const std::string& source, const fs::path& base_dir,
+                 const RobotModel* model) {
   Scene scene;
   scene.source = source;
   if (root.IsNull()) {
@@ -249,6 +245,19 @@ Scene parse_scene(const std::string& yaml, const std::string& source, const fs::
   }
   scene.meshes = cache.release();
   return scene;
+}
+
+}  // namespace
+
+Scene parse_scene(const std::string& yaml, const std::string& source, const fs::path& base_dir,
+                  const RobotModel* model) {
+  // Every yaml-cpp exception, from parsing or from reading a node of another shape than
+  // expected, becomes a message naming the file.
+  try {
+    return read_scene(YAML::Load(yaml), source, base_dir, model);
+  } catch (const YAML::Exception& e) {
+    throw Error(yaml_error(source, e));
+  }
 }
 
 Scene load_scene(const fs::path& file, const RobotModel* model) {

@@ -221,7 +221,7 @@ void write_placement_json(std::ostream& out, const PlacementReport& report) {
 void save_placement_json(const std::filesystem::path& file, const PlacementReport& report) {
   std::ostringstream text;
   write_placement_json(text, report);
-  write_text_file_atomically(file, text.str());
+  io::write_text_file_atomically(file, text.str());
 }
 
 std::string placement_table(const PlacementReport& report) {

@@ -546,6 +546,11 @@ double numeric_reach_bound(const KinematicChain& chain, const NumericIkOptions& 
 std::unique_ptr<IkSolver> make_numeric_solver(const KinematicChain& chain,
                                               const NumericIkOptions& options) {
   validate(options);
+  // The solver models the moving joints only: a chain ending in followers (mimic fingers) would
+  // have its fingers ignored.
+  if (std::string reason = followers_reason(chain); !reason.empty()) {
+    throw Error(reason);
+  }
   return std::make_unique<NumericSolver>(chain, options);
 }
 

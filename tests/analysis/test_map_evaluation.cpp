@@ -178,7 +178,7 @@ TEST(MapEvaluation, PredictionsAgreeWithExactIkAwayFromTheShellBoundary) {
 
 TEST(MapEvaluation, ForwardKinematicsPosesAreAllReachable) {
   const Fixture f;
-  EvaluationOptions options;
+  MapEvaluationOptions options;
   options.samples = 0;
   options.fk_samples = static_cast<std::size_t>(test::scaled(2000));
   const EvaluationResult r = evaluate_map(f.map, f.chain, f.ik, options);

@@ -179,7 +179,7 @@ reuleaux_cli_test(info_plurals ARGS info ${CLI_TEST_DATA}/package_mesh.urdf
 reuleaux_cli_test(help_exit_status ARGS info --help
                   PASS "Exit status: 0 success, 1 error .*2 no answer")
 reuleaux_cli_test(help_defaults ARGS place --help
-                  PASS "-n,--count UINT:POSITIVE=5.*--method TEXT=pca|--method TEXT=pca.*-n,--count UINT:POSITIVE=5")
+                  PASS "--method TEXT=pca .*-n,--count [^\n]*=5\n")
 reuleaux_cli_test(ik_solved ARGS ik ${UR5_LIKE} --tip tool0 --pose 0.4 0.2 0.3 1 0 0 0
                   PASS "status: +solved, [0-9]+ solutions")
 reuleaux_cli_test(ik_unreachable ARGS ik --robot ${UR5_LIKE} --tip tool0 --pose 3 0 0 0 0 0 1
@@ -221,3 +221,9 @@ reuleaux_map_test(map_inverse_over_input ARGS map inverse ${TEST_MAP} -o ${TEST_
                   FAIL "the output would replace the input file")
 reuleaux_cli_test(place_output_over_tasks ARGS ${PLACE_ARGS} --tasks ${CLI_TEST_DATA}/tasks/two_tasks.yaml
                   -o ${CLI_TEST_DATA}/tasks/two_tasks.yaml FAIL "the output would replace the input file")
+
+# `reuleaux info` with no chain options on every robot in ../shared/robots.
+add_test(NAME cli.info_every_shared_robot
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/info_every_robot.sh $<TARGET_FILE:reuleaux_cli>
+                 ${REULEAUX_SHARED_DIR})
+set_tests_properties(cli.info_every_shared_robot PROPERTIES SKIP_RETURN_CODE 77)

@@ -181,7 +181,7 @@ INSTANTIATE_TEST_SUITE_P(
         BadTree{"zero axis",
                 make_links({"a", "b"}),
                 {make_joint("j", JointType::Revolute, 0, 1, Vector3::Zero())},
-                "bad.urdf: joint 'j' has a zero axis"},
+                "bad.urdf: joint 'j' has axis (0 0 0)"},
         BadTree{"inverted limits",
                 make_links({"a", "b"}),
                 {with_limits(make_joint("j", JointType::Revolute, 0, 1), 1.0, -1.0)},
