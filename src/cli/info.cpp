@@ -63,8 +63,8 @@ int run_info(const InfoArgs& args) {
     chosen = "none";
   }
   // Without chain options the robot's candidate arm chains are listed, to choose from.
-  const bool list_chains = args.robot.base.empty() && args.robot.tip.empty() &&
-                           args.robot.group.empty();
+  const bool list_chains =
+      args.robot.base.empty() && args.robot.tip.empty() && args.robot.group.empty();
   const std::vector<ArmChainCandidate> candidates =
       list_chains ? arm_chain_candidates(model, model.link_index(chain.base_link()),
                                          robot->srdf ? &*robot->srdf : nullptr)

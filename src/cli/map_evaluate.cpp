@@ -98,8 +98,7 @@ int run_evaluate(const EvaluateArgs& args) {
     return kExitOk;
   }
   const auto box = [](const Vector3& v) {
-    return format_number(v.x(), 4) + " " + format_number(v.y(), 4) + " " +
-           format_number(v.z(), 4);
+    return format_number(v.x(), 4) + " " + format_number(v.y(), 4) + " " + format_number(v.z(), 4);
   };
   std::cout << "positions:      [" << box(r.box_min) << "] .. [" << box(r.box_max) << "] m\n"
             << "exact answer:   IK " << arm->solver().name() << ", collision " << arm->collision()

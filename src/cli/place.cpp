@@ -123,8 +123,8 @@ int run_place(const PlaceArgs& a) {
   PlacementOptions options = placement_options(a);
   check_placement_plot_path(a.plot);
   if (!a.output.empty()) {
-    io::check_output_is_not_input(a.output, {a.robot.urdf, a.robot.srdf, a.robot.acm, a.irm,
-                                             a.tasks, a.bases, a.scene});
+    io::check_output_is_not_input(
+        a.output, {a.robot.urdf, a.robot.srdf, a.robot.acm, a.irm, a.tasks, a.bases, a.scene});
     io::check_writable(a.output);
   }
   pipeline::PlacementRequest request;

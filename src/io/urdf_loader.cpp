@@ -3,8 +3,8 @@
 
 #include "reuleaux/core/error.hpp"
 
-#include <console_bridge/console.h>
 #include "xml_numbers.hpp"
+#include <console_bridge/console.h>
 #include <tinyxml2.h>
 #include <urdf_parser/urdf_parser.h>
 
