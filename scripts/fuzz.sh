@@ -34,6 +34,7 @@ for target in "${targets[@]}"; do
   echo "== $target: ${seconds} s"
   # One process at a time (the machine is shared); 2 GB and 10 s per input bound every run.
   if ! ASAN_OPTIONS="detect_leaks=1:allocator_may_return_null=0" \
+      LSAN_OPTIONS="suppressions=$root/fuzz/lsan.supp" \
       UBSAN_OPTIONS="print_stacktrace=1:halt_on_error=1" \
       "$exe" -max_total_time="$seconds" -seed="${FUZZ_SEED:-0}" -timeout=10 -rss_limit_mb=2048 -max_len=65536 \
       -print_final_stats=1 -artifact_prefix="$findings/" "$work" \

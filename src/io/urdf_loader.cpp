@@ -11,10 +11,12 @@
 #include <algorithm>
 #include <cstdlib>
 #include <fstream>
+#include <map>
 #include <mutex>
 #include <sstream>
 #include <string>
 #include <system_error>
+#include <vector>
 #include <unordered_map>
 
 namespace reuleaux::io {
@@ -129,6 +131,76 @@ std::string summarise_parser_messages(const std::vector<ParserMessage>& messages
   return line.empty() ? line : source + ": " + line;
 }
 
+/// The links and joints form one tree: every joint names known links, no link has two parents,
+/// exactly one link has none, and every link hangs below it. urdfdom rejects such descriptions
+/// too, but leaks what it has built by then and names less.
+void check_tree(const tinyxml2::XMLElement& robot, const std::string& source) {
+  std::map<std::string, int> line_of_link;
+  for (const auto* link = robot.FirstChildElement("link"); link != nullptr;
+       link = link->NextSiblingElement("link")) {
+    const std::string name = attribute_or(link, "name", "");
+    if (name.empty()) {
+      throw Error(source + ": link (line " + std::to_string(link->GetLineNum()) + ") has no name");
+    }
+    if (!line_of_link.emplace(name, link->GetLineNum()).second) {
+      throw Error(source + ": link " + in_quotes(name) + " is defined twice (lines " +
+                  std::to_string(line_of_link[name]) + " and " +
+                  std::to_string(link->GetLineNum()) + ")");
+    }
+  }
+  std::map<std::string, std::string> parent_of;  // child link -> parent link
+  std::multimap<std::string, std::string> children_of;
+  for (const auto* joint = robot.FirstChildElement("joint"); joint != nullptr;
+       joint = joint->NextSiblingElement("joint")) {
+    const std::string where = source + ": joint " + in_quotes(attribute_or(joint, "name", "")) +
+                              " (line " + std::to_string(joint->GetLineNum()) + ")";
+    const std::string parent = joint->FirstChildElement("parent")->Attribute("link");
+    const std::string child = joint->FirstChildElement("child")->Attribute("link");
+    for (const std::string& link : {parent, child}) {
+      if (line_of_link.count(link) == 0) {
+        throw Error(where + " names link " + in_quotes(link) + ", which is not defined");
+      }
+    }
+    if (!parent_of.emplace(child, parent).second) {
+      throw Error(where + ": link " + in_quotes(child) + " already has parent " +
+                  in_quotes(parent_of[child]) + "; a link has one parent joint");
+    }
+    children_of.emplace(parent, child);
+  }
+  std::vector<std::string> roots;
+  for (const auto& [name, line] : line_of_link) {
+    if (parent_of.count(name) == 0) {
+      roots.push_back(name);
+    }
+  }
+  if (roots.size() != 1) {
+    std::string names;
+    for (const std::string& r : roots) {
+      names += (names.empty() ? "" : ", ") + in_quotes(r);
+    }
+    throw Error(source + ": the links form " +
+                (roots.empty() ? std::string("a loop with no root link")
+                               : std::to_string(roots.size()) + " trees (root links " + names +
+                                     ")") +
+                "; a robot's links must form one tree");
+  }
+  std::vector<std::string> stack{roots.front()};
+  std::size_t reached = 0;
+  while (!stack.empty()) {
+    const std::string link = stack.back();
+    stack.pop_back();
+    ++reached;
+    const auto [first, last] = children_of.equal_range(link);
+    for (auto it = first; it != last; ++it) {
+      stack.push_back(it->second);
+    }
+  }
+  if (reached != line_of_link.size()) {
+    throw Error(source + ": some links form a loop of joints, not hanging below the root link " +
+                in_quotes(roots.front()));
+  }
+}
+
 /// Checks what urdfdom would reject without saying why, so that the user gets a message naming
 /// the file, the item and the value.
 void prevalidate(const tinyxml2::XMLDocument& doc, const std::string& source) {
@@ -178,6 +250,7 @@ void prevalidate(const tinyxml2::XMLDocument& doc, const std::string& source) {
       }
     }
   }
+  check_tree(*robot, source);
   for (const auto* link = robot->FirstChildElement("link"); link != nullptr;
        link = link->NextSiblingElement("link")) {
     const std::string name = attribute_or(link, "name", "");
