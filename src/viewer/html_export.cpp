@@ -56,9 +56,9 @@ std::string base64(std::string_view bytes) {
   }
   if (i < bytes.size()) {
     const bool two = i + 1 < bytes.size();
-    const auto n =
-        static_cast<std::uint32_t>(static_cast<unsigned char>(bytes[i]) << 16U |
-                                   (two ? static_cast<unsigned char>(bytes[i + 1]) << 8U : 0U));
+    const std::uint32_t first = static_cast<unsigned char>(bytes[i]);
+    const std::uint32_t second = two ? static_cast<unsigned char>(bytes[i + 1]) : 0U;
+    const std::uint32_t n = first << 16U | second << 8U;
     out += kAlphabet[(n >> 18U) & 63U];
     out += kAlphabet[(n >> 12U) & 63U];
     out += two ? kAlphabet[(n >> 6U) & 63U] : '=';

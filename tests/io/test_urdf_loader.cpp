@@ -275,17 +275,30 @@ TEST(UrdfLoader, Pr2LoadsWithOneWarningAndNothingOnStderr) {
                                               "('Caster', 'Wheel_l', 'Wheel_r', 'RollLinks'; "));
 }
 
-TEST(UrdfLoader, ParserRejectionGivesTheParsersReason) {
-  ::testing::internal::CaptureStderr();
+TEST(UrdfLoader, JointNamingAnUnknownLinkIsRefusedBeforeTheParser) {
   EXPECT_THAT(
       [] {
         (void)parse(
             "<link name='a'/><link name='b'/>"
             "<joint name='j' type='fixed'><parent link='nowhere'/><child link='b'/></joint>");
       },
+      ThrowsMessage<Error>(HasSubstr("joint 'j' (line 1) names link 'nowhere', which is not "
+                                     "defined")));
+}
+
+TEST(UrdfLoader, ParserRejectionGivesTheParsersReason) {
+  ::testing::internal::CaptureStderr();
+  EXPECT_THAT(
+      [] {
+        // A limit without effort: urdfdom's own rule, which the loader does not check first.
+        (void)parse(
+            "<link name='a'/><link name='b'/>"
+            "<joint name='j' type='revolute'><parent link='a'/><child link='b'/>"
+            "<limit lower='-1' upper='1'/></joint>");
+      },
       ThrowsMessage<Error>(AllOf(HasSubstr("test.urdf: the robot description was rejected by the "
                                            "URDF parser: "),
-                                 HasSubstr("nowhere"))));
+                                 HasSubstr("joint limit: no effort"))));
   EXPECT_EQ(::testing::internal::GetCapturedStderr(), "");
 }
 
