@@ -16,8 +16,8 @@
 #include <sstream>
 #include <string>
 #include <system_error>
-#include <vector>
 #include <unordered_map>
+#include <vector>
 
 namespace reuleaux::io {
 namespace {
@@ -179,9 +179,9 @@ void check_tree(const tinyxml2::XMLElement& robot, const std::string& source) {
       names += (names.empty() ? "" : ", ") + in_quotes(r);
     }
     throw Error(source + ": the links form " +
-                (roots.empty() ? std::string("a loop with no root link")
-                               : std::to_string(roots.size()) + " trees (root links " + names +
-                                     ")") +
+                (roots.empty()
+                     ? std::string("a loop with no root link")
+                     : std::to_string(roots.size()) + " trees (root links " + names + ")") +
                 "; a robot's links must form one tree");
   }
   std::vector<std::string> stack{roots.front()};
