@@ -2,15 +2,18 @@
 #pragma once
 
 /// @file
-/// Command-line checks for numeric options: finite and in range (CLI11's PositiveNumber and
-/// Range let NaN through), counts written as plain digits (so "-1" is not read as a huge count).
+/// Command-line checks: numbers finite and in range (CLI11's PositiveNumber and Range let NaN
+/// through), counts written as plain digits (so "-1" is not read as a huge count), and words
+/// from a fixed list.
 
 #include <CLI/CLI.hpp>
 
 #include <charconv>
 #include <cmath>
 #include <cstdio>
+#include <initializer_list>
 #include <string>
+#include <vector>
 
 namespace reuleaux::cli {
 
@@ -44,6 +47,25 @@ inline CLI::Validator count_in(unsigned long long lo, unsigned long long hi) {
         return {};
       },
       "INT in [" + std::to_string(lo) + ", " + std::to_string(hi) + "]");
+}
+
+/// One of the given words, spelled exactly.
+inline CLI::Validator one_of(std::initializer_list<const char*> words) {
+  std::vector<std::string> list(words.begin(), words.end());
+  std::string text;
+  for (const std::string& w : list) {
+    text += (text.empty() ? "" : ", ") + w;
+  }
+  return CLI::Validator(
+      [list, text](std::string& s) -> std::string {
+        for (const std::string& w : list) {
+          if (s == w) {
+            return {};
+          }
+        }
+        return "expected one of " + text + ", got '" + s + "'";
+      },
+      "one of " + text);
 }
 
 }  // namespace reuleaux::cli

@@ -195,7 +195,8 @@ void add_place_command(CLI::App& app, Action& run) {
       ->check(count_in(1, 10'000'000));
   sub->add_option("--place", a->place,
                   "Frame placed: arm (the chain base) or root (the robot's root link); default: "
-                  "root for vertical, arm otherwise");
+                  "root for vertical, arm otherwise")
+      ->check(one_of({"arm", "root"}));
   sub->add_option("--scene", a->scene,
                   "Scene with obstacles the robot must not touch (YAML; objects in frame world)");
   sub->add_option("--bases", a->bases, "Base poses to score (user method), task-file format");

@@ -115,7 +115,8 @@ void add_view_command(CLI::App& app, Action& run) {
   cmd->add_option("--placement", args->placement, "Result of 'reuleaux place' (JSON)");
   cmd->add_option("--place", args->place,
                   "Frame the placement's bases are: arm (the chain base) or root (the robot's root "
-                  "link); default as 'reuleaux place' (root for --method vertical, else arm)");
+                  "link); default as 'reuleaux place' (root for --method vertical, else arm)")
+      ->check(one_of({"arm", "root"}));
   cmd->add_option("--base-pose", args->base_pose,
                   "Pose of the robot's root link in the world: x y z roll pitch yaw (m, rad)")
       ->expected(6)

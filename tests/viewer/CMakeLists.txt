@@ -56,9 +56,7 @@ viewer_failure(missing_map "nothing_here\\.h5" view --export ${CMAKE_CURRENT_BIN
 viewer_failure(bad_placement "ur5_tasks\\.yaml: not valid JSON" view --export
                ${CMAKE_CURRENT_BINARY_DIR}/x.html --placement
                ${CMAKE_CURRENT_SOURCE_DIR}/data/ur5_tasks.yaml)
-viewer_failure(bad_place "--place 'floor': expected arm or root" view --export
-               ${CMAKE_CURRENT_BINARY_DIR}/x.html --place floor --placement
-               ${viewer_data}/placement.json)
-set_tests_properties(viewer.fails_bad_place PROPERTIES FIXTURES_REQUIRED viewer_data)
+viewer_failure(bad_place "--place: expected one of arm, root, got 'floor'" view --export
+               ${CMAKE_CURRENT_BINARY_DIR}/x.html --place floor)
 viewer_failure(bad_port "port" view --port 70000)
 viewer_failure(bad_host "cannot listen on 203\\.0\\.113\\.7" view --host 203.0.113.7)
