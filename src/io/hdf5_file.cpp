@@ -3,8 +3,15 @@
 
 #include "reuleaux/core/error.hpp"
 
+#include "atomic_file_detail.hpp"
+#include <fcntl.h>
+#include <unistd.h>
+
 #include <algorithm>
 #include <array>
+#include <cerrno>
+#include <string_view>
+#include <vector>
 
 namespace reuleaux::io::detail {
 namespace {
@@ -68,10 +75,22 @@ ErrorSilencer::~ErrorSilencer() { H5Eset_auto2(H5E_DEFAULT, func_, data_); }
 
 File::File(const std::filesystem::path& path, Mode mode, const std::string& shown) : name_(shown) {
   if (mode == Mode::Create) {
-    file_ = Handle(H5Fcreate(path.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT), H5Fclose);
-    if (!file_.valid()) {
+    // The file can only be written where one can be created: checked now, before any work.
+    const int fd = ::open(path.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
+    if (fd < 0) {
       throw Error(shown + ": cannot create the file (does its folder exist and is it writable?)");
     }
+    (void)::close(fd);
+    // In memory (the core driver without a backing store), grown 16 MiB at a time.
+    const Handle access(H5Pcreate(H5P_FILE_ACCESS), H5Pclose);
+    if (!access.valid() || H5Pset_fapl_core(access.get(), std::size_t{16} << 20U, 0) < 0) {
+      throw Error(shown + ": cannot set up the HDF5 file in memory");
+    }
+    file_ = Handle(H5Fcreate(path.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, access.get()), H5Fclose);
+    if (!file_.valid()) {
+      throw Error(shown + ": cannot create the HDF5 file in memory (out of memory?)");
+    }
+    created_ = path;
     return;
   }
   std::error_code ec;
@@ -285,10 +304,37 @@ void File::close() {
   if (!file_.valid()) {
     return;
   }
+  std::vector<char> image;
+  if (!created_.empty()) {
+    const ssize_t size = H5Fflush(file_.get(), H5F_SCOPE_LOCAL) < 0
+                             ? -1
+                             : H5Fget_file_image(file_.get(), nullptr, 0);
+    if (size < 0) {
+      throw Error(name_ + ": cannot finish the HDF5 file in memory (out of memory?)");
+    }
+    image.resize(static_cast<std::size_t>(size));
+    if (H5Fget_file_image(file_.get(), image.data(), image.size()) != size) {
+      throw Error(name_ + ": cannot copy the HDF5 file out of memory");
+    }
+  }
   const hid_t id = file_.release();
   if (H5Fclose(id) < 0) {
-    throw Error(name_ + ": cannot finish writing the file (disk full?)");
+    throw Error(name_ + ": cannot finish the HDF5 file");
   }
+  if (created_.empty()) {
+    return;
+  }
+  const int fd = ::open(created_.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
+  if (fd < 0) {
+    throw Error(name_ + ": cannot create the file: " + errno_reason(errno));
+  }
+  try {
+    write_all(fd, std::string_view(image.data(), image.size()), name_);
+  } catch (...) {
+    (void)::close(fd);
+    throw;
+  }
+  sync_and_close(fd, name_);
 }
 
 }  // namespace reuleaux::io::detail

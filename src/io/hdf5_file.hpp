@@ -74,9 +74,11 @@ enum class Mode { Create, Read };
 /// An open HDF5 file: created (truncating) or opened read-only.
 class File {
  public:
-  /// Create: creates `path`, throwing reuleaux::Error naming `shown` (the path users know) on
-  /// failure. Read: opens `path` read-only, throwing reuleaux::Error for a missing, non-HDF5,
-  /// corrupt or truncated file.
+  /// Create: a new file, built in memory and written to `path` by close(), so that a full disk
+  /// is met by this project's checked writes rather than inside HDF5 (which leaves a file it
+  /// could not flush half-closed, and crashes at exit). Read: opens `path` read-only, throwing
+  /// reuleaux::Error for a missing, non-HDF5, corrupt or truncated file. Errors name `shown`
+  /// (the path users know).
   File(const std::filesystem::path& path, Mode mode, const std::string& shown);
   File(const File&) = delete;
   File& operator=(const File&) = delete;
@@ -113,7 +115,9 @@ class File {
   void read_attribute(const std::string& object, const std::string& name, Element element,
                       void* values, std::size_t count) const;
 
-  /// Flushes and closes; throws reuleaux::Error when that fails.
+  /// Closes the file; a created one is first written to its path (truncated, every byte
+  /// checked, flushed to disk). Throws reuleaux::Error when that fails; the path may then hold
+  /// a partial file (write it under a temporary name, see write_atomically).
   void close();
 
  private:
@@ -123,6 +127,7 @@ class File {
   ErrorSilencer silencer_;  // first member: silences HDF5 until the file is closed
   Handle file_;
   std::string name_;
+  std::filesystem::path created_;  // where close() writes a created file; empty when read
 };
 
 }  // namespace reuleaux::io::detail

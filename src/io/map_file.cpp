@@ -11,6 +11,7 @@
 #include <array>
 #include <cctype>
 #include <cmath>
+#include <cstdio>
 #include <limits>
 #include <map>
 #include <numbers>
@@ -29,6 +30,19 @@ constexpr const char* kSpheres = "/Spheres/sphere_dataset";
 constexpr const char* kCapability = "/Capability/capability_dataset";
 constexpr const char* kOurs = "/Reuleaux";
 constexpr std::uint32_t kFormatVersion = 1;
+
+/// The rotation stored as (w, x, y, z) at `where`: finite and of unit norm (to 1e-3, as files
+/// written in single precision hold it); anything else, a zero quaternion included, is refused.
+Eigen::Quaterniond stored_rotation(double w, double x, double y, double z,
+                                   const std::string& where) {
+  const Eigen::Quaterniond q(w, x, y, z);
+  if (!q.coeffs().allFinite() || !(std::abs(q.norm() - 1.0) < 1e-3)) {
+    char text[160];
+    std::snprintf(text, sizeof text, "(x y z w) = (%g, %g, %g, %g)", x, y, z, w);
+    throw Error(where + " has orientation " + text + ", which is not a unit quaternion");
+  }
+  return q.normalized();
+}
 
 std::string kind_name(MapKind kind) {
   return kind == MapKind::Reachability ? "reachability" : "inverse_reachability";
@@ -146,7 +160,8 @@ MapMetadata read_metadata(const File& f) {
   m.T_tip_tool = Pose::Identity();
   m.T_tip_tool.translation() = Vector3(tool[0], tool[1], tool[2]);
   m.T_tip_tool.linear() =
-      Eigen::Quaterniond(tool[6], tool[3], tool[4], tool[5]).normalized().toRotationMatrix();
+      stored_rotation(tool[6], tool[3], tool[4], tool[5], f.name() + ": attribute 'tool_pose'")
+          .toRotationMatrix();
   m.joint_names = split_lines(f.read_string_attribute(kOurs, "joint_names"));
   m.sampling = f.read_string_attribute(kOurs, "sampling");
   m.solver = f.read_string_attribute(kOurs, "solver");
@@ -500,8 +515,8 @@ ReachabilityMap read_original(const File& f, const std::filesystem::path& path, 
     MapPose& pose = map.poses[i];
     pose.sphere = sphere_of[p];
     pose.position = Vector3(row[3], row[4], row[5]);
-    Eigen::Quaterniond q(row[9], row[6], row[7], row[8]);
-    pose.orientation = q.norm() > 1e-12 ? q.normalized() : Eigen::Quaterniond::Identity();
+    pose.orientation = stored_rotation(row[9], row[6], row[7], row[8],
+                                       f.name() + ": pose row " + std::to_string(p));
     // Recover the sample index when the pose is one of the 50 original samples.
     double best = -1.0;
     for (std::size_t k = 0; k < reuleaux50.orientation.size(); ++k) {
@@ -682,9 +697,9 @@ CapabilityMap load_capability_map(const std::filesystem::path& path) {
       s.reachable_directions = counts[i * 3 + 1];
       s.misclassified = counts[i * 3 + 2];
     } else if (s.type == CapabilityType::Cone) {
-      const Eigen::Quaterniond q(row[9], row[6], row[7], row[8]);
-      s.axis =
-          (q.norm() > 1e-12 ? q.normalized() : Eigen::Quaterniond::Identity()) * Vector3::UnitX();
+      s.axis = stored_rotation(row[9], row[6], row[7], row[8],
+                               path.string() + ": capability row " + std::to_string(i)) *
+               Vector3::UnitX();
       s.half_angle_rad = half_angle_from_alpha(row[2]);
     } else {
       s.half_angle_rad = std::numbers::pi;

@@ -5,6 +5,7 @@
 //   d_over_100.h5         a forward map whose sphere has D = 250 %
 //   d_tiny.h5             a sphere with D = 1e-300 %, i.e. an impossible number of samples
 //   pose_nan.h5           a pose row whose orientation is NaN
+//   pose_zero_quat.h5     a pose row whose orientation is the zero quaternion
 // Usage: make_bad_maps FOLDER
 
 #include <hdf5.h>
@@ -77,7 +78,8 @@ int main(int argc, char** argv) {
       write_map(dir + "/declares_millions.h5", 100.0, 1.0, 10'000'000) &&
       write_map(dir + "/d_over_100.h5", 250.0, 1.0, 1) &&
       write_map(dir + "/d_tiny.h5", 1e-300, 1.0, 1) &&
-      write_map(dir + "/pose_nan.h5", 100.0, std::numeric_limits<double>::quiet_NaN(), 1);
+      write_map(dir + "/pose_nan.h5", 100.0, std::numeric_limits<double>::quiet_NaN(), 1) &&
+      write_map(dir + "/pose_zero_quat.h5", 100.0, 0.0, 1);
   if (!ok) {
     std::fprintf(stderr, "make_bad_maps: cannot write the files in %s\n", dir.c_str());
     return 1;

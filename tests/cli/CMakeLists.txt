@@ -162,6 +162,10 @@ add_test(NAME cli.map_interrupt_resume
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/interrupt_resume.sh $<TARGET_FILE:reuleaux_cli>
                  ${PROJECT_SOURCE_DIR}/data/robots/ur5_like/ur5_like.urdf ${MAP_DIR}/resume)
 set_tests_properties(cli.map_interrupt_resume PROPERTIES SKIP_RETURN_CODE 77)
+set(UR5_LIKE_URDF ${PROJECT_SOURCE_DIR}/data/robots/ur5_like/ur5_like.urdf)
+add_test(NAME cli.map_full_disk
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/full_disk.sh $<TARGET_FILE:reuleaux_cli>
+                 ${UR5_LIKE_URDF} ${MAP_DIR}/full_disk)
 
 # --- one consistent command line ---------------------------------------------------------------
 set(UR5_LIKE ${PROJECT_SOURCE_DIR}/data/robots/ur5_like/ur5_like.urdf)

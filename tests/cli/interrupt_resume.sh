@@ -15,11 +15,11 @@ if [[ "$probe" == *"not part of this build"* ]]; then
   exit 77
 fi
 
-args=(map create "$urdf" --resolution 0.04 --radius 0.9 --no-collision --chunk 8
+args=(map create "$urdf" --resolution 0.06 --radius 0.9 --no-collision --chunk 8
       --checkpoint-every 0.2 --threads 2)
 "$exe" "${args[@]}" -o "$dir/map.h5" 2>"$dir/first.log" &
 pid=$!
-sleep 1.5
+sleep 1
 kill -INT "$pid"
 wait "$pid"
 rc=$?
