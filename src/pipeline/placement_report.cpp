@@ -4,6 +4,7 @@
 #include "reuleaux/core/error.hpp"
 #include "reuleaux/io/atomic_file.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <numbers>
@@ -74,6 +75,15 @@ class Json {
   std::ostream& out_;
 };
 
+// Roll, pitch, yaw (rad) with R = Rz(yaw) Ry(pitch) Rx(roll), as URDF's rpy.
+Vector3 rpy_of(const Eigen::Matrix3d& R) {
+  const double pitch = std::asin(std::clamp(-R(2, 0), -1.0, 1.0));
+  return {std::atan2(R(2, 1), R(2, 2)), pitch, yaw_of(R)};
+}
+
+// Upright: the base's z axis along the world's, to 1e-4 rad.
+bool upright(const Pose& T_world_base) { return T_world_base.linear()(2, 2) > std::cos(1e-4); }
+
 void write_base(Json& j, const BaseEvaluation& b, std::size_t rank, const PlacementReport& r,
                 const std::string& indent) {
   std::ostream& o = j.raw();
@@ -89,6 +99,9 @@ void write_base(Json& j, const BaseEvaluation& b, std::size_t rank, const Placem
   o << ", ";
   j.key("yaw_rad");
   j.number(yaw_of(b.T_world_base.linear()));
+  o << ", ";
+  j.key("rpy_rad");
+  j.array(rpy_of(b.T_world_base.linear()));
   o << ",\n" << indent << " ";
   j.key("score");
   j.number(b.score);
@@ -231,14 +244,21 @@ std::string placement_table(const PlacementReport& report) {
   const PlacementResult& res = *report.result;
   std::ostringstream o;
   const double deg = 180.0 / std::numbers::pi;
+  // Roll and pitch are shown when a base of the list is not upright (the 6-D methods).
   auto rows = [&](const std::vector<BaseEvaluation>& bases) {
-    o << "  rank       x [m]      y [m]      z [m]  yaw [deg]  reached   score  map index\n";
+    const bool tilted = std::any_of(bases.begin(), bases.end(), [](const BaseEvaluation& b) {
+      return !upright(b.T_world_base);
+    });
+    o << "  rank       x [m]      y [m]      z [m]"
+      << (tilted ? " roll [deg] pitch [deg]" : "") << "  yaw [deg]  reached   score  map index\n";
     for (std::size_t i = 0; i < bases.size(); ++i) {
       const BaseEvaluation& b = bases[i];
       const Vector3 p = b.T_world_base.translation();
+      const Vector3 rpy = rpy_of(b.T_world_base.linear()) * deg;
       o << fmt("%6.0f", static_cast<double>(i + 1)) << fmt("%12.4f", p.x()) << fmt("%11.4f", p.y())
-        << fmt("%11.4f", p.z()) << fmt("%11.1f", yaw_of(b.T_world_base.linear()) * deg)
-        << fmt("%6.0f", static_cast<double>(b.reached)) << '/'
+        << fmt("%11.4f", p.z())
+        << (tilted ? fmt("%11.1f", rpy.x()) + fmt("%12.1f", rpy.y()) : std::string())
+        << fmt("%11.1f", rpy.z()) << fmt("%6.0f", static_cast<double>(b.reached)) << '/'
         << fmt("%-3.0f", static_cast<double>(b.tasks.size())) << fmt("%7.1f", b.score)
         << (b.place_base_index < 0.0 ? std::string("          -")
                                      : fmt("%11.1f", b.place_base_index))

@@ -15,21 +15,33 @@ namespace reuleaux {
 namespace {
 
 using ::testing::HasSubstr;
+using ::testing::Not;
+
+// A planar 3R arm (links 0.5, 0.4, 0.1 m) with its analytic IK, as a placement problem.
+struct Planar3R {
+  RobotModel model = test::planar_arm({0.5, 0.4, 0.1});
+  KinematicChain chain{model, ChainOptions{"base_link", "tip", Pose::Identity(), {}}};
+  test::Planar3RIk ik{chain, {0.5, 0.4, 0.1}};
+  PlacementProblem problem{make_problem()};
+
+  PlacementProblem make_problem() const {
+    PlacementProblem p;
+    p.chain = &chain;
+    p.ik = &ik;
+    return p;
+  }
+};
 
 TEST(PlacementReport, JsonHoldsBasesReachAndSolutions) {
-  const RobotModel model = test::planar_arm({0.5, 0.4, 0.1});
-  const KinematicChain chain(model, ChainOptions{"base_link", "tip", Pose::Identity(), {}});
-  const test::Planar3RIk ik(chain, {0.5, 0.4, 0.1});
-  PlacementProblem problem;
-  problem.chain = &chain;
-  problem.ik = &ik;
+  Planar3R arm;
+  PlacementProblem& problem = arm.problem;
   problem.T_world_tasks = {upright_pose(0.0, 0.0, 0.0, 0.0), upright_pose(5.0, 0.0, 0.0, 0.0)};
   PlacementOptions opt;
   opt.method = PlacementMethod::User;
   opt.user_bases = {upright_pose(-0.7, 0.0, 0.0, 0.2)};
   const PlacementResult r = place_base(problem, ReachabilityMap{}, opt);
   const pipeline::PlacementReport report{
-      &r, problem.T_world_tasks, {"near", "far \"x\""}, chain.joint_names()};
+      &r, problem.T_world_tasks, {"near", "far \"x\""}, arm.chain.joint_names()};
   std::ostringstream out;
   pipeline::write_placement_json(out, report);
 
@@ -60,6 +72,47 @@ TEST(PlacementReport, JsonHoldsBasesReachAndSolutions) {
   EXPECT_THAT(table, HasSubstr("[x] near"));
   EXPECT_THAT(table, HasSubstr("[ ] far"));
   EXPECT_THAT(table, HasSubstr("1/2"));
+  EXPECT_THAT(table, Not(HasSubstr("roll")));  // upright bases: yaw only
+}
+
+TEST(PlacementReport, TiltedBasesShowTheirWholeOrientation) {
+  Planar3R arm;
+  PlacementProblem& problem = arm.problem;
+  problem.T_world_tasks = {upright_pose(0.0, 0.0, 0.0, 0.0)};
+  const double roll = 0.4;
+  const double pitch = -0.3;
+  const double yaw = 2.5;
+  Pose tilted = Pose::Identity();
+  tilted.translation() = Vector3(0.1, -0.2, 0.64);
+  tilted.linear() =
+      (Eigen::AngleAxisd(yaw, Vector3::UnitZ()) * Eigen::AngleAxisd(pitch, Vector3::UnitY()) *
+       Eigen::AngleAxisd(roll, Vector3::UnitX()))
+          .toRotationMatrix();
+  PlacementOptions opt;
+  opt.method = PlacementMethod::User;
+  opt.user_bases = {upright_pose(-0.7, 0.0, 0.0, 0.2), tilted};
+  const PlacementResult r = place_base(problem, ReachabilityMap{}, opt);
+  ASSERT_EQ(r.bases.size(), 2U);
+  const pipeline::PlacementReport report{&r, problem.T_world_tasks, {"t"}, arm.chain.joint_names()};
+  std::ostringstream out;
+  pipeline::write_placement_json(out, report);
+  const YAML::Node j = YAML::Load(out.str());
+  // The JSON's roll, pitch, yaw rebuild each base's rotation.
+  for (std::size_t i = 0; i < 2; ++i) {
+    const YAML::Node rpy = j["bases"][i]["rpy_rad"];
+    ASSERT_EQ(rpy.size(), 3U);
+    const Eigen::Matrix3d R = (Eigen::AngleAxisd(rpy[2].as<double>(), Vector3::UnitZ()) *
+                               Eigen::AngleAxisd(rpy[1].as<double>(), Vector3::UnitY()) *
+                               Eigen::AngleAxisd(rpy[0].as<double>(), Vector3::UnitX()))
+                                  .toRotationMatrix();
+    const int rank = j["bases"][i]["rank"].as<int>();
+    const Pose& given = r.bases[static_cast<std::size_t>(rank - 1)].T_world_base;
+    EXPECT_LT((R - given.linear()).norm(), 1e-8) << "base " << i;
+  }
+  // The table has roll and pitch columns, with this base's values in degrees.
+  const std::string table = pipeline::placement_table(report);
+  EXPECT_THAT(table, HasSubstr("roll [deg] pitch [deg]  yaw [deg]"));
+  EXPECT_THAT(table, HasSubstr("       22.9       -17.2      143.2"));
 }
 
 }  // namespace

@@ -9,10 +9,10 @@
 /// occupied_voxels, kept_voxels, best_voxel_tasks}, "bases_evaluated", "joint_names": [...],
 /// "tasks": [{"name", "position", "orientation_xyzw"}], "bases": [BASE...], "cover": [BASE...],
 /// "uncovered_tasks": [index...]} with BASE = {"rank", "position", "orientation_xyzw",
-/// "yaw_rad", "score", "reached", "task_count", "total_solutions", "place_base_index" (null
-/// when the base does not come from the union map), "tasks": [{"task", "name", "reached",
-/// "solution_count", "branch_count", "quality", "solutions": [[q...]...]}]}. Lengths in m,
-/// angles in rad, quaternions x y z w.
+/// "yaw_rad", "rpy_rad" (roll, pitch, yaw as URDF's rpy), "score", "reached", "task_count",
+/// "total_solutions", "place_base_index" (null when the base does not come from the union map),
+/// "tasks": [{"task", "name", "reached", "solution_count", "branch_count", "quality", "solutions":
+/// [[q...]...]}]}. Lengths in m, angles in rad, quaternions x y z w.
 
 #include "reuleaux/analysis/base_placement.hpp"
 
@@ -38,8 +38,9 @@ void write_placement_json(std::ostream& out, const PlacementReport& report);
 /// naming the file and the reason when it cannot be written (an existing file is then kept).
 void save_placement_json(const std::filesystem::path& file, const PlacementReport& report);
 
-/// A readable table: one row per base (position, yaw, reached tasks, score), then which tasks
-/// the best base (and the cover, if any) reaches.
+/// A readable table: one row per base (position, yaw — roll and pitch too when a base is not
+/// upright —, reached tasks, score), then which tasks the best base (and the cover, if any)
+/// reaches.
 [[nodiscard]] std::string placement_table(const PlacementReport& report);
 
 }  // namespace reuleaux::pipeline
