@@ -249,8 +249,8 @@ std::string placement_table(const PlacementReport& report) {
     const bool tilted = std::any_of(bases.begin(), bases.end(), [](const BaseEvaluation& b) {
       return !upright(b.T_world_base);
     });
-    o << "  rank       x [m]      y [m]      z [m]"
-      << (tilted ? " roll [deg] pitch [deg]" : "") << "  yaw [deg]  reached   score  map index\n";
+    o << "  rank       x [m]      y [m]      z [m]" << (tilted ? " roll [deg] pitch [deg]" : "")
+      << "  yaw [deg]  reached   score  map index\n";
     for (std::size_t i = 0; i < bases.size(); ++i) {
       const BaseEvaluation& b = bases[i];
       const Vector3 p = b.T_world_base.translation();
