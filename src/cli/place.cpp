@@ -162,8 +162,12 @@ int run_place(const PlaceArgs& a) {
   print_notes(setup.notes());
 
   const PlacementResult result = setup.place(irm, options);
-  const pipeline::PlacementReport report{&result, tasks.T_world_task, tasks.names,
-                                         arm->chain().joint_names()};
+  const pipeline::PlacementReport report{&result,
+                                         tasks.T_world_task,
+                                         tasks.names,
+                                         arm->chain().joint_names(),
+                                         setup.placed_link(),
+                                         setup.T_placed_ground()};
   std::cout << pipeline::placement_table(report);
   if (!a.output.empty()) {
     pipeline::save_placement_json(a.output, report);

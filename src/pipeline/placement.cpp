@@ -5,6 +5,8 @@
 #include "reuleaux/core/inverse_reachability.hpp"
 #include "reuleaux/io/map_file.hpp"
 
+#include <cstdio>
+
 namespace reuleaux::pipeline {
 namespace {
 
@@ -30,6 +32,18 @@ class ScenePlacementValidator final : public PlacementValidator {
 
 }  // namespace
 
+GroundFrame ground_frame(const RobotModel& model) {
+  GroundFrame ground;
+  const std::size_t root = model.root_link();
+  ground.link = model.links()[root].name;
+  if (const std::optional<std::size_t> footprint = model.find_link("base_footprint")) {
+    const std::vector<Pose> T_root_links = model.link_poses(model.default_positions());
+    ground.link = "base_footprint";
+    ground.T_root_ground = T_root_links[*footprint];
+  }
+  return ground;
+}
+
 PlacementSetup::PlacementSetup(std::shared_ptr<const Arm> arm, std::vector<Pose> T_world_tasks,
                                const PlacementRequest& request, PlacementMethod method)
     : arm_(std::move(arm)), scene_(request.scene) {
@@ -38,8 +52,20 @@ PlacementSetup::PlacementSetup(std::shared_ptr<const Arm> arm, std::vector<Pose>
   problem_.T_world_tasks = std::move(T_world_tasks);
   const bool root = request.placed == PlacedFrame::RobotRoot ||
                     (request.placed == PlacedFrame::Auto && method == PlacementMethod::Vertical);
+  const RobotModel& model = arm_->robot().model;
+  placed_link_ = arm_->robot().chain_options.base_link;
   if (root) {
     problem_.T_base_chainbase = arm_->chain().T_root_base();
+    placed_link_ = model.links()[model.root_link()].name;
+    const GroundFrame ground = ground_frame(model);
+    T_placed_ground_ = ground.T_root_ground;
+    ground_on_floor_ = method == PlacementMethod::Vertical;
+    if (ground_on_floor_ && ground.link != placed_link_) {
+      char depth[32];
+      std::snprintf(depth, sizeof depth, "%.4g", -ground.T_root_ground.translation().z());
+      notes_.push_back("the robot stands on its ground frame '" + ground.link + "', " + depth +
+                       " m below its root link '" + placed_link_ + "'");
+    }
   }
   if (const SelfCollisionChecker* self = arm_->self_collision()) {
     validators_.push_back(std::make_unique<StatePlacementValidator>(*self));
@@ -65,6 +91,11 @@ PlacementSetup::~PlacementSetup() = default;
 
 PlacementResult PlacementSetup::place(const ReachabilityMap& irm,
                                       const PlacementOptions& options) const {
+  if (ground_on_floor_ && options.method == PlacementMethod::Vertical) {
+    PlacementOptions on_ground = options;
+    on_ground.floor_z_m -= T_placed_ground_.translation().z();
+    return place_base(problem_, irm, on_ground);
+  }
   return place_base(problem_, irm, options);
 }
 

@@ -102,6 +102,18 @@ void write_base(Json& j, const BaseEvaluation& b, std::size_t rank, const Placem
   o << ", ";
   j.key("rpy_rad");
   j.array(rpy_of(b.T_world_base.linear()));
+  if (r.T_placed_ground) {
+    const Pose T_world_ground = b.T_world_base * *r.T_placed_ground;
+    o << ",\n" << indent << " ";
+    j.key("ground_pose");
+    o << "{";
+    j.key("position");
+    j.array(T_world_ground.translation());
+    o << ", ";
+    j.key("orientation_xyzw");
+    j.array(Eigen::Quaterniond(T_world_ground.linear()).coeffs());
+    o << "}";
+  }
   o << ",\n" << indent << " ";
   j.key("score");
   j.number(b.score);
@@ -180,6 +192,11 @@ void write_placement_json(std::ostream& out, const PlacementReport& report) {
   j.key("frame");
   j.string("world");
   out << ",\n  ";
+  if (!report.placed_link.empty()) {
+    j.key("placed_link");
+    j.string(report.placed_link);
+    out << ",\n  ";
+  }
   j.key("union_map");
   out << "{";
   j.key("resolution_m");

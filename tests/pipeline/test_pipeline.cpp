@@ -24,7 +24,11 @@
 
 #include <atomic>
 #include <filesystem>
+#include <fstream>
+#include <initializer_list>
+#include <iterator>
 #include <random>
+#include <string>
 
 namespace reuleaux {
 namespace {
@@ -46,6 +50,28 @@ pipeline::MapBuildRequest small_build() {
   b.sampling = "fibonacci:6";
   b.threads = 2;
   b.chunk_voxels = 4;
+  return b;
+}
+
+// Task poses at `positions` with the tool pointing down.
+std::vector<Pose> tasks_pointing_down(std::initializer_list<Vector3> positions) {
+  std::vector<Pose> tasks;
+  for (const Vector3& p : positions) {
+    Pose T = Pose::Identity();
+    T.translation() = p;
+    T.linear() = Eigen::Matrix3d(Eigen::AngleAxisd(3.14159265358979, Vector3::UnitX()));
+    tasks.push_back(T);
+  }
+  return tasks;
+}
+
+// Dense enough for upright bases on a floor.
+pipeline::MapBuildRequest vertical_build() {
+  pipeline::MapBuildRequest b = small_build();
+  b.resolution_m = 0.12;
+  b.radius_m = 0.96;
+  b.sampling = "reuleaux50";
+  b.chunk_voxels = 64;
   return b;
 }
 
@@ -233,12 +259,8 @@ TEST(PipelinePlacement, EqualsPlaceBaseCalledByHand) {
   const auto arm = std::make_shared<const pipeline::Arm>(pipeline::load_robot(ur5_like()), o);
   const ReachabilityMap irm =
       invert_map(*pipeline::build_reachability_map(*arm, small_build()).map);
-  std::vector<Pose> tasks(2, Pose::Identity());
-  tasks[0].translation() = Vector3(1.0, 0.3, 0.4);
-  tasks[1].translation() = Vector3(1.1, 0.1, 0.4);
-  for (Pose& T : tasks) {
-    T.linear() = Eigen::Matrix3d(Eigen::AngleAxisd(3.14159265358979, Vector3::UnitX()));
-  }
+  const std::vector<Pose> tasks =
+      tasks_pointing_down({Vector3(1.0, 0.3, 0.4), Vector3(1.1, 0.1, 0.4)});
   PlacementOptions options;
   options.n_bases = 3;
   options.threads = 1;
@@ -276,6 +298,93 @@ TEST(PipelinePlacement, VerticalPlacesTheRootAndSceneNeedsTheCollisionModel) {
       ThrowsMessage<Error>(HasSubstr("collision model")));
   EXPECT_THAT([&] { const pipeline::PlacementSetup s(arm, {}, {}, PlacementMethod::Pca); },
               ThrowsMessage<Error>(HasSubstr("task")));
+}
+
+// The vertical method stands a ground robot on its base_footprint: with that frame 0.15 m below
+// the root link, every base's root link is 0.15 m above the floor and its ground pose on it.
+TEST(PipelinePlacement, VerticalStandsTheRobotOnItsFootprint) {
+  const std::filesystem::path dir = std::filesystem::path(::testing::TempDir()) / "footprint";
+  std::filesystem::create_directories(dir);
+  std::ifstream in(test::bundled("robots/ur5_like/ur5_like.urdf"));
+  std::string urdf((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  const std::size_t end = urdf.rfind("</robot>");
+  ASSERT_NE(end, std::string::npos);
+  urdf.insert(end,
+              "  <link name=\"base_footprint\"/>\n"
+              "  <joint name=\"footprint_joint\" type=\"fixed\"><parent link=\"base_link\"/>"
+              "<child link=\"base_footprint\"/><origin xyz=\"0.02 0 -0.15\"/></joint>\n");
+  {
+    std::ofstream out(dir / "ur5_like_on_wheels.urdf");
+    out << urdf;
+  }
+  pipeline::RobotRequest request = ur5_like();
+  request.urdf = dir / "ur5_like_on_wheels.urdf";
+  pipeline::ArmOptions o;
+  o.self_collision = false;
+  const auto arm = std::make_shared<const pipeline::Arm>(pipeline::load_robot(request), o);
+  const pipeline::GroundFrame ground = pipeline::ground_frame(arm->robot().model);
+  EXPECT_EQ(ground.link, "base_footprint");
+  EXPECT_TRUE(test::pose_near(ground.T_root_ground, Pose(Eigen::Translation3d(0.02, 0.0, -0.15)),
+                              1e-12, 1e-12));
+
+  const ReachabilityMap irm =
+      invert_map(*pipeline::build_reachability_map(*arm, vertical_build()).map);
+  const std::vector<Pose> tasks =
+      tasks_pointing_down({Vector3(0.6, 0.2, 0.5), Vector3(0.7, 0.0, 0.45)});
+  PlacementOptions options;
+  options.method = PlacementMethod::Vertical;
+  options.n_bases = 4;
+  options.floor_z_m = 0.1;
+  pipeline::PlacementRequest root;
+  root.placed = pipeline::PlacedFrame::RobotRoot;
+  const pipeline::PlacementSetup setup(arm, tasks, root, options.method);
+  EXPECT_EQ(setup.placed_link(), "base_link");
+  EXPECT_THAT(
+      setup.notes(),
+      ::testing::Contains(HasSubstr("stands on its ground frame 'base_footprint', 0.15 m below")));
+  const PlacementResult result = setup.place(irm, options);
+  ASSERT_FALSE(result.bases.empty());
+  for (const BaseEvaluation& b : result.bases) {
+    EXPECT_NEAR(b.T_world_base.translation().z(), 0.25, 1e-9);
+    EXPECT_NEAR((b.T_world_base * setup.T_placed_ground()).translation().z(), 0.1, 1e-9);
+  }
+  // The arm base placed instead: on the floor itself, as before.
+  pipeline::PlacementRequest arm_base;
+  arm_base.placed = pipeline::PlacedFrame::ArmBase;
+  const pipeline::PlacementSetup on_arm(arm, tasks, arm_base, options.method);
+  for (const BaseEvaluation& b : on_arm.place(irm, options).bases) {
+    EXPECT_NEAR(b.T_world_base.translation().z(), 0.1, 1e-9);
+  }
+}
+
+// The shared Husky + UR5 (root base_link 0.132 m above base_footprint): its wheels touch the
+// floor in every vertical result.
+TEST(PipelinePlacement, HuskyWheelsTouchTheFloor) {
+  REULEAUX_REQUIRE_SHARED_ROBOTS();
+  pipeline::RobotRequest request;
+  request.urdf = test::shared_robot("husky_ur5/husky_ur5.urdf");
+  request.base_link = "ur5_arm_base_link";
+  request.tip_link = "ur5_arm_tool0";
+  pipeline::ArmOptions o;
+  o.self_collision = false;
+  const auto arm = std::make_shared<const pipeline::Arm>(pipeline::load_robot(request), o);
+  const pipeline::GroundFrame ground = pipeline::ground_frame(arm->robot().model);
+  ASSERT_EQ(ground.link, "base_footprint");
+  EXPECT_NEAR(ground.T_root_ground.translation().z(), -0.13228, 1e-9);
+  const ReachabilityMap irm =
+      invert_map(*pipeline::build_reachability_map(*arm, vertical_build()).map);
+  const std::vector<Pose> tasks = tasks_pointing_down({Vector3(1.0, 0.0, 0.6)});
+  PlacementOptions options;
+  options.method = PlacementMethod::Vertical;
+  options.n_bases = 3;
+  const pipeline::PlacementSetup setup(arm, tasks, {}, options.method);
+  const PlacementResult result = setup.place(irm, options);
+  ASSERT_FALSE(result.bases.empty());
+  for (const BaseEvaluation& b : result.bases) {
+    // The wheels' contact is base_footprint: at the floor (z = 0).
+    EXPECT_NEAR((b.T_world_base * setup.T_placed_ground()).translation().z(), 0.0, 1e-9);
+    EXPECT_NEAR(b.T_world_base.translation().z(), 0.13228, 1e-9);
+  }
 }
 
 }  // namespace

@@ -41,7 +41,7 @@ TEST(PlacementReport, JsonHoldsBasesReachAndSolutions) {
   opt.user_bases = {upright_pose(-0.7, 0.0, 0.0, 0.2)};
   const PlacementResult r = place_base(problem, ReachabilityMap{}, opt);
   const pipeline::PlacementReport report{
-      &r, problem.T_world_tasks, {"near", "far \"x\""}, arm.chain.joint_names()};
+      &r, problem.T_world_tasks, {"near", "far \"x\""}, arm.chain.joint_names(), "base_link", {}};
   std::ostringstream out;
   pipeline::write_placement_json(out, report);
 
@@ -53,6 +53,8 @@ TEST(PlacementReport, JsonHoldsBasesReachAndSolutions) {
   EXPECT_NEAR(b["position"][0].as<double>(), -0.7, 1e-9);
   EXPECT_NEAR(b["yaw_rad"].as<double>(), 0.2, 1e-9);
   EXPECT_TRUE(b["place_base_index"].IsNull());
+  EXPECT_EQ(j["placed_link"].as<std::string>(), "base_link");
+  EXPECT_FALSE(b["ground_pose"]);  // not given
   EXPECT_EQ(b["tasks"][1]["name"].as<std::string>(), "far \"x\"");
   EXPECT_FALSE(b["tasks"][1]["reached"].as<bool>());
   const YAML::Node sols = b["tasks"][0]["solutions"];
@@ -93,7 +95,8 @@ TEST(PlacementReport, TiltedBasesShowTheirWholeOrientation) {
   opt.user_bases = {upright_pose(-0.7, 0.0, 0.0, 0.2), tilted};
   const PlacementResult r = place_base(problem, ReachabilityMap{}, opt);
   ASSERT_EQ(r.bases.size(), 2U);
-  const pipeline::PlacementReport report{&r, problem.T_world_tasks, {"t"}, arm.chain.joint_names()};
+  const pipeline::PlacementReport report{
+      &r, problem.T_world_tasks, {"t"}, arm.chain.joint_names(), "base_link", Pose::Identity()};
   std::ostringstream out;
   pipeline::write_placement_json(out, report);
   const YAML::Node j = YAML::Load(out.str());
@@ -108,6 +111,12 @@ TEST(PlacementReport, TiltedBasesShowTheirWholeOrientation) {
     const int rank = j["bases"][i]["rank"].as<int>();
     const Pose& given = r.bases[static_cast<std::size_t>(rank - 1)].T_world_base;
     EXPECT_LT((R - given.linear()).norm(), 1e-8) << "base " << i;
+    // The ground frame is the placed link itself here.
+    const YAML::Node ground = j["bases"][i]["ground_pose"]["position"];
+    ASSERT_EQ(ground.size(), 3U);
+    for (std::size_t k = 0; k < 3; ++k) {
+      EXPECT_NEAR(ground[k].as<double>(), given.translation()[static_cast<Eigen::Index>(k)], 1e-9);
+    }
   }
   // The table has roll and pitch columns, with this base's values in degrees.
   const std::string table = pipeline::placement_table(report);

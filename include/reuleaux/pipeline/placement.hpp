@@ -36,6 +36,16 @@ struct PlacementRequest {
   std::optional<Scene> scene;
 };
 
+/// Where a ground robot touches the floor: its REP 120 `base_footprint` link when it has one,
+/// else its root link.
+struct GroundFrame {
+  std::string link;                       ///< base_footprint or the root link
+  Pose T_root_ground = Pose::Identity();  ///< the ground frame in the robot's root link
+};
+
+/// The ground frame of `model` (see GroundFrame), with the robot in its default configuration.
+[[nodiscard]] GroundFrame ground_frame(const RobotModel& model);
+
 /// The arm, the tasks and the validators of a placement problem, owned together.
 class PlacementSetup {
  public:
@@ -55,11 +65,17 @@ class PlacementSetup {
   [[nodiscard]] const Pose& T_placed_chainbase() const noexcept {
     return problem_.T_base_chainbase;
   }
+  /// The link whose pose a base gives: the robot's root link or the chain's base link.
+  [[nodiscard]] const std::string& placed_link() const noexcept { return placed_link_; }
+  /// The ground frame in the placed link: for the vertical method with the robot's root placed,
+  /// bases are put where this frame stands on the floor (PlacementOptions::floor_z_m).
+  [[nodiscard]] const Pose& T_placed_ground() const noexcept { return T_placed_ground_; }
   /// What is and is not checked, for people.
   [[nodiscard]] const std::vector<std::string>& notes() const noexcept { return notes_; }
 
   /// Runs a placement method (place_base) with the inverse map `irm` (unused by the User
-  /// method).
+  /// method). With the robot's root placed, the vertical method stands the robot's ground frame
+  /// on the floor: the root link is then higher by the ground frame's depth below it.
   [[nodiscard]] PlacementResult place(const ReachabilityMap& irm,
                                       const PlacementOptions& options) const;
 
@@ -70,6 +86,9 @@ class PlacementSetup {
   std::vector<std::unique_ptr<PlacementValidator>> validators_;
   PlacementProblem problem_;
   std::vector<std::string> notes_;
+  std::string placed_link_;
+  Pose T_placed_ground_ = Pose::Identity();
+  bool ground_on_floor_ = false;  // the vertical method puts the ground frame on the floor
 };
 
 /// Reads the inverse reachability map in `path`; a forward map is inverted (with a note).

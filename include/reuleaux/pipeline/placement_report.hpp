@@ -5,18 +5,20 @@
 /// Base placement results as JSON (bases, scores, per-task reachability, joint solutions) and
 /// as a table for the terminal.
 ///
-/// JSON layout: {"method", "frame": "world", "union_map": {resolution_m, candidates,
-/// occupied_voxels, kept_voxels, best_voxel_tasks}, "bases_evaluated", "joint_names": [...],
-/// "tasks": [{"name", "position", "orientation_xyzw"}], "bases": [BASE...], "cover": [BASE...],
-/// "uncovered_tasks": [index...]} with BASE = {"rank", "position", "orientation_xyzw",
-/// "yaw_rad", "rpy_rad" (roll, pitch, yaw as URDF's rpy), "score", "reached", "task_count",
-/// "total_solutions", "place_base_index" (null when the base does not come from the union map),
-/// "tasks": [{"task", "name", "reached", "solution_count", "branch_count", "quality", "solutions":
-/// [[q...]...]}]}. Lengths in m, angles in rad, quaternions x y z w.
+/// JSON layout: {"method", "frame": "world", "placed_link" (when known), "union_map":
+/// {resolution_m, candidates, occupied_voxels, kept_voxels, best_voxel_tasks}, "bases_evaluated",
+/// "joint_names": [...], "tasks": [{"name", "position", "orientation_xyzw"}], "bases": [BASE...],
+/// "cover": [BASE...], "uncovered_tasks": [index...]} with BASE = {"rank", "position",
+/// "orientation_xyzw", "yaw_rad", "rpy_rad" (roll, pitch, yaw as URDF's rpy), "ground_pose"
+/// ({"position", "orientation_xyzw"} of the robot's ground frame, when known), "score", "reached",
+/// "task_count", "total_solutions", "place_base_index" (null when the base does not come from the
+/// union map), "tasks": [{"task", "name", "reached", "solution_count", "branch_count", "quality",
+/// "solutions": [[q...]...]}]}. Lengths in m, angles in rad, quaternions x y z w.
 
 #include "reuleaux/analysis/base_placement.hpp"
 
 #include <filesystem>
+#include <optional>
 #include <ostream>
 #include <string>
 #include <vector>
@@ -29,6 +31,10 @@ struct PlacementReport {
   std::vector<Pose> T_world_tasks;
   std::vector<std::string> task_names;   ///< one per task
   std::vector<std::string> joint_names;  ///< the chain's
+  std::string placed_link;               ///< whose pose a base gives; empty: not said
+  /// The robot's ground frame in the placed link (PlacementSetup::T_placed_ground); when given,
+  /// every base also gives the ground frame's pose.
+  std::optional<Pose> T_placed_ground;
 };
 
 /// Writes the report as JSON to `out`.
