@@ -1,18 +1,22 @@
 // SPDX-License-Identifier: BSD-3-Clause
 // reuleaux ik: every IK solution of one tool pose (a debugging aid).
 
+#include "reuleaux/core/parallel.hpp"
 #include "reuleaux/pipeline/arm.hpp"
 #include "reuleaux/robot/kinematics.hpp"
 
+#include "batch.hpp"
 #include "commands.hpp"
 #include "format.hpp"
 #include "json.hpp"
 #include "option_checks.hpp"
 #include "options.hpp"
 
+#include <atomic>
 #include <cstdio>
 #include <iostream>
 #include <memory>
+#include <vector>
 
 namespace reuleaux::cli {
 namespace {
@@ -20,19 +24,79 @@ namespace {
 struct IkArgs {
   RobotArgs robot;
   std::vector<double> pose;  ///< x y z qx qy qz qw
+  BatchArgs batch;           ///< --poses instead of --pose
   std::string solver = "auto";
   std::size_t max_solutions = 16;
   bool json = false;
 };
 
-int run_ik(const IkArgs& args) {
-  const Pose target = pose_option(args.pose, "--pose");
+std::shared_ptr<const pipeline::Arm> ik_arm(const IkArgs& args) {
   pipeline::ArmOptions options;
   options.ik = args.solver;
   options.self_collision = false;
   options.ik_options.numeric.max_solutions = args.max_solutions;  // a numeric search stops here
-  const auto arm = pipeline::make_arm(robot_request(args.robot), options);
+  auto arm = pipeline::make_arm(robot_request(args.robot), options);
   print_warnings(arm->robot().warnings);
+  return arm;
+}
+
+// Every pose of --poses: solved or not, how many solutions, the first one and its FK error.
+int run_ik_batch(const IkArgs& args) {
+  const PoseBatch input = read_pose_batch(args.batch.poses);
+  const auto arm = ik_arm(args);
+  const KinematicChain& chain = arm->chain();
+  const IkSolver& solver = arm->solver();
+  AnswerTable table;
+  table.columns = {"index", "name", "solved", "solutions", "status"};
+  for (const std::string& joint : chain.joint_names()) {
+    table.columns.push_back("q_" + joint);
+  }
+  table.columns.emplace_back("fk_error_m");
+  table.rows.resize(input.poses.size());
+  const ParallelOptions parallel{.threads = args.batch.threads, .chunk = 16};
+  struct Workspace {
+    std::unique_ptr<IkWorkspace> ik;
+    std::unique_ptr<KinematicsWorkspace> fk;
+    IkResult result;
+  };
+  std::vector<Workspace> workspaces(parallel_worker_count(input.poses.size(), parallel));
+  std::atomic<std::size_t> solved{0};
+  parallel_for(input.poses.size(), parallel, [&](std::size_t worker, std::size_t i) {
+    Workspace& w = workspaces[worker];
+    if (!w.ik) {
+      w.ik = solver.make_workspace();
+      w.fk = std::make_unique<KinematicsWorkspace>(chain);
+    }
+    solver.solve(input.poses[i], *w.ik, w.result);
+    std::vector<Json>& row = table.rows[i];
+    row = {Json(i), Json(input.names[i]), Json(w.result.count > 0), Json(w.result.count),
+           Json(std::string(to_string(w.result.status)))};
+    if (w.result.count > 0) {
+      const JointVector q = w.result.solution(0);
+      for (Eigen::Index k = 0; k < q.size(); ++k) {
+        row.emplace_back(q[k]);
+      }
+      const Pose T = forward_kinematics(chain, q, *w.fk);
+      row.emplace_back((T.translation() - input.poses[i].translation()).norm());
+      solved.fetch_add(1, std::memory_order_relaxed);
+    } else {
+      row.resize(table.columns.size(), Json(nullptr));
+    }
+  });
+  write_answers(table, args.batch.output);
+  if (!args.batch.output.empty()) {
+    std::cout << "wrote " << args.batch.output << ": " << count(input.poses.size(), "pose") << ", "
+              << solved.load() << " solved (IK " << solver.name() << ", no collision check)\n";
+  }
+  return kExitOk;
+}
+
+int run_ik(const IkArgs& args) {
+  if (start_batch(args.batch, args.pose, "ik", {args.robot.urdf})) {
+    return run_ik_batch(args);
+  }
+  const Pose target = pose_option(args.pose, "--pose");
+  const auto arm = ik_arm(args);
   const KinematicChain& chain = arm->chain();
   const IkSolver& solver = arm->solver();
   const std::unique_ptr<IkWorkspace> ws = solver.make_workspace();
@@ -98,10 +162,11 @@ void add_ik_command(CLI::App& app, Action& run) {
   CLI::App* sub =
       app.add_subcommand("ik", "Print every IK solution of a tool pose (exit 2: no solution)");
   add_robot_options(*sub, args->robot, RobotPositional::Allowed);
-  sub->add_option("--pose", args->pose,
-                  "Tool pose in the chain's base frame: x y z qx qy qz qw (m, unit quaternion)")
-      ->expected(7)
-      ->required();
+  CLI::Option* pose =
+      sub->add_option("--pose", args->pose,
+                      "Tool pose in the chain's base frame: x y z qx qy qz qw (m, unit quaternion)")
+          ->expected(7);
+  add_batch_options(*sub, args->batch, pose);
   sub->add_option("--ik", args->solver, "IK solver: auto, ur, opw, numeric or ikfast:LIBRARY");
   sub->add_option("--max-solutions", args->max_solutions,
                   "Distinct solutions a numeric search looks for before it stops")

@@ -3,12 +3,15 @@
 
 #include "reuleaux/pipeline/map_query.hpp"
 
+#include "reuleaux/core/parallel.hpp"
 #include "reuleaux/io/map_file.hpp"
 
+#include "batch.hpp"
 #include "format.hpp"
 #include "json.hpp"
 #include "map_commands.hpp"
 #include "map_options.hpp"
+#include "option_checks.hpp"
 
 #include <iostream>
 #include <memory>
@@ -21,6 +24,7 @@ namespace {
 struct QueryArgs {
   std::string file;
   std::vector<double> pose;  ///< x y z qx qy qz qw
+  BatchArgs batch;           ///< --poses instead of --pose
   RobotArgs robot;           ///< optional: for the exact answer
   SolverArgs solver;
   bool json = false;
@@ -86,7 +90,61 @@ void print_estimate(const ReachabilityMap& map, const MapEstimate& e) {
   std::cout << "  prediction:   " << (e.predicted_reachable ? "reachable" : "unreachable") << '\n';
 }
 
+Json optional_number(bool has, double v) { return has ? Json(v) : Json(nullptr); }
+
+// Every pose of --poses: the map's estimate and, with a robot, the exact answer; in input order.
+int run_query_batch(const QueryArgs& args) {
+  const PoseBatch input = read_pose_batch(args.batch.poses);
+  const pipeline::MapQuery query(std::make_shared<const ReachabilityMap>(io::load_map(args.file)));
+  std::shared_ptr<const pipeline::Arm> arm;
+  if (!args.robot.urdf.empty()) {
+    std::vector<std::string> notes;
+    arm = pipeline::make_arm_for_map(robot_request(args.robot), query.map().metadata,
+                                     arm_options(args.solver), notes);
+    print_warnings(arm->robot().warnings);
+    print_warnings(notes);
+  }
+  AnswerTable table;
+  table.columns = {"index", "name", "reachable", "d", "sphere", "nearest_sample_angle_rad"};
+  if (arm) {
+    table.columns.insert(table.columns.end(), {"exact_reachable", "solutions", "status"});
+  }
+  table.rows.resize(input.poses.size());
+  std::vector<unsigned char> reachable(input.poses.size(), 0);
+  parallel_for(input.poses.size(), ParallelOptions{.threads = args.batch.threads, .chunk = 16},
+               [&](std::size_t /*worker*/, std::size_t i) {
+                 const MapEstimate e = query.estimate(input.poses[i]);
+                 std::vector<Json>& row = table.rows[i];
+                 row = {Json(i),
+                        Json(input.names[i]),
+                        Json(e.predicted_reachable),
+                        optional_number(e.sphere.has_value(), e.reachability_index),
+                        e.sphere ? Json(*e.sphere) : Json(nullptr),
+                        optional_number(e.nearest_sample.has_value(), e.nearest_angle_rad)};
+                 reachable[i] = e.predicted_reachable ? 1 : 0;
+                 if (arm) {
+                   const pipeline::ExactAnswer exact = pipeline::solve_exact(*arm, input.poses[i]);
+                   row.insert(row.end(), {Json(exact.solutions > 0), Json(exact.solutions),
+                                          Json(std::string(to_string(exact.status)))});
+                   reachable[i] = exact.solutions > 0 ? 1 : 0;
+                 }
+               });
+  write_answers(table, args.batch.output);
+  std::size_t yes = 0;
+  for (const unsigned char r : reachable) {
+    yes += r;
+  }
+  if (!args.batch.output.empty()) {
+    std::cout << "wrote " << args.batch.output << ": " << count(input.poses.size(), "pose") << ", "
+              << yes << " reachable (" << (arm ? "exact IK" : "the map's estimate") << ")\n";
+  }
+  return kExitOk;
+}
+
 int run_query(const QueryArgs& args) {
+  if (start_batch(args.batch, args.pose, "map query", {args.file, args.robot.urdf})) {
+    return run_query_batch(args);
+  }
   const Pose T = pose_option(args.pose, "--pose");
   const pipeline::MapQuery query(std::make_shared<const ReachabilityMap>(io::load_map(args.file)));
   const ReachabilityMap& map = query.map();
@@ -151,9 +209,10 @@ void add_map_query(CLI::App& map, Action& run) {
       "The map's estimate for a tool pose, and the exact IK answer with --robot (exit 2: not "
       "reachable, by the exact answer when there is one)");
   sub->add_option("file", args->file, "Map file (HDF5)")->required();
-  sub->add_option("--pose", args->pose, "Tool pose in the base frame: x y z qx qy qz qw (m)")
-      ->expected(7)
-      ->required();
+  CLI::Option* pose =
+      sub->add_option("--pose", args->pose, "Tool pose in the base frame: x y z qx qy qz qw (m)")
+          ->expected(7);
+  add_batch_options(*sub, args->batch, pose);
   add_robot_options(*sub, args->robot, RobotPositional::NotAllowed, false);
   add_solver_options(*sub, args->solver);
   sub->add_flag("--json", args->json, "Print JSON (schema in docs/json.md)");

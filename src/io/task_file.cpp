@@ -326,6 +326,32 @@ std::vector<std::string> split(std::string_view line) {
   }
 }
 
+// Cells separated by commas and/or white space (a headerless pose list).
+std::vector<std::string> split_words(std::string_view line) {
+  std::vector<std::string> out;
+  std::string word;
+  for (const char c : line) {
+    if (c == ',' || c == ' ' || c == '\t' || c == '\r') {
+      if (!word.empty()) {
+        out.push_back(std::move(word));
+        word.clear();
+      }
+    } else {
+      word.push_back(c);
+    }
+  }
+  if (!word.empty()) {
+    out.push_back(std::move(word));
+  }
+  return out;
+}
+
+// A first line of numbers only: the file has no header.
+bool all_numbers(const std::vector<std::string>& cells) {
+  return std::all_of(cells.begin(), cells.end(),
+                     [](const std::string& c) { return parse_double(c).has_value(); });
+}
+
 std::string lower(std::string s) {
   std::transform(s.begin(), s.end(), s.begin(),
                  [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
@@ -396,14 +422,22 @@ TaskSet parse_task_csv(std::string_view text, std::string_view source, const Tas
   };
   int cx = -1, cy = -1, cz = -1, cqx = -1, cqy = -1, cqz = -1, cqw = -1, cr = -1, cp = -1,
       cyaw = -1, cname = -1, cframe = -1;
+  bool headerless = false;
   while (std::getline(in, line)) {
     ++line_no;
     const std::string t = trim(line);
     if (t.empty() || t.front() == '#') {
       continue;
     }
-    const std::vector<std::string> cells = split(t);
-    if (header.empty()) {
+    std::vector<std::string> cells = headerless ? split_words(t) : split(t);
+    if (header.empty() && all_numbers(split_words(t))) {
+      // No header: every line is one pose, x y z qx qy qz qw.
+      headerless = true;
+      cells = split_words(t);
+      header = {"x", "y", "z", "qx", "qy", "qz", "qw"};
+      header_line = line_no;
+      cx = 0, cy = 1, cz = 2, cqx = 3, cqy = 4, cqz = 5, cqw = 6;
+    } else if (header.empty()) {
       for (const std::string& c : cells) {
         header.push_back(lower(c));
       }
@@ -430,9 +464,11 @@ TaskSet parse_task_csv(std::string_view text, std::string_view source, const Tas
       throw Error(w("more than " + std::to_string(options.max_tasks) + " tasks, the limit"));
     }
     if (cells.size() != header.size()) {
-      throw Error(w("expected " + std::to_string(header.size()) +
-                    " values (as the header on line " + std::to_string(header_line) + "), got " +
-                    std::to_string(cells.size())));
+      throw Error(
+          w("expected " + std::to_string(header.size()) +
+            (headerless ? std::string(" values (x y z qx qy qz qw)")
+                        : " values (as the header on line " + std::to_string(header_line) + ")") +
+            ", got " + std::to_string(cells.size())));
     }
     const std::string name =
         cname >= 0 ? cells[static_cast<std::size_t>(cname)] : "task" + std::to_string(index);
@@ -480,14 +516,14 @@ TaskSet load_task_file(const std::filesystem::path& file, const TaskFrames& fram
   std::ostringstream text;
   text << in.rdbuf();
   const std::string ext = lower(file.extension().string());
-  if (ext == ".csv") {
+  if (ext == ".csv" || ext == ".txt" || ext.empty()) {
     return parse_task_csv(text.str(), file.string(), frames, options);
   }
   if (ext == ".yaml" || ext == ".yml" || ext == ".json") {
     return parse_task_yaml(text.str(), file.string(), frames, options);
   }
   throw Error(file.string() + ": unknown task file type '" + ext +
-              "' (expected .yaml, .yml, .json or .csv)");
+              "' (expected .yaml, .yml, .json, .csv or .txt)");
 }
 
 }  // namespace reuleaux::io

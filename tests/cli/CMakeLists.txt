@@ -131,6 +131,15 @@ reuleaux_map_test(map_query_inside ARGS map query ${TEST_MAP} --pose 0.45 0 0 0 
                   PASS "D: +100%.*prediction: +reachable")
 reuleaux_map_test(map_query_outside ARGS map query ${TEST_MAP} --pose 2 0 0 0 0 0 1
                   EXIT 2 PASS "prediction: +unreachable")
+add_test(NAME cli.batch_queries
+         COMMAND ${CMAKE_COMMAND} "-DEXE=$<TARGET_FILE:reuleaux_cli>" -DMAP=${TEST_MAP}
+                 -DURDF=${PROJECT_SOURCE_DIR}/data/robots/ur5_like/ur5_like.urdf -DTIP=tool0
+                 -DDIR=${MAP_DIR}/batch -P ${CMAKE_CURRENT_SOURCE_DIR}/batch_queries.cmake)
+set_tests_properties(cli.batch_queries PROPERTIES FIXTURES_REQUIRED test_map)
+reuleaux_map_test(map_query_needs_a_pose ARGS map query ${TEST_MAP}
+                  FAIL "needs --pose x y z qx qy qz qw or --poses FILE")
+reuleaux_map_test(map_query_bad_poses ARGS map query ${TEST_MAP} --poses
+                  ${CLI_TEST_DATA}/bad/task_hex.csv FAIL "column 'x': '0x1p3' is not a number")
 reuleaux_map_test(map_info_junk ARGS map info ${MAP_DIR}/junk.h5 FAIL "junk.h5: not an HDF5 file")
 reuleaux_map_test(map_info_missing ARGS map info ${MAP_DIR}/missing.h5
                   FAIL "missing.h5: file does not exist")

@@ -174,12 +174,40 @@ TEST(TaskFile, LoadsByExtension) {
   const std::filesystem::path good = dir / "reuleaux_tasks.json";
   std::ofstream(good) << R"([{"position": [1, 2, 3], "orientation": [0, 0, 0, 1]}])";
   EXPECT_EQ(io::load_task_file(good, io::world_frames()).T_world_task.size(), 1U);
-  const std::filesystem::path bad = dir / "reuleaux_tasks.txt";
+  const std::filesystem::path bad = dir / "reuleaux_tasks.xml";
   std::ofstream(bad) << "x";
   EXPECT_THAT([&] { (void)io::load_task_file(bad, io::world_frames()); },
-              ThrowsMessage<Error>(HasSubstr("unknown task file type '.txt'")));
+              ThrowsMessage<Error>(HasSubstr("unknown task file type '.xml'")));
   EXPECT_THAT([&] { (void)io::load_task_file(dir / "missing.yaml", io::world_frames()); },
               ThrowsMessage<Error>(HasSubstr("missing.yaml: task file does not exist")));
+}
+
+// One pose per line, no header: x y z qx qy qz qw, by commas or spaces, in .txt or .csv.
+TEST(TaskFile, PoseListsWithoutHeaderAreRead) {
+  const std::filesystem::path dir = ::testing::TempDir();
+  const std::filesystem::path txt = dir / "reuleaux_poses.txt";
+  std::ofstream(txt) << "# x y z qx qy qz qw\n0.5 0.1 .3 0 0 0 1\n\n-1,2, 3e-1, 1,0,0,0\n";
+  const io::TaskSet set = io::load_task_file(txt, io::world_frames());
+  ASSERT_EQ(set.T_world_task.size(), 2U);
+  EXPECT_TRUE(set.T_world_task[0].translation().isApprox(Vector3(0.5, 0.1, 0.3)));
+  EXPECT_TRUE(set.T_world_task[0].linear().isIdentity(1e-12));
+  EXPECT_TRUE(set.T_world_task[1].translation().isApprox(Vector3(-1.0, 2.0, 0.3)));
+  EXPECT_TRUE(set.T_world_task[1].linear().isApprox(
+      Eigen::Matrix3d(Eigen::AngleAxisd(3.14159265358979323846, Vector3::UnitX()))));
+  EXPECT_EQ(set.names[1], "task1");
+  EXPECT_THAT(
+      [&] {
+        (void)io::parse_task_csv("1 2 3 0 0 0 1\n1 2 3 0 0 1\n", "p.csv", io::world_frames());
+      },
+      ThrowsMessage<Error>(HasSubstr("p.csv: line 2: task 1: expected 7 values (x y z qx "
+                                     "qy qz qw), got 6")));
+  EXPECT_THAT([&] { (void)io::parse_task_csv("1 2 3 0 0 0 2\n", "p.csv", io::world_frames()); },
+              ThrowsMessage<Error>(HasSubstr("has norm 2")));
+  EXPECT_THAT(
+      [&] {
+        (void)io::parse_task_csv("1 2 3 0 0 0 1\n1 2 x 0 0 0 1\n", "p.csv", io::world_frames());
+      },
+      ThrowsMessage<Error>(HasSubstr("column 'z': 'x' is not a number")));
 }
 
 TEST(TaskFile, DecimalsWithALeadingDotAreReadAsWritten) {

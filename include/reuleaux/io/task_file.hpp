@@ -24,8 +24,10 @@
 ///
 /// A file may also be a bare list of tasks. CSV: a header naming the columns x, y, z and
 /// either qx, qy, qz, qw or roll, pitch, yaw, optionally name and frame; '#' starts a comment
-/// line. A quaternion must have unit norm within 1e-3 (it is then normalised). Every error
-/// throws reuleaux::Error naming the file, the line, the item and the value.
+/// line. Without a header (a first line of numbers only; also in .txt files), every line is one
+/// pose `x y z qx qy qz qw`, separated by commas or spaces. A quaternion must have unit norm within
+/// 1e-3 (it is then normalised). Every error throws reuleaux::Error naming the file, the line, the
+/// item and the value.
 
 #include "reuleaux/core/types.hpp"
 #include "reuleaux/robot/robot_model.hpp"
@@ -64,7 +66,8 @@ struct TaskSet {
   std::vector<std::string> names;
 };
 
-/// Reads a task file; the format comes from the extension (.yaml, .yml, .json, .csv).
+/// Reads a task file; the format comes from the extension (.yaml, .yml, .json; .csv, .txt or
+/// none: CSV).
 /// Throws reuleaux::Error when the file is missing, malformed, empty of tasks, or a task has a
 /// non-finite value, a non-unit quaternion or an unknown frame.
 [[nodiscard]] TaskSet load_task_file(const std::filesystem::path& file, const TaskFrames& frames,
