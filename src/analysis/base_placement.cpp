@@ -83,6 +83,17 @@ double circular_mean_yaw(const UnionVoxel& voxel) {
 }
 
 // The method's pool of evaluated bases, best first, one per union-map voxel (or per user base).
+// How far (rad, in [0, pi]) the heading of a base (its x axis about the world z axis) turns
+// away from the direction to `target`: ties between bases are broken toward facing the tasks.
+double heading_off(const Pose& T_world_base, const Vector3& target) {
+  const Vector3 d = target - T_world_base.translation();
+  if (d.head<2>().norm() < 1e-9) {
+    return 0.0;
+  }
+  const double off = std::atan2(d.y(), d.x()) - yaw_of(T_world_base.linear());
+  return std::abs(std::remainder(off, 2.0 * std::numbers::pi));
+}
+
 std::vector<BaseEvaluation> search(const PlacementProblem& problem, const ReachabilityMap& irm,
                                    Search& s, UnionMapSummary* summary) {
   const PlacementOptions& opt = *s.options;
@@ -176,9 +187,18 @@ std::vector<BaseEvaluation> search(const PlacementProblem& problem, const Reacha
     std::vector<BaseEvaluation> all = evaluate_all(problem, bases, s);
     pool.resize(um.voxels.size());
     std::vector<bool> filled(um.voxels.size(), false);
+    Vector3 centroid = Vector3::Zero();
+    for (const Pose& T : problem.T_world_tasks) {
+      centroid += T.translation() / static_cast<double>(problem.T_world_tasks.size());
+    }
+    const auto kind = s.evaluation.kind;
     for (std::size_t i = 0; i < all.size(); ++i) {
       const std::size_t v = group[i];
-      if (!filled[v] || better_base(all[i], pool[v], s.evaluation.kind)) {
+      const bool tie =
+          filled[v] && !better_base(all[i], pool[v], kind) && !better_base(pool[v], all[i], kind);
+      if (!filled[v] || better_base(all[i], pool[v], kind) ||
+          (tie && heading_off(all[i].T_world_base, centroid) <
+                      heading_off(pool[v].T_world_base, centroid) - 1e-9)) {
         pool[v] = std::move(all[i]);
         pool[v].place_base_index = um.voxels[v].place_base_index;
         filled[v] = true;

@@ -8,6 +8,7 @@
 #include "reuleaux/core/inverse_reachability.hpp"
 #include "reuleaux/core/map_build.hpp"
 #include "reuleaux/core/map_lookup.hpp"
+#include "reuleaux/core/union_map.hpp"
 #include "reuleaux/io/map_file.hpp"
 #include "reuleaux/io/urdf_loader.hpp"
 #include "reuleaux/pipeline/arm.hpp"
@@ -23,6 +24,7 @@
 #include <gtest/gtest.h>
 
 #include <atomic>
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <initializer_list>
@@ -354,6 +356,35 @@ TEST(PipelinePlacement, VerticalStandsTheRobotOnItsFootprint) {
   const pipeline::PlacementSetup on_arm(arm, tasks, arm_base, options.method);
   for (const BaseEvaluation& b : on_arm.place(irm, options).bases) {
     EXPECT_NEAR(b.T_world_base.translation().z(), 0.1, 1e-9);
+  }
+}
+
+// The UR5-like arm turns fully about its first joint, so every heading of an upright base on the
+// same spot reaches the same: the tie is broken toward facing the tasks.
+TEST(PipelinePlacement, VerticalTiesFaceTheTasks) {
+  pipeline::ArmOptions o;
+  o.self_collision = false;
+  const auto arm = std::make_shared<const pipeline::Arm>(pipeline::load_robot(ur5_like()), o);
+  const ReachabilityMap irm =
+      invert_map(*pipeline::build_reachability_map(*arm, vertical_build()).map);
+  const std::vector<Pose> tasks =
+      tasks_pointing_down({Vector3(0.6, 0.2, 0.3), Vector3(0.7, 0.0, 0.3)});
+  PlacementOptions options;
+  options.method = PlacementMethod::Vertical;
+  options.n_bases = 5;
+  options.refine = false;
+  const pipeline::PlacementSetup setup(arm, tasks, {}, options.method);
+  const PlacementResult result = setup.place(irm, options);
+  ASSERT_FALSE(result.bases.empty());
+  const Vector3 centroid(0.65, 0.1, 0.3);
+  const double step = 2.0 * 3.14159265358979 / static_cast<double>(options.yaw_samples);
+  for (const BaseEvaluation& b : result.bases) {
+    const Vector3 d = centroid - b.T_world_base.translation();
+    const double off = std::remainder(std::atan2(d.y(), d.x()) - yaw_of(b.T_world_base.linear()),
+                                      2.0 * 3.14159265358979);
+    EXPECT_LE(std::abs(off), 0.5 * step + 1e-9)
+        << "base at " << b.T_world_base.translation().transpose() << " faces "
+        << yaw_of(b.T_world_base.linear()) << " rad";
   }
 }
 
