@@ -225,6 +225,9 @@ if(REULEAUX_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)
 endif()
+# ---- Python module (import reuleaux; python/, REULEAUX_BUILD_PYTHON) ----
+add_subdirectory(python)
+# ---- end of the Python module ----
 if(REULEAUX_BUILD_EXAMPLES)
   add_subdirectory(examples)
 endif()

@@ -14,6 +14,7 @@ packages=(
   libgtest-dev libgmock-dev libbenchmark-dev liborocos-kdl-dev
   libcairo2-dev fonts-dejavu-core
   libcpp-httplib-dev nlohmann-json3-dev
+  pybind11-dev python3-dev python3-numpy python3-pytest python3-matplotlib
   clang libclang-rt-14-dev
 )
 # The web viewer's bundler and browser tests: node and npm (any install of them will do, e.g.
