@@ -72,4 +72,14 @@ if(REULEAUX_BUILD_TESTS)
     set_tests_properties(python.${name} PROPERTIES ENVIRONMENT
       "PYTHONPATH=${REULEAUX_PYTHON_BUILD_DIR};PYTHONDONTWRITEBYTECODE=1;REULEAUX_CLI=$<TARGET_FILE:reuleaux_cli>;REULEAUX_SHARED_DIR=${REULEAUX_SHARED_DIR};REULEAUX_DATA_DIR=${PROJECT_SOURCE_DIR}/data;REULEAUX_TEST_DATA_DIR=${PROJECT_SOURCE_DIR}/tests/data")
   endforeach()
+  # The example script draws its figure from a coarse map of the shared UR5.
+  if(EXISTS ${REULEAUX_SHARED_DIR}/robots/ur5/ur5.urdf)
+    add_test(NAME python.example_map_and_placement
+             COMMAND ${Python_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/examples/map_and_placement.py
+                     ${REULEAUX_SHARED_DIR}/robots/ur5/ur5.urdf --base base_link --tip tool0
+                     --resolution 0.25 -o ${CMAKE_CURRENT_BINARY_DIR}/map_and_placement.png)
+    set_tests_properties(python.example_map_and_placement PROPERTIES
+      ENVIRONMENT "PYTHONPATH=${REULEAUX_PYTHON_BUILD_DIR};PYTHONDONTWRITEBYTECODE=1"
+      PASS_REGULAR_EXPRESSION "wrote .*map_and_placement.png")
+  endif()
 endif()

@@ -23,7 +23,7 @@ import reuleaux  # noqa: E402
 
 # red < 20 <= yellow < 40 <= green < 60 <= sky blue < 80 <= blue
 CLASSES = ListedColormap(["#d62728", "#f2c200", "#2ca02c", "#56b4e9", "#1f3fbf"])
-CLASS_NORM = BoundaryNorm([0, 20, 40, 60, 80, 1000], CLASSES.N)
+CLASS_NORM = BoundaryNorm([0, 20, 40, 60, 80, 100], CLASSES.N, clip=True)
 
 
 def main():
@@ -42,7 +42,8 @@ def main():
     else:
         fmap = reuleaux.build_map(
             arm, resolution=args.resolution,
-            progress=lambda p: print(f"\r{p.voxels_done}/{p.voxels_total} voxels", end=""))
+            progress=lambda p: print(f"\r{p.voxels_done}/{p.voxels_total} voxels", end="",
+                                     flush=True))
         print()
 
     # Three tool poses pointing down, 0.6 m in front of the world origin.
@@ -72,12 +73,14 @@ def main():
         yaw = np.arctan2(base.pose[1, 0], base.pose[0, 0])
         ax_top.arrow(x, y, 0.1 * np.cos(yaw), 0.1 * np.sin(yaw), width=0.01,
                      color=plt.cm.viridis(rank / (len(result.bases) + 1)))
-        ax_top.annotate(f"{rank}: {base.reached}/{len(tasks)} tasks, score {base.score:.0f}",
-                        (x, y), textcoords="offset points", xytext=(6, 6))
+        ax_top.annotate(str(rank), (x, y), textcoords="offset points", xytext=(4, -12))
+        print(f"base {rank}: ({x:.3f}, {y:.3f}) m, yaw {np.degrees(yaw):.1f} deg, "
+              f"{base.reached}/{len(tasks)} tasks, score {base.score:.1f}")
     ax_top.set_aspect("equal")
-    ax_top.set(title="base placement, top view (arrows: base x axis)", xlabel="x (m)",
+    ax_top.margins(0.25)
+    ax_top.set(title="base placement, top view (arrows: base x axis, by rank)", xlabel="x (m)",
                ylabel="y (m)")
-    ax_top.legend(loc="lower right")
+    ax_top.legend(loc="best")
     fig.tight_layout()
     fig.savefig(args.output, dpi=110)
     print(f"wrote {args.output}")
