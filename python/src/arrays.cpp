@@ -19,8 +19,6 @@ std::string shape_text(const py::array& a) {
 }
 
 /// `value` as a C-contiguous float64 array; refuses anything but booleans and real numbers.
-using RealArray = py::array_t<double, py::array::c_style | py::array::forcecast>;
-
 RealArray real_array(const py::handle& value, const std::string& name) {
   py::array a;
   try {
@@ -56,7 +54,7 @@ JointBatch joint_batch(const py::handle& value, std::size_t dof, const std::stri
                      std::to_string(dof) + ") for a chain of " + std::to_string(dof) +
                      " joints, got " + shape_text(a));
   }
-  batch.values.assign(a.data(), a.data() + batch.count * dof);
+  batch.array = a;
   return batch;
 }
 

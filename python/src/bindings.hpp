@@ -47,11 +47,18 @@ struct PyMap {
   std::shared_ptr<const ReachabilityMap> map;
 };
 
-/// Joint vectors of a chain of `dof` joints: one (dof,) or many (N, dof).
+/// A C-contiguous float64 array (converted from other real dtypes when needed).
+using RealArray = py::array_t<double, py::array::c_style | py::array::forcecast>;
+
+/// Joint vectors of a chain of `dof` joints: one (dof,) or many (N, dof), read in place. The
+/// array is kept, so the values can be read with the GIL released.
 struct JointBatch {
-  std::vector<double> values;  ///< row-major, dof per configuration
+  RealArray array;
   std::size_t count = 0;
   bool single = false;  ///< the argument was one vector
+
+  /// Row-major values, dof per configuration.
+  [[nodiscard]] const double* values() const { return array.data(); }
 };
 
 /// Poses: one (4, 4) or many (N, 4, 4).

@@ -58,14 +58,15 @@ PYBIND11_MODULE(_reuleaux, m) {
         if (!p.single || !q.single) {
           throw ArrayError("pose: expected one position (3,) and one quaternion (4,)");
         }
-        const Eigen::Quaterniond quat(q.values[3], q.values[0], q.values[1], q.values[2]);
+        const double* v = q.values();
+        const Eigen::Quaterniond quat(v[3], v[0], v[1], v[2]);
         if (!std::isfinite(quat.norm()) || std::abs(quat.norm() - 1.0) > 1e-3) {
           throw ArrayError("orientation: quaternion x y z w must have norm 1 (within 1e-3), got " +
                            std::to_string(quat.norm()));
         }
         reuleaux::Pose T = reuleaux::Pose::Identity();
         T.linear() = quat.normalized().toRotationMatrix();
-        T.translation() = reuleaux::Vector3(p.values[0], p.values[1], p.values[2]);
+        T.translation() = reuleaux::Vector3(p.values()[0], p.values()[1], p.values()[2]);
         if (!T.matrix().allFinite()) {
           throw ArrayError("position: has a non-finite value");
         }

@@ -110,7 +110,7 @@ py::object fk(const PyChain& c, const py::handle& q) {
     py::gil_scoped_release release;
     KinematicsWorkspace ws(chain);
     for (std::size_t i = 0; i < batch.count; ++i) {
-      const Eigen::Map<const JointVector> qi(batch.values.data() + i * dof,
+      const Eigen::Map<const JointVector> qi(batch.values() + i * dof,
                                              static_cast<Eigen::Index>(dof));
       Eigen::Map<Eigen::Matrix<double, 4, 4, Eigen::RowMajor>>(data + 16 * i) =
           forward_kinematics(chain, qi, ws).matrix();
@@ -131,7 +131,7 @@ py::object jacobian_of(const PyChain& c, const py::handle& q) {
     KinematicsWorkspace ws(chain);
     Jacobian J(6, static_cast<Eigen::Index>(dof));
     for (std::size_t i = 0; i < batch.count; ++i) {
-      const Eigen::Map<const JointVector> qi(batch.values.data() + i * dof,
+      const Eigen::Map<const JointVector> qi(batch.values() + i * dof,
                                              static_cast<Eigen::Index>(dof));
       static_cast<void>(forward_kinematics(chain, qi, ws));
       jacobian(chain, ws, J);
@@ -193,7 +193,7 @@ py::object in_collision(const PyChain& c, const py::handle& q) {
     py::gil_scoped_release release;
     const std::unique_ptr<ValidityWorkspace> ws = checker->make_workspace();
     for (std::size_t i = 0; i < batch.count; ++i) {
-      const Eigen::Map<const JointVector> qi(batch.values.data() + i * dof,
+      const Eigen::Map<const JointVector> qi(batch.values() + i * dof,
                                              static_cast<Eigen::Index>(dof));
       data[i] = checker->in_collision(qi, *ws);
     }
