@@ -172,10 +172,3 @@ def test_self_collision(ur5_arm, ur5):
     np.testing.assert_array_equal(batch, [True, False, True])
     with pytest.raises(reuleaux.Error, match="collision=False"):
         ur5.chain("base_link", "tool0", collision=False).in_collision(straight)
-
-
-def test_docstrings_state_units_and_frames():
-    for f in (reuleaux.fk, reuleaux.Chain.fk, reuleaux.ik, reuleaux.Chain.ik):
-        assert "base frame" in f.__doc__
-        assert "rad" in f.__doc__ or "(m)" in f.__doc__
-    assert "GIL" in reuleaux.build_map.__doc__

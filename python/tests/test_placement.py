@@ -139,3 +139,15 @@ def test_placement_errors(ur5_arm, files):
         reuleaux.place(ur5_arm, 42, str(files / "tasks.yaml"))
     with pytest.raises(reuleaux.Error, match="missing.yaml"):
         reuleaux.place(ur5_arm, str(files / "inv.h5"), str(files / "missing.yaml"))
+
+
+def test_region_and_yaw_range_equal_the_cli(ur5_urdf, ur5_arm, files):
+    region = [-0.2, 0.3, -0.3, 0.3, -0.2, 0.2]
+    expected = cli_place(ur5_urdf, files, "region", "--method", "pca", "-n", "2", "--region",
+                         *map(str, region), "--yaw-range", "-1", "1")
+    result = reuleaux.place(ur5_arm, str(files / "inv.h5"), str(files / "tasks.yaml"),
+                            method="pca", count=2, region=region, yaw_range=(-1, 1), threads=2)
+    check_same(result, expected)
+    for b in result.bases:
+        x, y, z = b.position
+        assert -0.2 <= x <= 0.3 and -0.3 <= y <= 0.3 and -0.2 <= z <= 0.2
