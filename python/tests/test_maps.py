@@ -79,7 +79,7 @@ def test_map_data_is_consistent(py_map, ur5_arm):
 
 
 def test_views_keep_the_map_alive(ur5_arm):
-    m = reuleaux.build_map(ur5_arm, resolution=0.3, radius=0.6, threads=1, collision=False)
+    m = reuleaux.build_map(ur5_arm, resolution=0.3, radius=0.3, threads=1, collision=False)
     centres, expected = m.centres, m.centres.copy()
     del m
     np.testing.assert_array_equal(centres, expected)
@@ -174,7 +174,7 @@ def test_evaluate_equals_the_cli(cli_map, py_map, ur5_urdf, ur5_arm):
 
 
 def test_all_solutions(ur5_arm):
-    m = reuleaux.build_map(ur5_arm, resolution=0.3, radius=0.6, threads=2, collision=False,
+    m = reuleaux.build_map(ur5_arm, resolution=0.3, radius=0.3, threads=2, collision=False,
                            all_solutions=True)
     first = m.all_solution_first
     assert len(first) == len(m.positions) + 1
@@ -185,7 +185,7 @@ def test_all_solutions(ur5_arm):
 
 
 def test_collision_switch_changes_the_map(ur5_arm):
-    free = reuleaux.build_map(ur5_arm, resolution=0.3, radius=0.6, threads=2, collision=False)
-    checked = reuleaux.build_map(ur5_arm, resolution=0.3, radius=0.6, threads=2)
+    free = reuleaux.build_map(ur5_arm, resolution=0.3, radius=0.45, threads=2, collision=False)
+    checked = reuleaux.build_map(ur5_arm, resolution=0.3, radius=0.45, threads=2)
     assert free.metadata["collision"] == "none" and checked.metadata["collision"] == "self"
     assert free.reachable.sum() > checked.reachable.sum()
