@@ -2,8 +2,11 @@
 // Batches of forward and inverse kinematics in a plain C++ loop, the reference for the same
 // batches through Python (bench/python_batch.py runs both on the same configurations).
 //
-// The configurations come from the raw float64 file named by REULEAUX_BATCH_Q (N x 6, row
-// major) when it is set, else 10,000 seeded uniform ones within the limits (at most +-pi).
+// Robots: the UR5 (closed-form UR solver; its +-2 pi limits give every configuration dozens of
+// equivalents, so its IK batch mostly stores solutions) and the KUKA KR6 R900-2 (OPW solver,
+// up to 8 solutions). The configurations come from the raw float64 file REULEAUX_BATCH_Q + "_" +
+// robot + ".bin" (N x 6, row major) when REULEAUX_BATCH_Q is set, else 10,000 seeded uniform
+// ones within the limits (at most +-pi).
 
 #include "reuleaux/pipeline/arm.hpp"
 #include "reuleaux/robot/kinematics.hpp"
@@ -14,6 +17,7 @@
 #include <filesystem>
 #include <fstream>
 #include <random>
+#include <string>
 #include <vector>
 
 namespace {
@@ -25,9 +29,17 @@ struct Batch {
   std::size_t count = 0;
 };
 
-Batch load_batch() {
+struct Robot {
+  const char* name;
+  const char* file;  ///< below the shared robots folder
+};
+
+const Robot kUr5{"ur5", "ur5/ur5.urdf"};
+const Robot kKr6{"kr6", "kuka_kr6r900_2/kuka_kr6r900_2.urdf"};
+
+Batch load_batch(const Robot& robot) {
   reuleaux::pipeline::RobotRequest request;
-  request.urdf = std::filesystem::path(REULEAUX_SHARED_DIR) / "robots" / "ur5" / "ur5.urdf";
+  request.urdf = std::filesystem::path(REULEAUX_SHARED_DIR) / "robots" / robot.file;
   request.base_link = "base_link";
   request.tip_link = "tool0";
   reuleaux::pipeline::ArmOptions options;
@@ -36,8 +48,8 @@ Batch load_batch() {
   b.arm = reuleaux::pipeline::make_arm(request, options);
   const reuleaux::KinematicChain& chain = b.arm->chain();
   const std::size_t dof = chain.dof();
-  if (const char* file = std::getenv("REULEAUX_BATCH_Q")) {
-    std::ifstream in(file, std::ios::binary);
+  if (const char* prefix = std::getenv("REULEAUX_BATCH_Q")) {
+    std::ifstream in(std::string(prefix) + "_" + robot.name + ".bin", std::ios::binary);
     in.seekg(0, std::ios::end);
     const auto bytes = static_cast<std::size_t>(in.tellg());
     in.seekg(0);
@@ -75,11 +87,11 @@ bool have_shared(benchmark::State& state) {
 }
 
 /// FK of the whole batch into a row-major (N, 4, 4) buffer, as the Python module fills its array.
-void BM_FkBatch(benchmark::State& state) {
+void BM_FkBatch(benchmark::State& state, const Robot& robot) {
   if (!have_shared(state)) {
     return;
   }
-  const Batch b = load_batch();
+  const Batch b = load_batch(robot);
   const reuleaux::KinematicChain& chain = b.arm->chain();
   const auto dof = static_cast<Eigen::Index>(chain.dof());
   std::vector<double> out(16 * b.count);
@@ -98,11 +110,11 @@ void BM_FkBatch(benchmark::State& state) {
 
 /// IK of the whole batch, every solution appended to one buffer, as the Python module stores
 /// them.
-void BM_IkBatch(benchmark::State& state) {
+void BM_IkBatch(benchmark::State& state, const Robot& robot) {
   if (!have_shared(state)) {
     return;
   }
-  const Batch b = load_batch();
+  const Batch b = load_batch(robot);
   const reuleaux::IkSolver& solver = b.arm->solver();
   const std::size_t dof = b.arm->chain().dof();
   std::size_t solutions = 0;
@@ -126,6 +138,8 @@ void BM_IkBatch(benchmark::State& state) {
 
 }  // namespace
 
-BENCHMARK(BM_FkBatch)->Unit(benchmark::kMillisecond);
-BENCHMARK(BM_IkBatch)->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_FkBatch, ur5, kUr5)->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_IkBatch, ur5, kUr5)->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_FkBatch, kr6, kKr6)->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_IkBatch, kr6, kKr6)->Unit(benchmark::kMillisecond);
 BENCHMARK_MAIN();
