@@ -3,7 +3,7 @@
 
 import numpy as np
 import pytest
-from conftest import cli_json, random_configurations, shared_robot
+from conftest import DATA_DIR, cli_json, random_configurations, shared_robot
 
 import reuleaux
 
@@ -172,3 +172,23 @@ def test_self_collision(ur5_arm, ur5):
     np.testing.assert_array_equal(batch, [True, False, True])
     with pytest.raises(reuleaux.Error, match="collision=False"):
         ur5.chain("base_link", "tool0", collision=False).in_collision(straight)
+
+
+def test_prismatic_joint_and_fixed_joint_positions():
+    """The mobile manipulator's torso: a prismatic joint of the chain (m), or a fixed position."""
+    urdf = str(DATA_DIR / "robots" / "mobile_manipulator" / "mobile_manipulator.urdf")
+    robot = reuleaux.Robot.from_urdf(urdf)
+    chain = robot.chain("base_link", "arm_tool0", collision=False)
+    assert chain.dof == 7 and chain.joint_names[0] == "torso_lift_joint"
+    q = random_configurations(chain, 5, seed=9)
+    q[:, 0] = 0.0
+    lifted = chain.fk(q)
+    lifted[:, 2, 3] += 0.25  # the torso lifts along the base's z axis
+    q[:, 0] = 0.25
+    np.testing.assert_allclose(chain.fk(q), lifted, atol=1e-12)
+    held = reuleaux.Robot.from_urdf(urdf, joints={"torso_lift_joint": 0.25}, base="arm_base_link")
+    assert held.chain().dof == 6
+    with pytest.raises(reuleaux.Error, match="'torso_lift_joint' is part of the chain"):
+        held.chain("base_link", "arm_tool0")
+    with pytest.raises(reuleaux.Error, match="nowhere_joint"):
+        reuleaux.Robot.from_urdf(urdf, joints={"nowhere_joint": 0.1})
