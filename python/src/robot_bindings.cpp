@@ -4,6 +4,7 @@
 #include "reuleaux/core/error.hpp"
 #include "reuleaux/io/scene_loader.hpp"
 #include "reuleaux/io/urdf_loader.hpp"
+#include "reuleaux/robot/environment_collision.hpp"
 #include "reuleaux/robot/kinematics.hpp"
 #include "reuleaux/robot/scene.hpp"
 
@@ -204,6 +205,33 @@ py::object in_collision(const PyChain& c, const py::handle& q) {
   return out;
 }
 
+py::object scene_collision(const PyChain& c, const Scene& scene, const py::handle& q,
+                           const py::handle& base) {
+  const CollisionModel* model = c.arm->collision_model();
+  if (model == nullptr) {
+    throw Error("this chain has no collision model (it was made with collision=False)");
+  }
+  const Pose T_world_base = base.is_none() ? Pose::Identity() : single_pose(base, "base");
+  const std::size_t dof = c.arm->chain().dof();
+  const JointBatch batch = joint_batch(q, dof, "q");
+  py::array_t<bool> out(static_cast<py::ssize_t>(batch.count));
+  bool* data = out.mutable_data();
+  {
+    py::gil_scoped_release release;
+    const EnvironmentChecker checker(*model, c.arm->chain(), scene);
+    const std::unique_ptr<ValidityWorkspace> ws = checker.make_workspace();
+    for (std::size_t i = 0; i < batch.count; ++i) {
+      const Eigen::Map<const JointVector> qi(batch.values() + i * dof,
+                                             static_cast<Eigen::Index>(dof));
+      data[i] = checker.in_collision(qi, T_world_base, *ws);
+    }
+  }
+  if (batch.single) {
+    return py::bool_(data[0]);
+  }
+  return out;
+}
+
 std::vector<std::string> link_names(const RobotModel& model) {
   std::vector<std::string> names;
   for (const auto& link : model.links()) {
@@ -355,6 +383,14 @@ void register_robot(py::module_& m) {
            "allowed-collision matrix: adjacent links, the SRDF's pairs or the acm file) collide."
            "\n\nq: (dof,) or (N, dof) joint values (rad or m).\nReturns a bool, or an (N,) bool "
            "array. Raises reuleaux.Error for a chain made with collision=False.")
+      .def("scene_collision", &scene_collision, py::arg("scene"), py::arg("q"),
+           py::arg("base") = py::none(),
+           "Collision with a scene: True where a link of the robot touches one of its objects."
+           "\n\nscene: a Scene (objects in frame 'world', a link of the robot, or the chain's "
+           "base frame when they name none). q: (dof,) or (N, dof) joint values (rad or m). "
+           "base: (4, 4) T_world_base, the chain's base in the world frame (default identity).\n"
+           "Returns a bool, or an (N,) bool array. Raises reuleaux.Error for a chain made with "
+           "collision=False.")
       .def("__repr__", [](const PyChain& c) {
         const KinematicChain& ch = c.arm->chain();
         return "<reuleaux.Chain " + ch.robot_name() + ": " + ch.base_link() + " -> " +

@@ -192,3 +192,25 @@ def test_prismatic_joint_and_fixed_joint_positions():
         held.chain("base_link", "arm_tool0")
     with pytest.raises(reuleaux.Error, match="nowhere_joint"):
         reuleaux.Robot.from_urdf(urdf, joints={"nowhere_joint": 0.1})
+
+
+def test_scene_collision(tmp_path, ur5, ur5_arm):
+    q = np.array([0.3, -1.2, 1.1, -0.4, 1.3, 0.2])
+    x, y, z = ur5_arm.fk(q)[:3, 3]
+    scene_file = tmp_path / "scene.yaml"
+    scene_file.write_text(f"""\
+objects:
+  - name: block
+    type: box
+    size: [0.1, 0.1, 0.1]
+    pose: {{position: [{x}, {y}, {z}]}}
+    frame: world
+""")
+    scene = reuleaux.Scene.load(str(scene_file), ur5)
+    assert ur5_arm.scene_collision(scene, q) is True  # the tool is inside the block
+    far = reuleaux.pose_rpy(3.0, 0.0, 0.0)
+    assert ur5_arm.scene_collision(scene, q, base=far) is False  # the robot moved away
+    tucked = [0.0, -1.57, 0.0, -1.57, 0.0, 0.0]
+    np.testing.assert_array_equal(ur5_arm.scene_collision(scene, [q, tucked]), [True, False])
+    with pytest.raises(reuleaux.Error, match="collision=False"):
+        ur5.chain("base_link", "tool0", collision=False).scene_collision(scene, q)
