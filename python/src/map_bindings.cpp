@@ -174,7 +174,7 @@ PyMap build_map(const PyChain& chain, double resolution, double radius, bool bal
   return PyMap{std::make_shared<const ReachabilityMap>(std::move(*result.map))};
 }
 
-py::dict query(const PyMap& m, const py::handle& poses) {
+py::dict query(const PyMap& m, const py::object& poses) {
   const PoseBatch batch = pose_batch(poses, "T");
   const std::size_t n = batch.poses.size();
   py::array_t<bool> reachable(static_cast<py::ssize_t>(n));

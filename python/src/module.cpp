@@ -52,7 +52,7 @@ PYBIND11_MODULE(_reuleaux, m) {
   register_errors(m);
   m.def(
       "pose",
-      [](const py::handle& position, const py::handle& orientation) {
+      [](const py::object& position, const py::object& orientation) {
         const JointBatch p = joint_batch(position, 3, "position");
         const JointBatch q = joint_batch(orientation, 4, "orientation");
         if (!p.single || !q.single) {

@@ -99,7 +99,7 @@ py::array_t<double> vector_array(const JointVector& v) {
   return out;
 }
 
-py::object fk(const PyChain& c, const py::handle& q) {
+py::object fk(const PyChain& c, const py::object& q) {
   const KinematicChain& chain = c.arm->chain();
   const std::size_t dof = chain.dof();
   const JointBatch batch = joint_batch(q, dof, "q");
@@ -120,7 +120,7 @@ py::object fk(const PyChain& c, const py::handle& q) {
   return out;
 }
 
-py::object jacobian_of(const PyChain& c, const py::handle& q) {
+py::object jacobian_of(const PyChain& c, const py::object& q) {
   const KinematicChain& chain = c.arm->chain();
   const std::size_t dof = chain.dof();
   const JointBatch batch = joint_batch(q, dof, "q");
@@ -173,7 +173,7 @@ PyIkResult batch_item(const PyIkBatch& b, std::size_t i) {
       std::string(to_string(b.status[i]))};
 }
 
-PyIkBatch ik_batch(const PyChain& c, const py::handle& poses) {
+PyIkBatch ik_batch(const PyChain& c, const py::object& poses) {
   PoseBatch batch = pose_batch(poses, "T");
   PyIkBatch out;
   py::gil_scoped_release release;
@@ -181,7 +181,7 @@ PyIkBatch ik_batch(const PyChain& c, const py::handle& poses) {
   return out;
 }
 
-py::object in_collision(const PyChain& c, const py::handle& q) {
+py::object in_collision(const PyChain& c, const py::object& q) {
   const SelfCollisionChecker* checker = c.arm->self_collision();
   if (checker == nullptr) {
     throw Error("this chain has no self-collision check (it was made with collision=False)");
@@ -205,8 +205,8 @@ py::object in_collision(const PyChain& c, const py::handle& q) {
   return out;
 }
 
-py::object scene_collision(const PyChain& c, const Scene& scene, const py::handle& q,
-                           const py::handle& base) {
+py::object scene_collision(const PyChain& c, const Scene& scene, const py::object& q,
+                           const py::object& base) {
   const CollisionModel* model = c.arm->collision_model();
   if (model == nullptr) {
     throw Error("this chain has no collision model (it was made with collision=False)");
@@ -359,7 +359,7 @@ void register_robot(py::module_& m) {
            "velocity.")
       .def(
           "ik",
-          [](const PyChain& c, const py::handle& T) {
+          [](const PyChain& c, const py::object& T) {
             const Pose pose = single_pose(T, "T");
             PyIkBatch out;
             {
