@@ -70,12 +70,12 @@ class Chain:
 class Robot:
     @staticmethod
     def from_urdf(
-        urdf: str,
+        urdf: PathLike,
         *,
-        srdf: str | None = None,
-        package_paths: Sequence[str] = (),
+        srdf: PathLike | None = None,
+        package_paths: Sequence[PathLike] = (),
         joints: Mapping[str, float] = {},
-        acm: str | None = None,
+        acm: PathLike | None = None,
         group: str | None = None,
         base: str | None = None,
         tip: str | None = None,
@@ -113,7 +113,7 @@ class Robot:
 
 class Scene:
     @staticmethod
-    def load(path: str, robot: Robot | None = None) -> Scene: ...
+    def load(path: PathLike, robot: Robot | None = None) -> Scene: ...
     @property
     def source(self) -> str: ...
     @property
@@ -130,8 +130,8 @@ class BuildProgress:
 
 class CapabilityMap:
     @staticmethod
-    def load(path: str) -> CapabilityMap: ...
-    def save(self, path: str) -> None: ...
+    def load(path: PathLike) -> CapabilityMap: ...
+    def save(self, path: PathLike) -> None: ...
     @property
     def resolution(self) -> float: ...
     @property
@@ -147,8 +147,8 @@ class CapabilityMap:
 
 class Map:
     @staticmethod
-    def load(path: str) -> Map: ...
-    def save(self, path: str) -> None: ...
+    def load(path: PathLike) -> Map: ...
+    def save(self, path: PathLike) -> None: ...
     def inverse(self) -> Map: ...
     def capability(self, sphere_fraction: float = 0.9) -> CapabilityMap: ...
     def evaluate(
@@ -242,7 +242,7 @@ class Placement:
     @property
     def notes(self) -> list[str]: ...
     def to_json(self) -> str: ...
-    def save_json(self, path: str) -> None: ...
+    def save_json(self, path: PathLike) -> None: ...
 
 def build_map(
     chain: Chain,
@@ -255,7 +255,7 @@ def build_map(
     collision: bool | None = None,
     threads: int = 0,
     all_solutions: bool = False,
-    output: str | None = None,
+    output: PathLike | None = None,
     resume: bool = False,
     chunk: int = 32,
     max_memory_gib: float = 8.0,

@@ -12,6 +12,7 @@
 
 #include "bindings.hpp"
 #include <pybind11/stl.h>
+#include <pybind11/stl/filesystem.h>
 
 #include <atomic>
 #include <cstdint>
@@ -111,8 +112,9 @@ std::shared_ptr<const pipeline::Arm> build_arm(const PyChain& c, const py::objec
 
 PyMap build_map(const PyChain& chain, double resolution, double radius, bool ball,
                 const std::string& lattice, const std::string& samples, const py::object& collision,
-                std::size_t threads, bool all_solutions, const std::optional<std::string>& output,
-                bool resume, std::size_t chunk, double max_memory_gib, const py::object& progress) {
+                std::size_t threads, bool all_solutions,
+                const std::optional<std::filesystem::path>& output, bool resume, std::size_t chunk,
+                double max_memory_gib, const py::object& progress) {
   if (lattice != "centred" && lattice != "reuleaux") {
     throw ArrayError("lattice: expected 'centred' or 'reuleaux', got '" + lattice + "'");
   }
@@ -130,7 +132,7 @@ PyMap build_map(const PyChain& chain, double resolution, double radius, bool bal
       static_cast<std::uint64_t>(max_memory_gib * static_cast<double>(std::uint64_t{1} << 30U));
   request.threads = threads;
   request.store_all_solutions = all_solutions;
-  request.output = output.value_or("");
+  request.output = output.value_or(std::filesystem::path{});
   request.resume = resume;
   const auto arm = build_arm(chain, collision);
 
@@ -260,7 +262,7 @@ void register_maps(py::module_& m) {
                               "sphere of directions from which its centre is reachable.")
       .def_static(
           "load",
-          [](const std::string& path) {
+          [](const std::filesystem::path& path) {
             py::gil_scoped_release release;
             return PyCapabilityMap{
                 std::make_shared<const CapabilityMap>(io::load_capability_map(path))};
@@ -268,7 +270,7 @@ void register_maps(py::module_& m) {
           py::arg("path"), "Reads a capability map (this project's files or the original tool's).")
       .def(
           "save",
-          [](const PyCapabilityMap& c, const std::string& path) {
+          [](const PyCapabilityMap& c, const std::filesystem::path& path) {
             py::gil_scoped_release release;
             io::save_capability_map(*c.map, path);
           },
@@ -323,7 +325,7 @@ void register_maps(py::module_& m) {
                     "allows (centres, positions, orientations, joint_solutions, ...).")
       .def_static(
           "load",
-          [](const std::string& path) {
+          [](const std::filesystem::path& path) {
             py::gil_scoped_release release;
             return PyMap{std::make_shared<const ReachabilityMap>(io::load_map(path))};
           },
@@ -333,7 +335,7 @@ void register_maps(py::module_& m) {
           "not HDF5 or not a map.")
       .def(
           "save",
-          [](const PyMap& p, const std::string& path) {
+          [](const PyMap& p, const std::filesystem::path& path) {
             py::gil_scoped_release release;
             io::save_map(*p.map, path);
           },

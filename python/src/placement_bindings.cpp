@@ -10,6 +10,7 @@
 
 #include "bindings.hpp"
 #include <pybind11/stl.h>
+#include <pybind11/stl/filesystem.h>
 
 #include <map>
 #include <optional>
@@ -332,7 +333,7 @@ void register_placement(py::module_& m) {
           "The result as the JSON document `reuleaux place -o` writes (docs/json.md).")
       .def(
           "save_json",
-          [](const PyPlacement& p, const std::string& path) {
+          [](const PyPlacement& p, const std::filesystem::path& path) {
             pipeline::save_placement_json(path, p.report());
           },
           py::arg("path"), "Writes to_json() to a file, atomically.")

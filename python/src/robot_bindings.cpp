@@ -10,6 +10,7 @@
 
 #include "bindings.hpp"
 #include <pybind11/stl.h>
+#include <pybind11/stl/filesystem.h>
 
 #include <cstdint>
 #include <cstdlib>
@@ -60,23 +61,22 @@ PyChain make_chain(const pipeline::RobotRequest& request, const std::string& ik,
   return PyChain{pipeline::make_arm(request, options)};
 }
 
-PyRobot from_urdf(const std::string& urdf, const std::optional<std::string>& srdf,
-                  const std::vector<std::string>& package_paths,
+PyRobot from_urdf(const std::filesystem::path& urdf,
+                  const std::optional<std::filesystem::path>& srdf,
+                  const std::vector<std::filesystem::path>& package_paths,
                   const std::map<std::string, double>& joints,
-                  const std::optional<std::string>& acm, const std::optional<std::string>& group,
-                  const std::optional<std::string>& base, const std::optional<std::string>& tip,
-                  const py::object& tool) {
+                  const std::optional<std::filesystem::path>& acm,
+                  const std::optional<std::string>& group, const std::optional<std::string>& base,
+                  const std::optional<std::string>& tip, const py::object& tool) {
   pipeline::RobotRequest r;
   r.urdf = urdf;
-  r.srdf = srdf.value_or("");
+  r.srdf = srdf.value_or(std::filesystem::path{});
   r.group = group.value_or("");
   r.base_link = base.value_or("");
   r.tip_link = tip.value_or("");
-  r.acm_file = acm.value_or("");
+  r.acm_file = acm.value_or(std::filesystem::path{});
   r.T_tip_tool = tool_offset(tool);
-  for (const std::string& p : package_paths) {
-    r.package_paths.emplace_back(p);
-  }
+  r.package_paths = package_paths;
   if (const char* env = std::getenv("ROS_PACKAGE_PATH")) {
     for (auto& p : io::split_path_list(env)) {
       r.package_paths.push_back(std::move(p));
@@ -402,7 +402,7 @@ void register_robot(py::module_& m) {
                       "A robot description (URDF, optionally SRDF) and its default chain.")
       .def_static("from_urdf", &from_urdf, py::arg("urdf"), py::kw_only(),
                   py::arg("srdf") = py::none(),
-                  py::arg("package_paths") = std::vector<std::string>{},
+                  py::arg("package_paths") = std::vector<std::filesystem::path>{},
                   py::arg("joints") = std::map<std::string, double>{}, py::arg("acm") = py::none(),
                   py::arg("group") = py::none(), py::arg("base") = py::none(),
                   py::arg("tip") = py::none(), py::arg("tool") = py::none(),
@@ -486,7 +486,7 @@ void register_robot(py::module_& m) {
       m, "Scene", "Obstacles the robot must not touch (boxes, cylinders, spheres, meshes).")
       .def_static(
           "load",
-          [](const std::string& path, const PyRobot* robot) {
+          [](const std::filesystem::path& path, const PyRobot* robot) {
             return std::make_shared<Scene>(
                 io::load_scene(path, robot != nullptr ? &robot->robot->model : nullptr));
           },

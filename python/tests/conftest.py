@@ -72,7 +72,7 @@ def ur5_urdf():
 
 @pytest.fixture(scope="session")
 def ur5(ur5_urdf):
-    return reuleaux.Robot.from_urdf(str(ur5_urdf))
+    return reuleaux.Robot.from_urdf(ur5_urdf)  # a pathlib.Path
 
 
 @pytest.fixture(scope="session")

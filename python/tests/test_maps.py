@@ -23,7 +23,7 @@ def quaternion_matrix(q):
 
 def test_built_map_file_equals_the_cli_file(tmp_path, cli_map, py_map):
     saved = tmp_path / "py.h5"
-    py_map.save(str(saved))
+    py_map.save(saved)  # a path-like object or a str
     same, report = h5diff(cli_map, saved)
     assert same, report
     assert py_map.metadata["tool_version"] == reuleaux.__version__
