@@ -7,10 +7,9 @@
 
 Both run on the same configurations (written to a file the C++ benchmark reads through
 REULEAUX_BATCH_Q), one thread each, in alternating rounds: a Google Benchmark run of the C++
-loops, then the median of a few calls of chain.fk(q) and chain.ik_batch(T). The ratio printed is
-the median over the rounds of Python time / C++ time of the same round. Times are CPU times of
-the thread that runs the batch (both run on the calling thread), so that other work on the
-machine disturbs them less than wall-clock times.
+loops (5 repetitions), then several calls of chain.fk(q) and chain.ik_batch(T). Each side of a
+round takes its least CPU time (of the calling thread, where both run): other work on a shared
+machine only adds to it. The ratio printed is the median over the rounds of Python / C++.
 """
 
 import json
@@ -30,27 +29,33 @@ N = 10_000
 ROUNDS = 7
 
 
-def python_time(f, *args, calls=3):
+def python_time(f, *args, calls=5):
+    """The least CPU time of `calls` calls: other work on the machine only ever adds to it."""
     times = []
     for _ in range(calls):
         t0 = time.thread_time()
         f(*args)
         times.append(time.thread_time() - t0)
-    return statistics.median(times)
+    return min(times)
 
 
 ROBOTS = {"ur5": "ur5/ur5.urdf", "kr6": "kuka_kr6r900_2/kuka_kr6r900_2.urdf"}
 
 
 def cpp_times(bench, prefix):
-    """One Google Benchmark run: CPU seconds per batch by (kind, robot), and IK solutions."""
-    out = subprocess.run([bench, "--benchmark_format=json", "--benchmark_min_time=0.2"],
+    """One Google Benchmark run: the least CPU seconds per batch of its repetitions, by (kind,
+    robot), and the IK solutions."""
+    out = subprocess.run([bench, "--benchmark_format=json", "--benchmark_min_time=0.1",
+                          "--benchmark_repetitions=5"],
                          env={**os.environ, "REULEAUX_BATCH_Q": prefix}, check=True,
                          capture_output=True, text=True).stdout
     times, solutions = {}, {}
     for b in json.loads(out)["benchmarks"]:
-        kind, robot = b["name"].split("/")
-        times[kind[3:], robot] = b["cpu_time"] / 1e3  # ms -> s
+        if b.get("run_type") != "iteration":
+            continue
+        kind, robot = b["run_name"].split("/")
+        seconds = b["cpu_time"] / 1e3  # ms -> s
+        times[kind[3:], robot] = min(seconds, times.get((kind[3:], robot), seconds))
         if kind == "BM_IkBatch":
             solutions[robot] = int(b["solutions"])
     return times, solutions
@@ -83,7 +88,8 @@ def main():
             assert cpp_solutions == solutions, "C++ and Python found different solutions"
             for name, arm in arms.items():
                 py = {("FkBatch", name): python_time(arm.fk, q[name], calls=50),
-                      ("IkBatch", name): python_time(arm.ik_batch, T[name])}
+                      ("IkBatch", name): python_time(arm.ik_batch, T[name],
+                                                     calls=5 if name == "ur5" else 20)}
                 for key, seconds in py.items():
                     ratios.setdefault(key, []).append(seconds / cpp[key])
                     absolute.setdefault(key, ([], []))
