@@ -34,6 +34,7 @@ set(REULEAUX_PYTHON_BUILD_DIR ${PROJECT_BINARY_DIR}/python)
 file(GLOB REULEAUX_PYTHON_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp)
 pybind11_add_module(reuleaux_python MODULE NO_EXTRAS ${REULEAUX_PYTHON_SOURCES})
 target_link_libraries(reuleaux_python PRIVATE reuleaux::pipeline)
+target_compile_definitions(reuleaux_python PRIVATE REULEAUX_PYTHON_VERSION="${PROJECT_VERSION}")
 set_target_properties(reuleaux_python PROPERTIES
   OUTPUT_NAME _reuleaux
   LIBRARY_OUTPUT_DIRECTORY ${REULEAUX_PYTHON_BUILD_DIR}/reuleaux)

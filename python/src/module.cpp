@@ -3,7 +3,7 @@
 // files of this folder.
 
 #include "reuleaux/core/error.hpp"
-#include "reuleaux/pipeline/map_build.hpp"
+#include "reuleaux/pipeline/robot.hpp"
 
 #include "bindings.hpp"
 #include <pybind11/stl.h>
@@ -48,7 +48,7 @@ void register_errors(py::module_& m) {
 PYBIND11_MODULE(_reuleaux, m) {
   using namespace reuleaux::python;
   m.doc() = "Reachability maps, inverse reachability maps and base placement of robot arms.";
-  m.attr("__version__") = reuleaux::pipeline::kToolVersion;
+  m.attr("__version__") = REULEAUX_PYTHON_VERSION;
   register_errors(m);
   m.def(
       "pose",

@@ -26,7 +26,7 @@ def test_built_map_file_equals_the_cli_file(tmp_path, cli_map, py_map):
     py_map.save(saved)  # a path-like object or a str
     same, report = h5diff(cli_map, saved)
     assert same, report
-    assert py_map.metadata["tool_version"] == reuleaux.__version__
+    assert py_map.metadata["tool_version"] == f"reuleaux {reuleaux.__version__}"
 
 
 def test_build_map_output_equals_the_cli_file(tmp_path, cli_map, ur5_arm):
