@@ -26,9 +26,12 @@ struct PyPlacement {
   std::vector<std::string> task_names;
   std::vector<std::string> joint_names;
   std::vector<std::string> notes;
+  std::string placed_link;
+  Pose T_placed_ground = Pose::Identity();
 
   [[nodiscard]] pipeline::PlacementReport report() const {
-    return pipeline::PlacementReport{&result, T_world_tasks, task_names, joint_names};
+    return pipeline::PlacementReport{&result,     T_world_tasks, task_names,
+                                     joint_names, placed_link,   T_placed_ground};
   }
 };
 
@@ -205,6 +208,8 @@ std::shared_ptr<PyPlacement> place(
     const pipeline::PlacementSetup setup(arm, task_poses.T_world_task, request, options.method);
     out->notes.insert(out->notes.end(), setup.notes().begin(), setup.notes().end());
     out->result = setup.place(irm_map, options);
+    out->placed_link = setup.placed_link();
+    out->T_placed_ground = setup.T_placed_ground();
   }
   out->T_world_tasks = task_poses.T_world_task;
   out->task_names = task_poses.names;
