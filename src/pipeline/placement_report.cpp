@@ -288,7 +288,14 @@ std::string placement_table(const PlacementReport& report) {
           i < report.task_names.size() ? report.task_names[i] : "task" + std::to_string(i);
       o << "    [" << (b.tasks[i].reached ? 'x' : ' ') << "] " << name;
       if (b.tasks[i].reached) {
-        o << "  (" << b.tasks[i].solution_count << " solutions)";
+        // Physical configurations; their copies turned by 2 pi about unlimited joints apart.
+        const TaskReach& t = b.tasks[i];
+        o << "  (" << t.branch_count
+          << (t.branch_count == 1 ? " configuration" : " configurations");
+        if (t.solution_count != t.branch_count) {
+          o << ", " << t.solution_count << " solutions with 2 pi turns";
+        }
+        o << ")";
       }
       o << '\n';
     }

@@ -15,6 +15,7 @@
 #include "reuleaux/pipeline/map_build.hpp"
 #include "reuleaux/pipeline/map_query.hpp"
 #include "reuleaux/pipeline/placement.hpp"
+#include "reuleaux/pipeline/placement_report.hpp"
 #include "reuleaux/pipeline/robot.hpp"
 #include "reuleaux/robot/ik_factory.hpp"
 #include "reuleaux/robot/kinematics.hpp"
@@ -386,6 +387,14 @@ TEST(PipelinePlacement, VerticalTiesFaceTheTasks) {
         << "base at " << b.T_world_base.translation().transpose() << " faces "
         << yaw_of(b.T_world_base.linear()) << " rad";
   }
+  // The arm's joints turn +-2 pi: the table counts configurations, the 2 pi copies apart.
+  const TaskReach& t = result.bases.front().tasks.front();
+  ASSERT_TRUE(t.reached);
+  EXPECT_GT(t.solution_count, t.branch_count);
+  const std::string table = pipeline::placement_table(
+      {&result, tasks, {"a", "b"}, arm->chain().joint_names(), setup.placed_link(), {}});
+  EXPECT_THAT(table, HasSubstr("[x] a  (" + std::to_string(t.branch_count) + " configurations, " +
+                               std::to_string(t.solution_count) + " solutions with 2 pi turns)"));
 }
 
 // The shared Husky + UR5 (root base_link 0.132 m above base_footprint): its wheels touch the

@@ -72,6 +72,12 @@ TEST(PlacementReport, JsonHoldsBasesReachAndSolutions) {
 
   const std::string table = pipeline::placement_table(report);
   EXPECT_THAT(table, HasSubstr("[x] near"));
+  // Solutions are counted as physical configurations (the planar arm's joints are limited).
+  const TaskReach& near = r.bases[0].tasks[0];
+  EXPECT_EQ(near.branch_count, near.solution_count);
+  EXPECT_THAT(table,
+              HasSubstr("[x] near  (" + std::to_string(near.branch_count) + " configuration"));
+  EXPECT_THAT(table, Not(HasSubstr("2 pi turns")));
   EXPECT_THAT(table, HasSubstr("[ ] far"));
   EXPECT_THAT(table, HasSubstr("1/2"));
   EXPECT_THAT(table, Not(HasSubstr("roll")));  // upright bases: yaw only
