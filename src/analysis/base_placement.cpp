@@ -266,6 +266,40 @@ BaseEvaluation refine(const PlacementProblem& problem, BaseEvaluation best, cons
   return best;
 }
 
+// Whether `a` is far enough from `b` (PlacementOptions::min_separation_m / _rad).
+bool separated(const Pose& a, const Pose& b, const PlacementOptions& opt) {
+  if ((a.translation() - b.translation()).norm() >= opt.min_separation_m) {
+    return true;
+  }
+  if (opt.min_separation_rad <= 0.0) {
+    return false;
+  }
+  const double turn = yaw_of(a.linear()) - yaw_of(b.linear());
+  return std::abs(std::remainder(turn, 2.0 * std::numbers::pi)) >= opt.min_separation_rad;
+}
+
+// The first (best-ranked) bases of `ranked`, up to n, each separated from those kept before it.
+std::vector<BaseEvaluation> spread_out(std::vector<BaseEvaluation> ranked, std::size_t n,
+                                       const PlacementOptions& opt) {
+  if (!(opt.min_separation_m > 0.0 || opt.min_separation_rad > 0.0) ||
+      opt.method == PlacementMethod::User) {
+    ranked.resize(std::min(n, ranked.size()));
+    return ranked;
+  }
+  std::vector<BaseEvaluation> kept;
+  for (BaseEvaluation& b : ranked) {
+    if (kept.size() == n) {
+      break;
+    }
+    if (std::all_of(kept.begin(), kept.end(), [&](const BaseEvaluation& k) {
+          return separated(b.T_world_base, k.T_world_base, opt);
+        })) {
+      kept.push_back(std::move(b));
+    }
+  }
+  return kept;
+}
+
 // The n best of the method's pool, refined and evaluated with their joint solutions.
 std::vector<BaseEvaluation> best_bases(const PlacementProblem& problem, const ReachabilityMap& irm,
                                        Search& s, std::size_t n, UnionMapSummary* summary) {
@@ -285,16 +319,16 @@ std::vector<BaseEvaluation> best_bases(const PlacementProblem& problem, const Re
     const std::size_t tasks = std::max<std::size_t>(1, problem.T_world_tasks.size());
     const std::size_t wide =
         std::max(n, std::min(opt.refine_candidates, opt.refine_task_budget / tasks));
-    pool.resize(std::min(wide, pool.size()));
+    pool = spread_out(std::move(pool), wide, opt);
     refine_all(0, 1);
     std::stable_sort(pool.begin(), pool.end(),
                      [&](const BaseEvaluation& a, const BaseEvaluation& b) {
                        return better_base(a, b, s.evaluation.kind);
                      });
-    pool.resize(std::min(n, pool.size()));
+    pool = spread_out(std::move(pool), n, opt);
     refine_all(1, 3);
   }
-  pool.resize(std::min(n, pool.size()));
+  pool = spread_out(std::move(pool), n, opt);
   std::vector<Pose> poses;
   std::vector<double> pbi;
   for (const BaseEvaluation& b : pool) {
@@ -308,7 +342,8 @@ std::vector<BaseEvaluation> best_bases(const PlacementProblem& problem, const Re
   std::stable_sort(out.begin(), out.end(), [&](const BaseEvaluation& a, const BaseEvaluation& b) {
     return better_base(a, b, s.evaluation.kind);
   });
-  return out;
+  // The last refinement may have moved two bases closer than the separation.
+  return spread_out(std::move(out), n, opt);
 }
 
 void validate_options(const PlacementOptions& opt) {
@@ -317,6 +352,10 @@ void validate_options(const PlacementOptions& opt) {
   }
   if (opt.keep_voxels == 0) {
     throw Error("base placement: the number of voxels searched m must be >= 1");
+  }
+  if (!(opt.min_separation_m >= 0.0 && opt.min_separation_m < 1e6) ||
+      !(opt.min_separation_rad >= 0.0 && opt.min_separation_rad <= std::numbers::pi)) {
+    throw Error("base placement: the minimum separation must be in [0, 1e6) m and [0, pi] rad");
   }
   if (opt.method == PlacementMethod::Vertical && opt.yaw_samples == 0) {
     throw Error("base placement: the vertical method needs at least one yaw sample");

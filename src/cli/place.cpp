@@ -44,6 +44,7 @@ struct PlaceArgs {
   std::vector<std::string> scores;
   std::string combine = "product";
   bool cover = false;
+  std::vector<double> min_separation;  ///< m [, deg]
   bool no_refine = false;
   std::size_t threads = 0;
   std::string output;
@@ -66,6 +67,12 @@ PlacementOptions placement_options(const PlaceArgs& a) {
   o.tilt_tolerance_rad = a.tilt;
   o.yaw_samples = a.yaw_samples;
   o.cover = a.cover;
+  if (!a.min_separation.empty()) {
+    o.min_separation_m = a.min_separation[0];
+    if (a.min_separation.size() > 1) {
+      o.min_separation_rad = a.min_separation[1] * std::numbers::pi / 180.0;
+    }
+  }
   o.refine = !a.no_refine;
   o.threads = a.threads;
   if (!a.region.empty()) {
@@ -228,6 +235,11 @@ void add_place_command(CLI::App& app, Action& run) {
                   "Solution quality: manipulability[=W], joint-limits[=W] (repeatable)");
   sub->add_option("--combine", a->combine, "Combine scores: product or sum");
   sub->add_flag("--cover", a->cover, "Find a set of bases that together reach every task");
+  sub->add_option("--min-separation", a->min_separation,
+                  "Varied bases: each at least M metres from every better one, or (with DEG) "
+                  "turned at least DEG degrees from it: M [DEG]")
+      ->expected(1, 2)
+      ->check(finite_in(0.0, 1e5));
   sub->add_flag("--no-refine", a->no_refine, "Skip the local refinement of the bases");
   sub->add_option("--threads", a->threads, "Worker threads (0: all cores)")
       ->check(count_in(0, 4096));

@@ -24,6 +24,7 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <atomic>
 #include <cmath>
 #include <filesystem>
@@ -68,6 +69,15 @@ std::vector<Pose> tasks_pointing_down(std::initializer_list<Vector3> positions) 
   return tasks;
 }
 
+// The UR5-like arm without collision checks, its inverse map dense enough for upright bases on
+// a floor, and two tasks before it.
+struct VerticalUr5 {
+  std::shared_ptr<const pipeline::Arm> arm;
+  ReachabilityMap irm;
+  std::vector<Pose> tasks;
+  VerticalUr5();
+};
+
 // Dense enough for upright bases on a floor.
 pipeline::MapBuildRequest vertical_build() {
   pipeline::MapBuildRequest b = small_build();
@@ -76,6 +86,14 @@ pipeline::MapBuildRequest vertical_build() {
   b.sampling = "reuleaux50";
   b.chunk_voxels = 64;
   return b;
+}
+
+VerticalUr5::VerticalUr5() {
+  pipeline::ArmOptions o;
+  o.self_collision = false;
+  arm = std::make_shared<const pipeline::Arm>(pipeline::load_robot(ur5_like()), o);
+  irm = invert_map(*pipeline::build_reachability_map(*arm, vertical_build()).map);
+  tasks = tasks_pointing_down({Vector3(0.6, 0.2, 0.3), Vector3(0.7, 0.0, 0.3)});
 }
 
 void expect_same_maps(const ReachabilityMap& a, const ReachabilityMap& b) {
@@ -363,13 +381,8 @@ TEST(PipelinePlacement, VerticalStandsTheRobotOnItsFootprint) {
 // The UR5-like arm turns fully about its first joint, so every heading of an upright base on the
 // same spot reaches the same: the tie is broken toward facing the tasks.
 TEST(PipelinePlacement, VerticalTiesFaceTheTasks) {
-  pipeline::ArmOptions o;
-  o.self_collision = false;
-  const auto arm = std::make_shared<const pipeline::Arm>(pipeline::load_robot(ur5_like()), o);
-  const ReachabilityMap irm =
-      invert_map(*pipeline::build_reachability_map(*arm, vertical_build()).map);
-  const std::vector<Pose> tasks =
-      tasks_pointing_down({Vector3(0.6, 0.2, 0.3), Vector3(0.7, 0.0, 0.3)});
+  const VerticalUr5 ur5;
+  const auto& [arm, irm, tasks] = ur5;
   PlacementOptions options;
   options.method = PlacementMethod::Vertical;
   options.n_bases = 5;
@@ -395,6 +408,37 @@ TEST(PipelinePlacement, VerticalTiesFaceTheTasks) {
       {&result, tasks, {"a", "b"}, arm->chain().joint_names(), setup.placed_link(), {}});
   EXPECT_THAT(table, HasSubstr("[x] a  (" + std::to_string(t.branch_count) + " configurations, " +
                                std::to_string(t.solution_count) + " solutions with 2 pi turns)"));
+}
+
+// --min-separation: the best bases without it cluster; with it, every pair lies apart.
+TEST(PipelinePlacement, MinimumSeparationSpreadsTheBases) {
+  const VerticalUr5 ur5;
+  const auto& [arm, irm, tasks] = ur5;
+  PlacementOptions options;
+  options.method = PlacementMethod::Vertical;
+  options.n_bases = 5;
+  const pipeline::PlacementSetup setup(arm, tasks, {}, options.method);
+  const auto closest_pair = [](const std::vector<BaseEvaluation>& bases) {
+    double closest = 1e9;
+    for (std::size_t i = 0; i < bases.size(); ++i) {
+      for (std::size_t j = i + 1; j < bases.size(); ++j) {
+        closest = std::min(
+            closest,
+            (bases[i].T_world_base.translation() - bases[j].T_world_base.translation()).norm());
+      }
+    }
+    return closest;
+  };
+  const PlacementResult clustered = setup.place(irm, options);
+  ASSERT_EQ(clustered.bases.size(), 5U);
+  EXPECT_LT(closest_pair(clustered.bases), 0.5);
+  options.min_separation_m = 0.5;
+  const PlacementResult spread = setup.place(irm, options);
+  ASSERT_GE(spread.bases.size(), 2U);
+  EXPECT_GE(closest_pair(spread.bases), 0.5);
+  // The best base is the same either way; the others are the best that keep the distance.
+  EXPECT_EQ(spread.bases.front().reached, clustered.bases.front().reached);
+  EXPECT_NEAR(spread.bases.front().score, clustered.bases.front().score, 1e-9);
 }
 
 // The shared Husky + UR5 (root base_link 0.132 m above base_footprint): its wheels touch the

@@ -65,6 +65,12 @@ struct PlacementOptions {
   /// its cost small for long task lists.
   std::size_t refine_candidates = 20;
   std::size_t refine_task_budget = 320;
+  /// Varied bases: each returned base (but for the User method) lies at least this far (m)
+  /// from every better-ranked one — or, with min_separation_rad > 0, turns at least that much
+  /// (rad, heading about the world z axis) from it; fewer than n_bases come back when the
+  /// search finds no more such bases. 0: no constraint.
+  double min_separation_m = 0.0;
+  double min_separation_rad = 0.0;
   /// Also find a small set of bases that together reach every task (greedy set cover).
   bool cover = false;
   std::size_t max_cover_bases = 8;
