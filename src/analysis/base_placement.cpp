@@ -41,14 +41,27 @@ std::optional<PlacementMethod> parse_placement_method(std::string_view name) noe
 
 namespace {
 
+// Thrown when PlacementOptions::cancel is seen, caught by place_base (which returns a result
+// marked cancelled): it unwinds the nested search stages without a status check after each.
+struct SearchCancelled {};
+
 // One evaluation workspace per worker thread, shared by every stage of a placement run (a
 // workspace depends on the chain, solver and validators, not on the tasks).
 struct Workers {
   std::size_t count = 1;
   std::vector<std::unique_ptr<EvaluationWorkspace>> ws;
+  const std::atomic<bool>* cancel = nullptr;
   /// A loop over these workers taking `chunk` items at a time.
   [[nodiscard]] ParallelOptions loop(std::size_t chunk) const {
-    return ParallelOptions{.threads = count, .chunk = chunk};
+    return ParallelOptions{.threads = count, .chunk = chunk, .cancel = cancel};
+  }
+  [[nodiscard]] bool cancelled() const noexcept {
+    return cancel != nullptr && cancel->load(std::memory_order_relaxed);
+  }
+  void throw_if_cancelled() const {
+    if (cancelled()) {
+      throw SearchCancelled{};
+    }
   }
 };
 
@@ -67,6 +80,7 @@ std::vector<BaseEvaluation> evaluate_all(const PlacementProblem& problem,
   parallel_for(bases.size(), s.workers->loop(4), [&](std::size_t w, std::size_t i) {
     out[i] = evaluate_base(problem, bases[i], s.evaluation, *s.workers->ws[w], keep_solutions);
   });
+  s.workers->throw_if_cancelled();
   s.evaluated += bases.size();
   return out;
 }
@@ -104,6 +118,7 @@ std::vector<BaseEvaluation> search(const PlacementProblem& problem, const Reacha
       umo.floor.tilt_tolerance_rad = opt.tilt_tolerance_rad;
     }
     const UnionMap um = build_union_map(problem.T_world_tasks, irm, umo);
+    s.workers->throw_if_cancelled();
     s.resolution = um.resolution_m;
     if (summary != nullptr) {
       summary->resolution_m = um.resolution_m;
@@ -209,6 +224,9 @@ BaseEvaluation refine(const PlacementProblem& problem, BaseEvaluation best, cons
   const int dims = floor ? 3 : 4;  // x, y, [z,] yaw
   for (int level = first; level < last; ++level) {
     for (int iter = 0; iter < 8; ++iter) {
+      if (s.workers->cancelled()) {
+        return best;  // the caller sees the flag and drops the result
+      }
       bool improved = false;
       for (int d = 0; d < dims; ++d) {
         for (const double sign : {1.0, -1.0}) {
@@ -257,6 +275,7 @@ std::vector<BaseEvaluation> best_bases(const PlacementProblem& problem, const Re
       parallel_for(pool.size(), s.workers->loop(1), [&](std::size_t w, std::size_t i) {
         pool[i] = refine(problem, std::move(pool[i]), s, *s.workers->ws[w], counts[i], first, last);
       });
+      s.workers->throw_if_cancelled();
       for (const std::size_t c : counts) {
         s.evaluated += c;
       }
@@ -317,28 +336,9 @@ void validate_options(const PlacementOptions& opt) {
   }
 }
 
-}  // namespace
-
-PlacementResult place_base(const PlacementProblem& problem, const ReachabilityMap& irm,
-                           const PlacementOptions& options) {
-  validate_problem(problem);
-  validate_options(options);
-  Workers workers;
-  workers.count =
-      parallel_worker_count(std::size_t{1} << 20, ParallelOptions{.threads = options.threads});
-  for (std::size_t w = 0; w < workers.count; ++w) {
-    workers.ws.push_back(std::make_unique<EvaluationWorkspace>(problem));
-  }
-  Search s;
-  s.options = &options;
-  s.evaluation = options.evaluation;
-  if (options.method == PlacementMethod::IkSolution) {
-    s.evaluation.kind = TaskScoreKind::IkSolutions;
-  }
-  s.workers = &workers;
-
-  PlacementResult result;
-  result.method = options.method;
+// The method's bases (and the cover) into `result`.
+void place_with(const PlacementProblem& problem, const ReachabilityMap& irm,
+                const PlacementOptions& options, Search& s, PlacementResult& result) {
   result.bases = best_bases(problem, irm, s, options.n_bases, &result.union_map);
 
   const std::size_t task_count = problem.T_world_tasks.size();
@@ -391,6 +391,39 @@ PlacementResult place_base(const PlacementProblem& problem, const ReachabilityMa
       }
       result.uncovered_tasks = sc.uncovered;
     }
+  }
+}
+
+}  // namespace
+
+PlacementResult place_base(const PlacementProblem& problem, const ReachabilityMap& irm,
+                           const PlacementOptions& options) {
+  validate_problem(problem);
+  validate_options(options);
+  Workers workers;
+  workers.count =
+      parallel_worker_count(std::size_t{1} << 20, ParallelOptions{.threads = options.threads});
+  for (std::size_t w = 0; w < workers.count; ++w) {
+    workers.ws.push_back(std::make_unique<EvaluationWorkspace>(problem));
+  }
+  workers.cancel = options.cancel;
+  Search s;
+  s.options = &options;
+  s.evaluation = options.evaluation;
+  if (options.method == PlacementMethod::IkSolution) {
+    s.evaluation.kind = TaskScoreKind::IkSolutions;
+  }
+  s.workers = &workers;
+
+  PlacementResult result;
+  result.method = options.method;
+  try {
+    place_with(problem, irm, options, s, result);
+  } catch (const SearchCancelled&) {
+    result.bases.clear();
+    result.cover.clear();
+    result.uncovered_tasks.clear();
+    result.cancelled = true;
   }
   result.bases_evaluated = s.evaluated;
   return result;

@@ -10,8 +10,12 @@
 #include "options.hpp"
 
 #ifdef REULEAUX_HAVE_VIEWER
+#include "reuleaux/io/scene_loader.hpp"
+#include "reuleaux/pipeline/arm.hpp"
+
 #include "viewer/html_export.hpp"
 #include "viewer/http_server.hpp"
+#include "viewer/live_placement.hpp"
 #include "viewer/view_content.hpp"
 
 #include <filesystem>
@@ -29,6 +33,8 @@ namespace {
 
 struct ViewArgs {
   RobotArgs robot;
+  SolverArgs solver;
+  bool no_live = false;
   std::vector<std::string> maps;
   std::string tasks;
   std::string scene;
@@ -66,10 +72,31 @@ std::filesystem::path find_assets(const std::string& given) {
               built.string() + "); give --assets DIR");
 }
 
+/// The interactive placement of a served page: the arm (with its collision model for the
+/// scene), the scene and the first inverse map, loaded once.
+std::unique_ptr<viewer::LivePlacement> make_live(
+    const ViewArgs& a, const std::shared_ptr<const pipeline::Robot>& robot,
+    viewer::ViewLoaded& loaded) {
+  pipeline::ArmOptions arm_opts = arm_options(a.solver);
+  arm_opts.collision_model = !a.scene.empty();
+  viewer::LiveOptions live;
+  live.arm = std::make_shared<const pipeline::Arm>(robot, arm_opts);
+  if (!a.scene.empty()) {
+    live.scene = io::load_scene(a.scene, &robot->model);
+  }
+  live.placed =
+      loaded.place == "root" ? pipeline::PlacedFrame::RobotRoot : pipeline::PlacedFrame::ArmBase;
+  if (!loaded.inverse_maps.empty()) {
+    live.irm = std::move(loaded.inverse_maps.front());
+  }
+  return std::make_unique<viewer::LivePlacement>(std::move(live));
+}
+
 int run_view(const ViewArgs& a) {
   viewer::ViewInputs inputs;
+  std::shared_ptr<const pipeline::Robot> robot;
   if (!a.robot.urdf.empty()) {
-    const auto robot = pipeline::load_robot(robot_request(a.robot));
+    robot = pipeline::load_robot(robot_request(a.robot));
     print_warnings(robot->warnings);
     inputs.robot = viewer::ViewRobot{a.robot.urdf, robot->model, robot->chain_options};
   }
@@ -84,16 +111,26 @@ int run_view(const ViewArgs& a) {
   inputs.place = a.place;
   inputs.union_maps = !a.no_union;
 
-  viewer::ResourceTable table = viewer::build_view_content(inputs);
+  viewer::ViewLoaded loaded;
+  viewer::ResourceTable table = viewer::build_view_content(inputs, &loaded);
   viewer::add_asset_folder(table, find_assets(a.assets));
   if (!a.export_file.empty()) {
     viewer::save_html(table, a.export_file);
     std::cout << "wrote " << a.export_file << '\n';
     return kExitOk;
   }
+  viewer::ServerOptions server;
+  server.host = a.host;
+  server.port = a.port;
+  std::unique_ptr<viewer::LivePlacement> live;
+  if (robot && !a.no_live) {
+    live = make_live(a, robot, loaded);
+    viewer::add_live_description(table, live->describe().dump());
+    server.post = live->endpoints();
+  }
   const std::string shown_host =
       a.host.find(':') != std::string::npos ? "[" + a.host + "]" : a.host;
-  viewer::serve(table, viewer::ServerOptions{a.host, a.port}, [&shown_host](int port) {
+  viewer::serve(table, server, [&shown_host](int port) {
     std::cout << "serving http://" << shown_host << ':' << port << "/" << std::endl;
   });
   return kExitOk;
@@ -110,6 +147,9 @@ void add_view_command(CLI::App& app, Action& run) {
   cmd->add_option("maps", args->maps,
                   "Map files to show: reachability, inverse reachability, capability");
   add_robot_options(*cmd, args->robot, RobotPositional::NotAllowed, false);
+  add_solver_options(*cmd, args->solver);
+  cmd->add_flag("--no-live", args->no_live,
+                "Serve no interactive placement (no dragging of the base or the tasks)");
   cmd->add_option("--tasks", args->tasks, "Task poses (YAML, JSON or CSV)");
   cmd->add_option("--scene", args->scene, "Obstacle scene (YAML)");
   cmd->add_option("--placement", args->placement, "Result of 'reuleaux place' (JSON)");

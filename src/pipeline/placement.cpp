@@ -68,6 +68,29 @@ PlacementResult PlacementSetup::place(const ReachabilityMap& irm,
   return place_base(problem_, irm, options);
 }
 
+PlacementProblem PlacementSetup::problem_for(std::vector<Pose> T_world_tasks) const {
+  PlacementProblem p = problem_;
+  p.T_world_tasks = std::move(T_world_tasks);
+  validate_problem(p);
+  return p;
+}
+
+std::unique_ptr<EvaluationWorkspace> PlacementSetup::make_workspace() const {
+  return std::make_unique<EvaluationWorkspace>(problem_);
+}
+
+BaseEvaluation PlacementSetup::evaluate(const PlacementProblem& problem, const Pose& T_world_base,
+                                        const BaseEvaluationOptions& options,
+                                        EvaluationWorkspace& ws) const {
+  if (problem.chain != problem_.chain || problem.validators != problem_.validators) {
+    throw Error("PlacementSetup::evaluate: the problem is not one of this setup");
+  }
+  if (!T_world_base.matrix().allFinite()) {
+    throw Error("PlacementSetup::evaluate: the base pose is not finite");
+  }
+  return evaluate_base(problem, T_world_base, options, ws, true);
+}
+
 ReachabilityMap load_inverse_map(const std::filesystem::path& path,
                                  std::vector<std::string>& notes) {
   std::error_code ec;

@@ -4,8 +4,15 @@
 #include "reuleaux/core/error.hpp"
 
 #include <httplib.h>
+#include <nlohmann/json.hpp>
 
+#include <algorithm>
+#include <condition_variable>
+#include <deque>
+#include <mutex>
 #include <string_view>
+#include <thread>
+#include <vector>
 
 namespace reuleaux::viewer {
 
@@ -53,6 +60,74 @@ void send_error(httplib::Response& res, int status, const char* text) {
   res.set_content(std::string(text) + "\n", "text/plain; charset=utf-8");
 }
 
+/// The host of an Origin header ("http://127.0.0.1:8080" -> "127.0.0.1:8080").
+std::string_view origin_host(std::string_view origin) {
+  const std::size_t scheme = origin.find("://");
+  return scheme == std::string_view::npos ? std::string_view{} : origin.substr(scheme + 3);
+}
+
+/// httplib's thread pool with a bounded queue: enqueue() waits while the queue is full, which
+/// stops the accept loop (connections then wait in the kernel's listen backlog).
+class BoundedThreadPool final : public httplib::TaskQueue {
+ public:
+  BoundedThreadPool(std::size_t threads, std::size_t capacity) : capacity_(capacity) {
+    for (std::size_t i = 0; i < threads; ++i) {
+      threads_.emplace_back([this] { work(); });
+    }
+  }
+  BoundedThreadPool(const BoundedThreadPool&) = delete;
+  BoundedThreadPool& operator=(const BoundedThreadPool&) = delete;
+  BoundedThreadPool(BoundedThreadPool&&) = delete;
+  BoundedThreadPool& operator=(BoundedThreadPool&&) = delete;
+  ~BoundedThreadPool() override = default;
+
+  void enqueue(std::function<void()> fn) override {
+    std::unique_lock<std::mutex> lock(mutex_);
+    room_.wait(lock, [this] { return jobs_.size() < capacity_ || shutdown_; });
+    jobs_.push_back(std::move(fn));
+    lock.unlock();
+    work_.notify_one();
+  }
+
+  void shutdown() override {
+    {
+      const std::lock_guard<std::mutex> lock(mutex_);
+      shutdown_ = true;
+    }
+    work_.notify_all();
+    room_.notify_all();
+    for (std::thread& t : threads_) {
+      t.join();
+    }
+  }
+
+ private:
+  void work() {
+    for (;;) {
+      std::function<void()> fn;
+      {
+        std::unique_lock<std::mutex> lock(mutex_);
+        work_.wait(lock, [this] { return !jobs_.empty() || shutdown_; });
+        if (jobs_.empty()) {
+          return;  // shut down with nothing left
+        }
+        fn = std::move(jobs_.front());
+        jobs_.pop_front();
+      }
+      room_.notify_one();
+      fn();
+    }
+  }
+
+  std::size_t capacity_;
+  std::mutex mutex_;
+  std::condition_variable work_;
+  std::condition_variable room_;
+  std::deque<std::function<void()>> jobs_;
+  bool shutdown_ = false;
+  std::vector<std::thread> threads_;
+};
+
 }  // namespace
 
 int status_of_path(const ResourceTable& table, const std::string& path) {
@@ -65,16 +140,22 @@ int status_of_path(const ResourceTable& table, const std::string& path) {
 void serve(const ResourceTable& table, const ServerOptions& options,
            const std::function<void(int port)>& on_listening) {
   httplib::Server server;
+  const std::size_t threads = std::max<std::size_t>(1, options.threads);
+  const std::size_t queued = std::max<std::size_t>(1, options.queued_connections);
+  server.new_task_queue = [threads, queued] { return new BoundedThreadPool(threads, queued); };
   server.set_payload_max_length(kMaxBodyBytes);
+  server.set_keep_alive_timeout(2);
   server.set_read_timeout(5, 0);
   server.set_write_timeout(30, 0);
-  server.set_keep_alive_max_count(100);
+  // Connections are given back to the pool often, so that no client holds its threads long.
+  server.set_keep_alive_max_count(20);
   server.set_default_headers({{"X-Content-Type-Options", "nosniff"},
                               {"Cache-Control", "no-store"},
                               {"Referrer-Policy", "no-referrer"}});
   const std::string listen_host = options.host;
+  const auto& post = options.post;
   server.set_pre_routing_handler(
-      [&listen_host](const httplib::Request& req, httplib::Response& res) {
+      [&listen_host, &post](const httplib::Request& req, httplib::Response& res) {
         if (!req.has_header("Host")) {
           send_error(res, 400, "bad request: no Host header");
           return httplib::Server::HandlerResponse::Handled;
@@ -87,9 +168,22 @@ void serve(const ResourceTable& table, const ServerOptions& options,
           send_error(res, 413, "request body too large");
           return httplib::Server::HandlerResponse::Handled;
         }
+        if (req.method == "POST" && post.count(req.path) != 0) {
+          if (req.has_header("Origin") &&
+              origin_host(req.get_header_value("Origin")) != req.get_header_value("Host")) {
+            send_error(res, 403, "forbidden: cross-origin request");
+            return httplib::Server::HandlerResponse::Handled;
+          }
+          const std::string type = req.get_header_value("Content-Type");
+          if (type.rfind("application/json", 0) != 0) {
+            send_error(res, 415, "unsupported media type: POST application/json");
+            return httplib::Server::HandlerResponse::Handled;
+          }
+          return httplib::Server::HandlerResponse::Unhandled;
+        }
         if (req.method != "GET" && req.method != "HEAD") {
           send_error(res, 405, "method not allowed");
-          res.set_header("Allow", "GET, HEAD");
+          res.set_header("Allow", post.count(req.path) != 0 ? "POST" : "GET, HEAD");
           return httplib::Server::HandlerResponse::Handled;
         }
         return httplib::Server::HandlerResponse::Unhandled;
@@ -107,6 +201,18 @@ void serve(const ResourceTable& table, const ServerOptions& options,
     }
     res.set_content(it->second.body, it->second.content_type);
   });
+  for (const auto& [path, handler] : options.post) {
+    server.Post(path, [&handler](const httplib::Request& req, httplib::Response& res) {
+      PostReply reply;
+      try {
+        reply = handler(req.body);
+      } catch (const std::exception& e) {
+        reply = PostReply{500, nlohmann::json{{"error", e.what()}}.dump()};
+      }
+      res.status = reply.status;
+      res.set_content(std::move(reply.body), "application/json");
+    });
+  }
   const int port = options.port == 0
                        ? server.bind_to_any_port(options.host)
                        : (server.bind_to_port(options.host, options.port) ? options.port : -1);

@@ -7,6 +7,7 @@
 #include "reuleaux/io/scene_loader.hpp"
 #include "reuleaux/io/task_file.hpp"
 
+#include "viewer/json_fields.hpp"
 #include "viewer/map_encoding.hpp"
 #include "viewer/urdf_rewrite.hpp"
 #include <nlohmann/json.hpp>
@@ -26,19 +27,6 @@ namespace fs = std::filesystem;
 
 constexpr std::size_t kMaxMeshBytes = std::size_t{256} << 20;
 constexpr std::size_t kMaxTextBytes = std::size_t{256} << 20;
-
-json vec_json(const Eigen::Ref<const Eigen::VectorXd>& v) {
-  json out = json::array();
-  for (Eigen::Index i = 0; i < v.size(); ++i) {
-    out.push_back(v[i]);
-  }
-  return out;
-}
-
-json pose_json(const Pose& T) {
-  const Eigen::Quaterniond q(T.linear());
-  return {{"position", vec_json(T.translation())}, {"orientation_xyzw", vec_json(q.coeffs())}};
-}
 
 std::string lower_extension(const fs::path& p) {
   std::string ext = p.extension().string();
@@ -217,12 +205,12 @@ json scene_json(const fs::path& file, const RobotModel* model, ResourceTable& ta
     const Geometry& g = o.geometry;
     json obj{{"name", o.name},
              {"type", shape_name(g.type)},
-             {"size", vec_json(g.size)},
+             {"size", vector_json(g.size)},
              {"frame", o.frame},
              {"pose", pose_json(g.T_link_geometry)}};
     if (g.type == ShapeType::Mesh) {
       obj["mesh"] = meshes.add(g.mesh_path, scene.source + ": object '" + o.name + "' mesh");
-      obj["scale"] = vec_json(g.mesh_scale);
+      obj["scale"] = vector_json(g.mesh_scale);
     }
     objects.push_back(std::move(obj));
   }
@@ -231,45 +219,12 @@ json scene_json(const fs::path& file, const RobotModel* model, ResourceTable& ta
 
 // ---- placement results ----------------------------------------------------------------------
 
-/// Reads field `key` of `obj`, throwing an error naming the file and the item when it is
-/// missing or not of the kind `is_kind` (e.g. &json::is_array) accepts.
 const json& field(const json& obj, const char* key, bool (json::*is_kind)() const noexcept,
                   const std::string& where) {
-  const auto it = obj.find(key);
-  if (it == obj.end() || !((*it).*is_kind)()) {
-    throw Error(where + ": missing or malformed '" + key + "'");
-  }
-  return *it;
+  return json_field(obj, key, is_kind, where);
 }
 
-Eigen::VectorXd numbers(const json& array, std::size_t expected, const std::string& where) {
-  if (!array.is_array() || array.size() != expected) {
-    throw Error(where + ": expected " + std::to_string(expected) + " numbers, got " +
-                array.dump().substr(0, 80));
-  }
-  Eigen::VectorXd out(static_cast<Eigen::Index>(expected));
-  for (std::size_t i = 0; i < expected; ++i) {
-    if (!array[i].is_number() || !std::isfinite(array[i].get<double>())) {
-      throw Error(where + ": value " + array[i].dump() + " is not a finite number");
-    }
-    out[static_cast<Eigen::Index>(i)] = array[i].get<double>();
-  }
-  return out;
-}
-
-Pose read_pose(const json& obj, const std::string& where) {
-  const Eigen::VectorXd p = numbers(field(obj, "position", &json::is_array, where), 3, where);
-  const Eigen::VectorXd q =
-      numbers(field(obj, "orientation_xyzw", &json::is_array, where), 4, where);
-  if (std::abs(q.norm() - 1.0) > 1e-3) {
-    throw Error(where + ": orientation_xyzw is not a unit quaternion (norm " +
-                std::to_string(q.norm()) + ")");
-  }
-  Pose T = Pose::Identity();
-  T.linear() = Eigen::Quaterniond(q[3], q[0], q[1], q[2]).normalized().toRotationMatrix();
-  T.translation() = p;
-  return T;
-}
+Pose read_pose(const json& obj, const std::string& where) { return json_pose(obj, where); }
 
 json base_json(const json& in, const Pose& T_root_placed, std::size_t joint_count,
                const std::string& where) {
@@ -285,7 +240,7 @@ json base_json(const json& in, const Pose& T_root_placed, std::size_t joint_coun
     json solution = json::array();
     const json& solutions = field(t, "solutions", &json::is_array, at);
     if (!solutions.empty()) {
-      solution = vec_json(numbers(solutions.front(), joint_count, at + " solution"));
+      solution = vector_json(json_numbers(solutions.front(), joint_count, at + " solution"));
     }
     tasks.push_back({{"name", t.value("name", "task" + std::to_string(i))},
                      {"reached", field(t, "reached", &json::is_boolean, at)},
@@ -365,7 +320,7 @@ json placement_json(const ViewInputs& inputs, json& tasks_out) {
 
 }  // namespace
 
-ResourceTable build_view_content(const ViewInputs& inputs) {
+ResourceTable build_view_content(const ViewInputs& inputs, ViewLoaded* loaded) {
   ResourceTable table;
   json scene{{"version", 1}, {"base_pose", pose_json(inputs.T_world_root)}};
   scene["robot"] = inputs.robot ? robot_json(*inputs.robot, table) : json();
@@ -374,7 +329,8 @@ ResourceTable build_view_content(const ViewInputs& inputs) {
   std::vector<std::size_t> inverse_ids;
   for (std::size_t i = 0; i < inputs.maps.size(); ++i) {
     const std::size_t before = inverse_maps.size();
-    maps.push_back(map_json(inputs.maps[i], i, table, inputs.union_maps ? &inverse_maps : nullptr));
+    const bool keep = inputs.union_maps || loaded != nullptr;
+    maps.push_back(map_json(inputs.maps[i], i, table, keep ? &inverse_maps : nullptr));
     if (inverse_maps.size() > before) {
       inverse_ids.push_back(i);
     }
@@ -386,7 +342,7 @@ ResourceTable build_view_content(const ViewInputs& inputs) {
     tasks = tasks_json(io::load_task_file(inputs.tasks, frames));
   }
   scene["placement"] = inputs.placement.empty() ? json() : placement_json(inputs, tasks);
-  if (!tasks.empty() && !inverse_maps.empty()) {
+  if (inputs.union_maps && !tasks.empty() && !inverse_maps.empty()) {
     std::vector<Pose> T_world_tasks;
     for (const json& t : tasks) {
       T_world_tasks.push_back(read_pose(t, "task '" + t["name"].get<std::string>() + "'"));
@@ -405,8 +361,21 @@ ResourceTable build_view_content(const ViewInputs& inputs) {
   scene["maps"] = std::move(maps);
   scene["tasks"] = std::move(tasks);
   scene["scene"] = inputs.scene.empty() ? json() : scene_json(inputs.scene, model, table);
+  scene["live"] = json();
   table["/api/scene"] = Resource{"application/json", scene.dump()};
+  if (loaded != nullptr) {
+    loaded->inverse_maps = std::move(inverse_maps);
+    const json& placement = scene["placement"];
+    loaded->place = placement.is_object() ? placement["place"].get<std::string>()
+                                          : (inputs.place.empty() ? "arm" : inputs.place);
+  }
   return table;
+}
+
+void add_live_description(ResourceTable& table, const std::string& live_json) {
+  json scene = json::parse(table.at("/api/scene").body);
+  scene["live"] = json::parse(live_json);
+  table["/api/scene"].body = scene.dump();
 }
 
 }  // namespace reuleaux::viewer

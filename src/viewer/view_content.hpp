@@ -23,8 +23,10 @@
 /// "orientation_xyzw"} and BASE = {"rank", "pose" (the placed frame), "root_pose" (the robot's
 /// root link), "score", "reached", "task_count", "tasks": [{"name", "reached",
 /// "solution_count", "quality", "solution": [q...] (the first, in joint_names order)}]}.
+/// "live": null | {...} (interactive placement, viewer/live_placement.hpp: describe()).
 /// Lengths in m, angles in rad, D in percent, frames as in the input files (world).
 
+#include "reuleaux/core/reachability_map.hpp"
 #include "reuleaux/core/types.hpp"
 #include "reuleaux/robot/kinematic_chain.hpp"
 #include "reuleaux/robot/robot_model.hpp"
@@ -62,9 +64,20 @@ struct ViewInputs {
   bool union_maps = true;
 };
 
+/// What build_view_content() loaded that a server may use further.
+struct ViewLoaded {
+  std::vector<ReachabilityMap> inverse_maps;  ///< the inverse maps among ViewInputs::maps
+  /// The frame the placement's bases are, resolved: "arm" or "root".
+  std::string place = "arm";
+};
+
 /// Loads every input and builds the served resources. Throws reuleaux::Error naming the file,
 /// the item and the value on bad input (unreadable files, a placement result of the wrong
-/// shape, joint names the robot does not have).
-[[nodiscard]] ResourceTable build_view_content(const ViewInputs& inputs);
+/// shape, joint names the robot does not have). Fills `loaded` when given.
+[[nodiscard]] ResourceTable build_view_content(const ViewInputs& inputs,
+                                               ViewLoaded* loaded = nullptr);
+
+/// Adds `"live": live_json` (interactive placement, a JSON object as text) to /api/scene.
+void add_live_description(ResourceTable& table, const std::string& live_json);
 
 }  // namespace reuleaux::viewer

@@ -226,16 +226,28 @@ TEST(PipelineMapQuery, AnswersAsTheLookupCalledByHand) {
   }
 }
 
-// A placement through the pipeline equals place_base on the same problem built by hand.
-TEST(PipelinePlacement, EqualsPlaceBaseCalledByHand) {
+// The UR5-like arm without self-collision, a small inverse map of it and two tasks beside it.
+struct SmallPlacement {
+  std::shared_ptr<const pipeline::Arm> arm;
+  ReachabilityMap irm;
+  std::vector<Pose> tasks;
+};
+
+SmallPlacement small_placement() {
   pipeline::ArmOptions o;
   o.self_collision = false;
-  const auto arm = std::make_shared<const pipeline::Arm>(pipeline::load_robot(ur5_like()), o);
-  const ReachabilityMap irm =
-      invert_map(*pipeline::build_reachability_map(*arm, small_build()).map);
-  std::vector<Pose> tasks(2, Pose::Identity());
-  tasks[0].translation() = Vector3(1.0, 0.3, 0.4);
-  tasks[1].translation() = Vector3(1.1, 0.1, 0.4);
+  SmallPlacement p;
+  p.arm = std::make_shared<const pipeline::Arm>(pipeline::load_robot(ur5_like()), o);
+  p.irm = invert_map(*pipeline::build_reachability_map(*p.arm, small_build()).map);
+  p.tasks.assign(2, Pose::Identity());
+  p.tasks[0].translation() = Vector3(1.0, 0.3, 0.4);
+  p.tasks[1].translation() = Vector3(1.1, 0.1, 0.4);
+  return p;
+}
+
+// A placement through the pipeline equals place_base on the same problem built by hand.
+TEST(PipelinePlacement, EqualsPlaceBaseCalledByHand) {
+  auto [arm, irm, tasks] = small_placement();
   for (Pose& T : tasks) {
     T.linear() = Eigen::Matrix3d(Eigen::AngleAxisd(3.14159265358979, Vector3::UnitX()));
   }
@@ -276,6 +288,92 @@ TEST(PipelinePlacement, VerticalPlacesTheRootAndSceneNeedsTheCollisionModel) {
       ThrowsMessage<Error>(HasSubstr("collision model")));
   EXPECT_THAT([&] { const pipeline::PlacementSetup s(arm, {}, {}, PlacementMethod::Pca); },
               ThrowsMessage<Error>(HasSubstr("task")));
+}
+
+// One base scored by PlacementSetup::evaluate (other tasks through problem_for) gives what the
+// User method of place() gives for that base: the numbers `reuleaux place --method user`
+// prints. Its solutions reproduce the tasks by forward kinematics from that base.
+TEST(PipelinePlacement, EvaluateEqualsTheUserMethodAndItsSolutionsReachTheTasks) {
+  const auto arm = std::make_shared<const pipeline::Arm>(pipeline::load_robot(ur5_like()),
+                                                         pipeline::ArmOptions{});
+  std::vector<Pose> tasks(3, Pose::Identity());
+  tasks[0].translation() = Vector3(0.5, 0.2, 0.3);
+  tasks[1].translation() = Vector3(0.55, 0.0, 0.3);
+  tasks[2].translation() = Vector3(2.5, 0.0, 0.3);  // out of reach
+  for (Pose& T : tasks) {
+    T.linear() = Eigen::Matrix3d(Eigen::AngleAxisd(3.14159265358979, Vector3::UnitX()));
+  }
+  const pipeline::PlacementSetup setup(arm, {Pose::Identity()}, {}, PlacementMethod::User);
+  const PlacementProblem problem = setup.problem_for(tasks);
+  ASSERT_EQ(problem.T_world_tasks.size(), 3U);
+  const auto ws = setup.make_workspace();
+  Pose T_world_base = Pose::Identity();
+  T_world_base.translation() = Vector3(0.05, -0.02, 0.0);
+  const BaseEvaluation live = setup.evaluate(problem, T_world_base, {}, *ws);
+
+  const pipeline::PlacementSetup user(arm, tasks, {}, PlacementMethod::User);
+  PlacementOptions options;
+  options.method = PlacementMethod::User;
+  options.user_bases = {T_world_base};
+  options.threads = 1;
+  const PlacementResult by_place = user.place(ReachabilityMap{}, options);
+  ASSERT_EQ(by_place.bases.size(), 1U);
+  const BaseEvaluation& ref = by_place.bases.front();
+  EXPECT_EQ(live.reached, 2U);
+  EXPECT_EQ(live.reached, ref.reached);
+  EXPECT_DOUBLE_EQ(live.score, ref.score);
+  EXPECT_EQ(live.total_solutions, ref.total_solutions);
+  ASSERT_EQ(live.tasks.size(), 3U);
+  EXPECT_FALSE(live.tasks[2].reached);
+  KinematicsWorkspace kin(arm->chain());
+  for (std::size_t i = 0; i < 3; ++i) {
+    EXPECT_EQ(live.tasks[i].solution_count, ref.tasks[i].solution_count);
+    // The physical configurations (2 pi equivalents are counted, not listed), as place keeps.
+    ASSERT_EQ(live.tasks[i].solutions.cols(), ref.tasks[i].solutions.cols());
+    EXPECT_EQ(live.tasks[i].solutions.cols() > 0, live.tasks[i].reached);
+    for (Eigen::Index k = 0; k < live.tasks[i].solutions.cols(); ++k) {
+      const Pose T_base_tool =
+          forward_kinematics(arm->chain(), live.tasks[i].solutions.col(k), kin);
+      EXPECT_TRUE(test::pose_near(T_world_base * T_base_tool, tasks[i], 1e-6, 1e-6));
+    }
+  }
+  // A second evaluation with the same workspace gives the same numbers.
+  EXPECT_DOUBLE_EQ(setup.evaluate(problem, T_world_base, {}, *ws).score, live.score);
+  // Moving the base away loses the tasks.
+  T_world_base.translation() = Vector3(-3.0, 0.0, 0.0);
+  EXPECT_EQ(setup.evaluate(problem, T_world_base, {}, *ws).reached, 0U);
+
+  EXPECT_THAT([&] { (void)setup.problem_for({}); }, ThrowsMessage<Error>(HasSubstr("task")));
+  PlacementProblem foreign = user.problem();
+  foreign.chain = nullptr;
+  EXPECT_THAT([&] { (void)setup.evaluate(foreign, T_world_base, {}, *ws); },
+              ThrowsMessage<Error>(HasSubstr("not one of this setup")));
+}
+
+// A set cancel flag stops a search: the result says so and holds no base; a clear flag
+// changes nothing.
+TEST(PipelinePlacement, CancelledSearchReturnsNoBases) {
+  const auto [arm, irm, tasks] = small_placement();
+  const pipeline::PlacementSetup setup(arm, tasks, {}, PlacementMethod::Pca);
+  PlacementOptions options;
+  options.n_bases = 2;
+  options.threads = 2;
+  const PlacementResult plain = setup.place(irm, options);
+  std::atomic<bool> cancel{false};
+  options.cancel = &cancel;
+  const PlacementResult with_flag = setup.place(irm, options);
+  EXPECT_FALSE(with_flag.cancelled);
+  ASSERT_EQ(with_flag.bases.size(), plain.bases.size());
+  ASSERT_FALSE(plain.bases.empty());
+  EXPECT_DOUBLE_EQ(with_flag.bases.front().score, plain.bases.front().score);
+  cancel = true;
+  for (const PlacementMethod m : {PlacementMethod::Pca, PlacementMethod::Vertical}) {
+    options.method = m;
+    const PlacementResult stopped = setup.place(irm, options);
+    EXPECT_TRUE(stopped.cancelled);
+    EXPECT_TRUE(stopped.bases.empty());
+    EXPECT_TRUE(stopped.cover.empty());
+  }
 }
 
 }  // namespace

@@ -6,7 +6,8 @@ if(NOT REULEAUX_VIEWER_ENABLED)
   return()
 endif()
 
-add_executable(reuleaux_viewer_tests ${CMAKE_CURRENT_SOURCE_DIR}/test_viewer.cpp)
+add_executable(reuleaux_viewer_tests ${CMAKE_CURRENT_SOURCE_DIR}/test_viewer.cpp
+                                     ${CMAKE_CURRENT_SOURCE_DIR}/test_live.cpp)
 target_link_libraries(reuleaux_viewer_tests PRIVATE reuleaux_viewer nlohmann_json::nlohmann_json
                       tinyxml2::tinyxml2 GTest::gtest GTest::gmock GTest::gtest_main)
 target_compile_definitions(reuleaux_viewer_tests PRIVATE
@@ -30,20 +31,26 @@ set_tests_properties(viewer.http PROPERTIES FIXTURES_REQUIRED viewer_data TIMEOU
 
 find_program(REULEAUX_CHROMIUM NAMES chromium chromium-browser)
 set(puppeteer ${PROJECT_SOURCE_DIR}/viewer/node_modules/puppeteer-core/package.json)
-if(REULEAUX_CHROMIUM AND EXISTS ${puppeteer})
-  add_test(NAME viewer.browser
-           COMMAND ${REULEAUX_NODE} ${CMAKE_CURRENT_SOURCE_DIR}/browser_test.mjs
-                   $<TARGET_FILE:reuleaux_cli> ${viewer_data} ${REULEAUX_CHROMIUM}
-                   ${PROJECT_SOURCE_DIR}/viewer)
-  set_tests_properties(viewer.browser PROPERTIES FIXTURES_REQUIRED viewer_data TIMEOUT 300
-                       RUN_SERIAL ON)
-else()
-  # Reported as skipped by ctest, with the reason in its output.
-  add_test(NAME viewer.browser
-           COMMAND ${CMAKE_COMMAND} -E echo
-                   "viewer.browser skipped: needs chromium and viewer/node_modules/puppeteer-core")
-  set_tests_properties(viewer.browser PROPERTIES SKIP_REGULAR_EXPRESSION "skipped")
-endif()
+# A test of the page in headless Chromium (a skipped test when Chromium or puppeteer is missing).
+function(viewer_browser_test name script)
+  if(REULEAUX_CHROMIUM AND EXISTS ${puppeteer})
+    add_test(NAME viewer.${name}
+             COMMAND ${REULEAUX_NODE} ${CMAKE_CURRENT_SOURCE_DIR}/${script}
+                     $<TARGET_FILE:reuleaux_cli> ${viewer_data} ${REULEAUX_CHROMIUM}
+                     ${PROJECT_SOURCE_DIR}/viewer)
+    set_tests_properties(viewer.${name} PROPERTIES FIXTURES_REQUIRED viewer_data TIMEOUT 300
+                         RUN_SERIAL ON)
+  else()
+    # Reported as skipped by ctest, with the reason in its output.
+    add_test(NAME viewer.${name}
+             COMMAND ${CMAKE_COMMAND} -E echo
+                     "viewer.${name} skipped: needs chromium and viewer/node_modules/puppeteer-core")
+    set_tests_properties(viewer.${name} PROPERTIES SKIP_REGULAR_EXPRESSION "skipped")
+  endif()
+endfunction()
+viewer_browser_test(browser browser_test.mjs)
+# Interactive placement: base and task drags, save, and a flood of requests.
+viewer_browser_test(live live_test.mjs)
 
 # Bad input: a clear message naming the file or option, and a non-zero exit.
 function(viewer_failure name expect)

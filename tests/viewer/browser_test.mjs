@@ -11,7 +11,7 @@ import path from 'node:path';
 import { execFileSync } from 'node:child_process';
 import { createRequire } from 'node:module';
 import { pathToFileURL } from 'node:url';
-import { startViewer, fixtureArgs, check } from './server.mjs';
+import { startViewer, fixtureArgs, check, finish } from './server.mjs';
 
 const [binary, dir, chromium, viewerDir] = process.argv.slice(2);
 const require = createRequire(path.resolve(viewerDir, 'package.json'));
@@ -122,8 +122,4 @@ try {
   if (server) server.stop();
   await browser.close();
 }
-if (failures.length) {
-  console.error(`FAILED ${failures.length} check(s):\n  ${failures.join('\n  ')}`);
-  process.exit(1);
-}
-console.log('browser checks passed');
+finish(failures, 'browser checks passed');

@@ -5,7 +5,7 @@
 
 import net from 'node:net';
 import fs from 'node:fs';
-import { startViewer, fixtureArgs, check } from './server.mjs';
+import { startViewer, fixtureArgs, check, finish as finishTest } from './server.mjs';
 
 const [binary, dir] = process.argv.slice(2);
 const fixtures = JSON.parse(fs.readFileSync(`${dir}/fixtures.json`, 'utf8'));
@@ -111,7 +111,7 @@ try {
     ['no HTTP version', 'GET /\r\n\r\n', 400],
     ['HTTP/1.1 without Host', 'GET / HTTP/1.1\r\nConnection: close\r\n\r\n', 400],
     ['unknown method', `BREW / HTTP/1.1\r\nHost: 127.0.0.1:${port}\r\nConnection: close\r\n\r\n`, 400],
-    ['POST (no endpoint yet)', `POST /api/scene HTTP/1.1\r\nHost: 127.0.0.1:${port}\r\nContent-Length: 2\r\nConnection: close\r\n\r\n{}`, 405],
+    ['POST to a resource', `POST /api/scene HTTP/1.1\r\nHost: 127.0.0.1:${port}\r\nContent-Length: 2\r\nConnection: close\r\n\r\n{}`, 405],
     ['DELETE', `DELETE /api/scene HTTP/1.1\r\nHost: 127.0.0.1:${port}\r\nConnection: close\r\n\r\n`, 405],
     ['foreign Host header (DNS rebinding)', `GET /api/scene HTTP/1.1\r\nHost: evil.example:${port}\r\nConnection: close\r\n\r\n`, 403],
     ['oversized URI', `GET /${'a'.repeat(20000)} HTTP/1.1\r\nHost: 127.0.0.1:${port}\r\nConnection: close\r\n\r\n`, 414],
@@ -124,6 +124,61 @@ try {
     if (Date.now() - t0 > 2000) console.log(`${what}: answered after ${Date.now() - t0} ms`);
     check(failures, r.status === expected, `${what}: status ${r.status}, expected ${expected}`);
   }
+  // Interactive placement: the endpoints answer the numbers `reuleaux place` wrote, and refuse
+  // what is not a well-formed JSON request of the page's own origin.
+  const post = (path, body, headers = 'Content-Type: application/json\r\n') => {
+    const text = typeof body === 'string' ? body : JSON.stringify(body);
+    return raw(port, `POST ${path} HTTP/1.1\r\nHost: 127.0.0.1:${port}\r\n${headers}Content-Length: ${Buffer.byteLength(text)}\r\nConnection: close\r\n\r\n${text}`);
+  };
+  const json = (r) => { try { return JSON.parse(r.body.toString('utf8')); } catch { return null; } };
+  const tasks = placement.tasks.map((t) => ({ name: t.name, position: t.position, orientation_xyzw: t.orientation_xyzw }));
+  const best = placement.bases[0];
+  const basePose = { position: best.position, orientation_xyzw: best.orientation_xyzw };
+  const ev = await post('/api/evaluate', { base: basePose, tasks });
+  const e = json(ev);
+  check(failures, ev.status === 200 && e, `POST /api/evaluate: ${ev.status} ${ev.body}`);
+  if (e) {
+    check(failures, e.reached === best.reached && Math.abs(e.score - best.score) < 1e-6
+      && e.total_solutions === best.total_solutions,
+      `/api/evaluate of place's best base: reached ${e.reached}, score ${e.score}, ${e.total_solutions} solutions; place wrote ${best.reached}, ${best.score}, ${best.total_solutions}`);
+    best.tasks.forEach((t, i) => check(failures, e.tasks[i].solution_count === t.solution_count
+      && e.tasks[i].solutions.length === t.solutions.length,
+      `/api/evaluate task ${i}: ${e.tasks[i].solution_count} solutions (${e.tasks[i].solutions.length} listed), place wrote ${t.solution_count} (${t.solutions.length})`));
+  }
+  const pl = await post('/api/place', { tasks, method: placement.method, n: placement.bases.length });
+  const p = json(pl);
+  check(failures, pl.status === 200 && p, `POST /api/place: ${pl.status} ${pl.body}`);
+  if (p) {
+    check(failures, p.bases.length === placement.bases.length, `/api/place: ${p.bases.length} bases, place wrote ${placement.bases.length}`);
+    p.bases.forEach((b, i) => {
+      const ref = placement.bases[i];
+      const d = Math.hypot(...b.pose.position.map((v, k) => v - ref.position[k]));
+      check(failures, ref && d < 1e-6 && Math.abs(b.score - ref.score) < 1e-6,
+        `/api/place base ${i}: at ${b.pose.position} score ${b.score}; place wrote ${ref && ref.position} score ${ref && ref.score}`);
+    });
+    check(failures, p.union.count === placement.union_map.occupied_voxels && p.union.voxels.length === 4 * p.union.count,
+      `/api/place union map: ${p.union.count} voxels, place counted ${placement.union_map.occupied_voxels}`);
+  }
+  const rep = await post('/api/report', { base: basePose, tasks });
+  const rj = json(rep);
+  check(failures, rep.status === 200 && rj && rj.method === 'user' && rj.bases[0].reached === best.reached,
+    `POST /api/report: ${rep.status} ${rep.body.toString('utf8').slice(0, 200)}`);
+  const refusals = [
+    ['not JSON', '/api/evaluate', '{"base": ', undefined, 400, 'not valid JSON'],
+    ['no tasks', '/api/evaluate', { base: basePose, tasks: [] }, undefined, 400, "'tasks' must hold 1 to"],
+    ['bad quaternion', '/api/evaluate', { base: { position: [0, 0, 0], orientation_xyzw: [0, 0, 0, 3] }, tasks }, undefined, 400, 'not a unit quaternion'],
+    ['unknown method', '/api/place', { tasks, method: 'guess' }, undefined, 400, "'method' \"guess\""],
+    ['too many bases', '/api/place', { tasks, n: 1000 }, undefined, 400, "'n' must be an integer from 1 to 20"],
+    ['a form post', '/api/place', 'tasks=1', 'Content-Type: application/x-www-form-urlencoded\r\n', 415, 'application/json'],
+    ['another site', '/api/place', { tasks }, 'Content-Type: application/json\r\nOrigin: http://evil.example\r\n', 403, 'cross-origin'],
+    ['oversized', '/api/place', `{"tasks": "${'x'.repeat(70000)}"}`, undefined, 413, 'too large'],
+  ];
+  for (const [what, path, body, headers, status, text] of refusals) {
+    const r = await post(path, body, headers);
+    const bodyText = r.body ? r.body.toString('utf8') : '';
+    check(failures, r.status === status && bodyText.includes(text), `${what} (${path}): ${r.status} '${bodyText.slice(0, 160)}', expected ${status} with '${text}'`);
+  }
+
   // A header block that never ends is cut off (bounded work), and the server still answers.
   const slow = await raw(port, `GET / HTTP/1.1\r\nHost: 127.0.0.1:${port}\r\nX-Slow: 1\r\n`, { timeoutMs: 15000 });
   check(failures, !slow.timedOut, 'an unfinished request was not cut off within 15 s');
@@ -132,8 +187,4 @@ try {
 } finally {
   server.stop();
 }
-if (failures.length) {
-  console.error(`FAILED ${failures.length} check(s):\n  ${failures.join('\n  ')}`);
-  process.exit(1);
-}
-console.log('http checks passed');
+finishTest(failures, 'http checks passed');

@@ -45,3 +45,12 @@ export function check(failures, ok, message) {
   if (!ok) failures.push(message);
   return ok;
 }
+
+/// Ends a test script: the failed checks on stderr and exit status 1, or `passed` on stdout.
+export function finish(failures, passed) {
+  if (failures.length) {
+    console.error(`FAILED ${failures.length} check(s):\n  ${failures.join('\n  ')}`);
+    process.exit(1);
+  }
+  console.log(passed);
+}

@@ -12,8 +12,9 @@ import { createTasksLayer } from './tasks_layer.js';
 import { createSceneObjects } from './scene_objects.js';
 import { checkbox, el, legend, metadataTable, section, select, slider } from './panels.js';
 import { CLASSES } from './colors.js';
+import { startLive } from './live.js';
 
-const stats = { ready: false, links: 0, spheres: 0, cones: 0, union: 0, tasks: 0, bases: 0, error: null };
+const stats = { ready: false, links: 0, spheres: 0, cones: 0, union: 0, tasks: 0, bases: 0, reached: null, error: null };
 
 function publish() {
   const root = document.documentElement;
@@ -23,6 +24,8 @@ function publish() {
   root.dataset.cones = String(stats.cones);
   root.dataset.tasks = String(stats.tasks);
   root.dataset.bases = String(stats.bases);
+  if (stats.reached !== null && stats.reached !== undefined) root.dataset.reached = String(stats.reached);
+  root.dataset.evaluated = String(Boolean(stats.evaluated));
   if (stats.error) root.dataset.error = stats.error;
 }
 
@@ -101,6 +104,9 @@ async function main() {
 
   // Tasks.
   const tasks = createTasksLayer(info.tasks);
+  // Interactive placement needs the server (not an exported page), a robot and a task.
+  const liveMode = Boolean(info.live && !api.embedded && robot && info.tasks.length);
+  let live = null;
   world.add(tasks.group);
   layers.tasks.push(tasks.group);
   stats.tasks = info.tasks.length;
@@ -155,7 +161,14 @@ async function main() {
   const basePanel = { list: null, tasks: null };
 
   const applySelection = () => {
+    if (live) {
+      for (const g of layers.ghosts) g.visible = layerVisible.ghosts;
+      view.requestRender();
+      return;
+    }
     const base = selection.base >= 0 ? bases[selection.base] : null;
+    stats.reached = base ? base.reached : null;
+    publish();
     const rootPose = base ? base.root_pose : info.base_pose;
     if (robot) {
       setMatrix(robot, poseMatrix(rootPose));
@@ -284,7 +297,10 @@ async function main() {
       basePanel.tasks.append(row);
     });
   };
-  if (placement) {
+  if (liveMode) {
+    live = startLive({ info, view, robot, stats, publish, world, panel, layers, maps, ghosts: ghosts.filter(Boolean),
+      tasksLayer: tasks, chainFrame, taskFrame });
+  } else if (placement) {
     const body = section(panel, `Placement: ${placement.method}`);
     body.append(el('div', { class: 'note' }, `${bases.length} base(s), ${placement.place === 'root' ? 'robot root' : 'arm base'} placed; click a base`));
     basePanel.list = el('tbody', {});
@@ -370,7 +386,7 @@ async function main() {
     }
     return times;
   };
-  Object.assign(window.reuleaux, { census, layerPixels, screenshot, frameTimes,
+  Object.assign(window.reuleaux, { census, layerPixels, screenshot, frameTimes, live,
     select: (base, task) => { selection.base = base; selection.task = task ?? selection.task; applySelection(); },
     view, maps });
 

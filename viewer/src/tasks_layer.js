@@ -41,6 +41,8 @@ export function createTasksLayer(tasks) {
   shaft.translate(0, axisLength / 2, 0);
   const axisMaterials = [0xff2020, 0x20ff20, 0x2060ff].map((c) => new THREE.MeshBasicMaterial({ color: c }));
   const markerGeometry = new THREE.SphereGeometry(0.012, 16, 12);
+  const triads = [];
+  const labels = [];
   for (const task of tasks) {
     const triad = new THREE.Group();
     triad.name = `task ${task.name}`;
@@ -56,6 +58,8 @@ export function createTasksLayer(tasks) {
     name.position.set(...task.position);
     group.add(triad, name);
     markers.push(marker);
+    triads.push(triad);
+    labels.push(name);
   }
   /// reached[i]: true, false or undefined (no base selected).
   const setReached = (reached) => {
@@ -64,5 +68,18 @@ export function createTasksLayer(tasks) {
       m.material.color.copy(r === true ? REACHED : r === false ? MISSED : UNKNOWN);
     });
   };
-  return { group, setReached, count: tasks.length };
+  /// Moves task i to `pose` ({position, orientation_xyzw}).
+  const move = (i, pose) => {
+    applyPose(triads[i], pose);
+    labels[i].position.set(...pose.position);
+  };
+  /// Frees the GPU resources (before the layer is replaced).
+  const dispose = () => {
+    shaft.dispose();
+    markerGeometry.dispose();
+    for (const m of axisMaterials) m.dispose();
+    for (const m of markers) m.material.dispose();
+    for (const l of labels) { l.material.map.dispose(); l.material.dispose(); }
+  };
+  return { group, setReached, move, dispose, triads, count: tasks.length };
 }

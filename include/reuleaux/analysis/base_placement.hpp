@@ -20,6 +20,7 @@
 #include "reuleaux/core/reachability_map.hpp"
 #include "reuleaux/core/union_map.hpp"
 
+#include <atomic>
 #include <cstddef>
 #include <optional>
 #include <string_view>
@@ -70,6 +71,9 @@ struct PlacementOptions {
   std::size_t max_cover_bases = 8;
   BaseEvaluationOptions evaluation;  ///< kind is set to IkSolutions by the IkSolution method
   std::size_t threads = 0;           ///< 0 = hardware concurrency; results do not depend on it
+  /// Optional: when it becomes true the search stops soon (between evaluations) and returns a
+  /// result with `cancelled` set and no bases. Must outlive the call.
+  const std::atomic<bool>* cancel = nullptr;
 };
 
 /// What the union map looked like (empty for the User method).
@@ -92,11 +96,14 @@ struct PlacementResult {
   std::vector<std::size_t> uncovered_tasks;
   UnionMapSummary union_map;
   std::size_t bases_evaluated = 0;  ///< exact evaluations made (search included)
+  /// PlacementOptions::cancel stopped the search: bases and cover are empty.
+  bool cancelled = false;
 };
 
 /// Runs `options.method`. The inverse map `irm` is not used by the User method (pass any
 /// map). Throws reuleaux::Error on an invalid problem (validate_problem), an invalid map, or
 /// invalid options (n or m of 0, no user bases for User, no yaw sample, max_branches of 0).
+/// A cancelled search is a value (PlacementResult::cancelled), not an exception.
 [[nodiscard]] PlacementResult place_base(const PlacementProblem& problem,
                                          const ReachabilityMap& irm,
                                          const PlacementOptions& options);

@@ -63,6 +63,22 @@ class PlacementSetup {
   [[nodiscard]] PlacementResult place(const ReachabilityMap& irm,
                                       const PlacementOptions& options) const;
 
+  /// The same problem (arm, placed frame, self-collision and scene checks) with other task
+  /// poses, world frame, for interactive use where the tasks move. It refers to this setup,
+  /// which must outlive it. Throws reuleaux::Error as the constructor does on invalid tasks.
+  [[nodiscard]] PlacementProblem problem_for(std::vector<Pose> T_world_tasks) const;
+
+  /// Scratch space of evaluate(), one per thread.
+  [[nodiscard]] std::unique_ptr<EvaluationWorkspace> make_workspace() const;
+
+  /// Scores one pose of the placed frame exactly against the tasks of `problem` (this setup's
+  /// problem() or one from problem_for()): IK within joint limits, FK-checked, self-collision
+  /// and scene collision, every valid joint solution kept (best quality first). The same
+  /// numbers as place() with the User method and that single base. `ws` from make_workspace().
+  [[nodiscard]] BaseEvaluation evaluate(const PlacementProblem& problem, const Pose& T_world_base,
+                                        const BaseEvaluationOptions& options,
+                                        EvaluationWorkspace& ws) const;
+
  private:
   std::shared_ptr<const Arm> arm_;
   std::optional<Scene> scene_;

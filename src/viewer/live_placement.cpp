@@ -1,0 +1,182 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#include "viewer/live_placement.hpp"
+
+#include "reuleaux/core/error.hpp"
+#include "reuleaux/core/union_map.hpp"
+#include "reuleaux/pipeline/placement_report.hpp"
+
+#include "viewer/live_json.hpp"
+
+#include <chrono>
+#include <limits>
+#include <sstream>
+
+namespace reuleaux::viewer {
+
+using nlohmann::json;
+
+namespace {
+
+PostReply reply(int status, const json& body) { return PostReply{status, body.dump()}; }
+
+PostReply error_reply(int status, const std::string& message) {
+  return reply(status, json{{"error", message}});
+}
+
+/// The answer without work when a newer request of the same endpoint has arrived.
+PostReply superseded() { return PostReply{409, R"({"superseded": true})"}; }
+
+double ms_since(std::chrono::steady_clock::time_point t0) {
+  return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+}
+
+}  // namespace
+
+LivePlacement::LivePlacement(LiveOptions options) : options_(std::move(options)) {
+  if (!options_.arm) {
+    throw Error("interactive placement needs an arm");
+  }
+  pipeline::PlacementRequest request;
+  request.placed = options_.placed;
+  request.scene = options_.scene;
+  // The setup's own task list is never used: every request brings its tasks (problem_for).
+  setup_ = std::make_unique<pipeline::PlacementSetup>(
+      options_.arm, std::vector<Pose>{Pose::Identity()}, request, PlacementMethod::User);
+  T_placed_root_ = setup_->T_placed_chainbase() * options_.arm->chain().T_root_base().inverse();
+  workspace_ = setup_->make_workspace();
+}
+
+LivePlacement::~LivePlacement() = default;
+
+std::map<std::string, PostHandler> LivePlacement::endpoints() {
+  return {{"/api/evaluate", [this](const std::string& b) { return evaluate(b); }},
+          {"/api/place", [this](const std::string& b) { return place(b); }},
+          {"/api/report", [this](const std::string& b) { return report(b); }}};
+}
+
+json LivePlacement::describe() const {
+  json methods = json::array();
+  if (options_.irm) {
+    for (const PlacementMethod m : {PlacementMethod::Pca, PlacementMethod::GraspReachability,
+                                    PlacementMethod::IkSolution, PlacementMethod::Vertical}) {
+      methods.push_back(std::string(to_string(m)));
+    }
+  }
+  return {{"place", options_.placed == pipeline::PlacedFrame::RobotRoot ? "root" : "arm"},
+          {"methods", std::move(methods)},
+          {"joint_names", options_.arm->chain().joint_names()},
+          {"collision", options_.arm->collision_description()},
+          {"scene", options_.scene.has_value()},
+          {"max_tasks", kMaxLiveTasks},
+          {"max_bases", kMaxLiveBases}};
+}
+
+PostReply LivePlacement::evaluate(const std::string& body) {
+  const auto t0 = std::chrono::steady_clock::now();
+  const std::uint64_t ticket = ++evaluate_lane_.latest;
+  try {
+    const EvaluateRequest req = read_evaluate_request(parse_request(body));
+    const PlacementProblem problem = setup_->problem_for(req.tasks.T_world_tasks);
+    const std::lock_guard<std::mutex> lock(evaluate_lane_.mutex);
+    if (evaluate_lane_.latest != ticket) {
+      return superseded();
+    }
+    const BaseEvaluation e =
+        setup_->evaluate(problem, req.T_world_base, BaseEvaluationOptions{}, *workspace_);
+    json out = base_to_json(e, T_placed_root_, req.tasks.names);
+    out["joint_names"] = options_.arm->chain().joint_names();
+    out["elapsed_ms"] = ms_since(t0);
+    return reply(200, out);
+  } catch (const Error& e) {
+    return error_reply(400, e.what());
+  }
+}
+
+PostReply LivePlacement::place(const std::string& body) {
+  const auto t0 = std::chrono::steady_clock::now();
+  Lane& lane = place_lane_;
+  PlaceRequest req;
+  PlacementProblem problem;
+  try {
+    req = read_place_request(parse_request(body));
+    problem = setup_->problem_for(req.tasks.T_world_tasks);
+  } catch (const Error& e) {
+    return error_reply(400, e.what());
+  }
+  if (!options_.irm) {
+    return error_reply(422, "no inverse reachability map was given to 'reuleaux view'");
+  }
+  const std::uint64_t ticket = ++lane.latest;
+  lane.cancel = true;  // a search still running is older than this request
+  const std::lock_guard<std::mutex> lock(lane.mutex);
+  lane.cancel = false;
+  // Checked after clearing the flag: a newer request that came in between has set it again.
+  if (lane.latest != ticket) {
+    return superseded();
+  }
+  PlacementOptions o;
+  o.method = req.method;
+  o.n_bases = req.n;
+  o.floor_z_m = req.floor_z_m;
+  o.threads = options_.threads;
+  o.cancel = &lane.cancel;
+  try {
+    const PlacementResult result = place_base(problem, *options_.irm, o);
+    if (result.cancelled) {
+      return superseded();
+    }
+    json bases = json::array();
+    for (const BaseEvaluation& b : result.bases) {
+      bases.push_back(base_to_json(b, T_placed_root_, req.tasks.names));
+    }
+    // Every occupied voxel of the union map the search used, for the page to draw.
+    UnionMapOptions umo;
+    umo.keep_voxels = std::numeric_limits<std::size_t>::max();
+    umo.max_candidates = o.max_candidates;
+    umo.T_armbase_base = problem.T_base_chainbase.inverse();
+    umo.threads = 1;
+    if (o.method == PlacementMethod::Vertical) {
+      umo.floor.enabled = true;
+      umo.floor.z_m = o.floor_z_m;
+      umo.floor.tilt_tolerance_rad = o.tilt_tolerance_rad;
+    }
+    const double search_ms = ms_since(t0);
+    json out{{"method", std::string(to_string(o.method))},
+             {"bases", std::move(bases)},
+             {"union", union_to_json(build_union_map(problem.T_world_tasks, *options_.irm, umo))},
+             {"joint_names", options_.arm->chain().joint_names()},
+             {"bases_evaluated", result.bases_evaluated},
+             {"search_ms", search_ms},
+             {"elapsed_ms", ms_since(t0)}};
+    return reply(200, out);
+  } catch (const Error& e) {
+    return error_reply(422, e.what());
+  }
+}
+
+PostReply LivePlacement::report(const std::string& body) {
+  const std::uint64_t ticket = ++report_lane_.latest;
+  try {
+    const EvaluateRequest req = read_evaluate_request(parse_request(body));
+    const PlacementProblem problem = setup_->problem_for(req.tasks.T_world_tasks);
+    const std::lock_guard<std::mutex> lock(report_lane_.mutex);
+    if (report_lane_.latest != ticket) {
+      return superseded();
+    }
+    PlacementOptions o;
+    o.method = PlacementMethod::User;
+    o.n_bases = 1;
+    o.user_bases = {req.T_world_base};
+    o.threads = 1;
+    const PlacementResult result = place_base(problem, ReachabilityMap{}, o);
+    const pipeline::PlacementReport r{&result, req.tasks.T_world_tasks, req.tasks.names,
+                                      options_.arm->chain().joint_names()};
+    std::ostringstream text;
+    pipeline::write_placement_json(text, r);
+    return PostReply{200, text.str()};
+  } catch (const Error& e) {
+    return error_reply(400, e.what());
+  }
+}
+
+}  // namespace reuleaux::viewer
