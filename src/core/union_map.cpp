@@ -330,6 +330,9 @@ UnionMap build_union_map(const std::vector<Pose>& T_world_tasks, const Reachabil
     vox.tasks.reserve(task_count[v]);
   }
 
+  if (!options.collect_candidates) {
+    return out;
+  }
   // Pass 2: collect the candidates of the kept cells, per block, then in block (= task) order.
   std::vector<std::vector<std::vector<UnionCandidate>>> found(
       blocks, std::vector<std::vector<UnionCandidate>>(keep));

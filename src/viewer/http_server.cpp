@@ -210,7 +210,9 @@ void serve(const ResourceTable& table, const ServerOptions& options,
         reply = PostReply{500, nlohmann::json{{"error", e.what()}}.dump()};
       }
       res.status = reply.status;
-      res.set_content(std::move(reply.body), "application/json");
+      if (reply.status != 204) {
+        res.set_content(std::move(reply.body), "application/json");
+      }
     });
   }
   const int port = options.port == 0

@@ -80,7 +80,7 @@ EvaluateRequest read_evaluate_request(const json& in) {
 }
 
 PlaceRequest read_place_request(const json& in) {
-  only_keys(in, {"tasks", "method", "n", "floor_z"});
+  only_keys(in, {"tasks", "method", "n", "floor_z", "refine"});
   PlaceRequest out;
   out.tasks = read_tasks(in);
   if (in.contains("method")) {
@@ -109,6 +109,13 @@ PlaceRequest read_place_request(const json& in) {
                   z.dump().substr(0, 80));
     }
     out.floor_z_m = z.get<double>();
+  }
+  if (in.contains("refine")) {
+    if (!in["refine"].is_boolean()) {
+      throw Error("request: 'refine' must be true or false, got " +
+                  in["refine"].dump().substr(0, 80));
+    }
+    out.refine = in["refine"].get<bool>();
   }
   return out;
 }

@@ -10,7 +10,8 @@
 ///     POST /api/evaluate  {"base": POSE, "tasks": [TASK...]}
 ///     POST /api/place     {"tasks": [TASK...], "method": "pca" | "grasp-reachability" |
 ///                          "ik-solution" | "vertical", "n": 1..20 (default 3),
-///                          "floor_z": m (default 0, vertical only)}
+///                          "floor_z": m (default 0, vertical only), "refine": bool
+///                          (default true: the local refinement of `reuleaux place`)}
 ///     POST /api/report    {"base": POSE, "tasks": [TASK...]}
 ///
 /// with POSE = {"position": [x, y, z], "orientation_xyzw": [x, y, z, w]} (a unit quaternion)
@@ -57,6 +58,7 @@ struct PlaceRequest {
   PlacementMethod method = PlacementMethod::Pca;
   std::size_t n = 3;
   double floor_z_m = 0.0;
+  bool refine = true;
 };
 
 /// Parses `body` as a JSON object; throws reuleaux::Error ("request: not valid JSON: ...").

@@ -24,7 +24,7 @@ PostReply error_reply(int status, const std::string& message) {
 }
 
 /// The answer without work when a newer request of the same endpoint has arrived.
-PostReply superseded() { return PostReply{409, R"({"superseded": true})"}; }
+PostReply superseded() { return PostReply{204, ""}; }
 
 double ms_since(std::chrono::steady_clock::time_point t0) {
   return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
@@ -119,6 +119,7 @@ PostReply LivePlacement::place(const std::string& body) {
   o.n_bases = req.n;
   o.floor_z_m = req.floor_z_m;
   o.threads = options_.threads;
+  o.refine = req.refine;
   o.cancel = &lane.cancel;
   try {
     const PlacementResult result = place_base(problem, *options_.irm, o);
@@ -135,6 +136,7 @@ PostReply LivePlacement::place(const std::string& body) {
     umo.max_candidates = o.max_candidates;
     umo.T_armbase_base = problem.T_base_chainbase.inverse();
     umo.threads = 1;
+    umo.collect_candidates = false;
     if (o.method == PlacementMethod::Vertical) {
       umo.floor.enabled = true;
       umo.floor.z_m = o.floor_z_m;

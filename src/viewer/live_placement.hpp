@@ -13,8 +13,9 @@
 ///
 /// A newer request supersedes an older one of the same endpoint: a search still running is
 /// cancelled (PlacementOptions::cancel) and a request still waiting for its turn is answered
-/// 409 without doing any work, so requests never pile up behind each other. Bad requests get
-/// 400 with {"error": message}, problems the placement refuses (e.g. no candidate base) 422.
+/// 204 (no content) without doing any work, so requests never pile up behind each other. Bad
+/// requests get 400 with {"error": message}, problems the placement refuses (e.g. no candidate
+/// base) 422.
 
 #include "reuleaux/analysis/base_evaluation.hpp"
 #include "reuleaux/core/reachability_map.hpp"

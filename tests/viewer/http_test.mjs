@@ -167,7 +167,7 @@ try {
     ['not JSON', '/api/evaluate', '{"base": ', undefined, 400, 'not valid JSON'],
     ['no tasks', '/api/evaluate', { base: basePose, tasks: [] }, undefined, 400, "'tasks' must hold 1 to"],
     ['bad quaternion', '/api/evaluate', { base: { position: [0, 0, 0], orientation_xyzw: [0, 0, 0, 3] }, tasks }, undefined, 400, 'not a unit quaternion'],
-    ['unknown method', '/api/place', { tasks, method: 'guess' }, undefined, 400, "'method' \"guess\""],
+    ['unknown method', '/api/place', { tasks, method: 'guess' }, undefined, 400, 'guess\\": expected pca, grasp-reachability'],
     ['too many bases', '/api/place', { tasks, n: 1000 }, undefined, 400, "'n' must be an integer from 1 to 20"],
     ['a form post', '/api/place', 'tasks=1', 'Content-Type: application/x-www-form-urlencoded\r\n', 415, 'application/json'],
     ['another site', '/api/place', { tasks }, 'Content-Type: application/json\r\nOrigin: http://evil.example\r\n', 403, 'cross-origin'],

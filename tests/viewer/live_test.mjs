@@ -107,20 +107,22 @@ try {
   const count = await page.evaluate(() => window.reuleaux.live.state.evaluation.tasks[window.reuleaux.live.state.task].solutions.length);
   check(failures, count < 2 || after === (before + 1) % count, `solution cycle: ${before} -> ${after} of ${count}`);
 
-  // A task dragged 0.3 m sideways: the best base moves with it.
+  // A task dragged 0.9 m sideways, out of the old best base's reach: the best base follows it.
   await page.evaluate(() => window.reuleaux.live.search());
   await page.waitForFunction(() => window.reuleaux.stats.placements >= 1, { timeout: 30000 });
   await settle(page);
   const bestBefore = await page.evaluate(() => window.reuleaux.stats.bestBase);
   const task0 = placement.tasks[0];
-  for (let k = 1; k <= 10; ++k) {
-    const p = { position: [task0.position[0], task0.position[1] + 0.03 * k, task0.position[2]], orientation_xyzw: task0.orientation_xyzw };
+  for (let k = 1; k <= 15; ++k) {
+    const p = { position: [task0.position[0], task0.position[1] + 0.06 * k, task0.position[2]], orientation_xyzw: task0.orientation_xyzw };
     await page.evaluate((pose) => new Promise((r) => { window.reuleaux.live.moveTask(0, pose); requestAnimationFrame(() => r()); }), p);
   }
   await settle(page);
   const bestAfter = await page.evaluate(() => window.reuleaux.stats.bestBase);
   const moved = bestBefore && bestAfter ? Math.hypot(...bestAfter.position.map((v, i) => v - bestBefore.position[i])) : 0;
-  check(failures, moved > 0.01, `task drag: the best base moved ${moved.toFixed(3)} m`);
+  const bestReached = await page.evaluate(() => window.reuleaux.live.state.bases[0].reached);
+  check(failures, moved > 0.1 && bestReached === placement.tasks.length,
+    `task drag: the best base moved ${moved.toFixed(3)} m and reaches ${bestReached} tasks`);
   await shot(page, 'task_dragged.png');
 
   // The gizmo itself, dragged with the mouse from its centre: the base moves and is evaluated.
@@ -146,11 +148,11 @@ try {
     `mouse drag of the gizmo: the base moved ${mouseMoved.toFixed(4)} m, ${evaluationsAfter - evaluationsBefore} evaluations`);
 
   // A flood, twice: 600 requests from the page (the browser's own few connections) and 600 from
-  // a client of 12 connections, searches and evaluations mixed. Every answer is 200 or 409, the
+  // a client of 8 connections, searches and evaluations mixed. Every answer is 200 or 204, the
   // server answers another request within 2 s meanwhile, and its memory after the second flood
   // is within 32 MB of after the first.
   const tasks = placement.tasks.map((t) => ({ position: t.position, orientation_xyzw: t.orientation_xyzw }));
-  const agent = new http.Agent({ keepAlive: true, maxSockets: 12 });
+  const agent = new http.Agent({ keepAlive: true, maxSockets: 8 });
   const postNode = (p, body) => new Promise((resolve) => {
     const text = JSON.stringify(body);
     const req = http.request(`${server.url}${p}`, { method: 'POST', agent,
@@ -180,7 +182,7 @@ try {
     const statuses = [...await fromPage, ...await fromNode];
     const counts = {};
     for (const s of statuses) counts[s] = (counts[s] || 0) + 1;
-    check(failures, statuses.every((s) => s === 200 || s === 409), `flood ${round}: statuses ${JSON.stringify(counts)}`);
+    check(failures, statuses.every((s) => s === 200 || s === 204), `flood ${round}: statuses ${JSON.stringify(counts)}`);
     check(failures, probe === 200 && probeMs < 2000, `flood ${round}: GET /api/scene took ${probeMs} ms (${probe})`);
     return { counts, probeMs, rss: rssKb(server.child.pid) };
   };

@@ -209,7 +209,7 @@ TEST(LivePlacement, PlaceAndReportAgreeWithThePipeline) {
   EXPECT_EQ(live.describe()["methods"].size(), 4U);
 }
 
-// Many searches at once: each is answered (200, or 409 when a newer one superseded it), none
+// Many searches at once: each is answered (200, or 204 when a newer one superseded it), none
 // fails, and the next one runs normally (no cancel flag left set).
 TEST(LivePlacement, NewerSearchesSupersedeOlderOnes) {
   const auto arm = ur5_like_arm();
@@ -227,7 +227,7 @@ TEST(LivePlacement, NewerSearchesSupersedeOlderOnes) {
   }
   int ok = 0;
   for (const int s : status) {
-    EXPECT_TRUE(s == 200 || s == 409) << s;
+    EXPECT_TRUE(s == 200 || s == 204) << s;
     ok += s == 200 ? 1 : 0;
   }
   EXPECT_GE(ok, 1);

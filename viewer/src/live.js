@@ -40,12 +40,12 @@ export function latestWins(send, onAnswer, onError) {
   };
 }
 
-/// POST of JSON; null for 409 (superseded by a newer request), an Error with the server's
+/// POST of JSON; null for 204 (superseded by a newer request), an Error with the server's
 /// message otherwise.
 async function postJson(path, body) {
   const response = await fetch(path, { method: 'POST', headers: { 'Content-Type': 'application/json' },
     body: JSON.stringify(body) });
-  if (response.status === 409) return null;
+  if (response.status === 204) return null;
   const text = await response.text();
   if (!response.ok) {
     let message = text;
@@ -145,7 +145,11 @@ export function startLive(ctx) {
   gizmo.setSize(0.9);
   world.add(gizmo.getHelper());
   gizmo.addEventListener('change', view.requestRender);
-  gizmo.addEventListener('dragging-changed', (e) => { view.controls.enabled = !e.value; });
+  gizmo.addEventListener('dragging-changed', (e) => {
+    view.controls.enabled = !e.value;
+    // While a task is dragged the searches skip the local refinement; the full one follows.
+    if (!e.value && gizmo.object !== baseHandle) search();
+  });
   const ui = { target: 'base', mode: 'translate' };
   const attachGizmo = () => {
     const onBase = ui.target === 'base';
@@ -193,7 +197,7 @@ export function startLive(ctx) {
   };
   const search = () => {
     if (!state.tasks.length || !live.methods.length) return;
-    const payload = { tasks: tasksPayload(), method: state.method, n: state.n };
+    const payload = { tasks: tasksPayload(), method: state.method, n: state.n, refine: !gizmo.dragging };
     if (state.method === 'vertical') payload.floor_z = state.floorZ;
     placeSender.request(payload);
   };

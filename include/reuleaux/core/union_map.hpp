@@ -81,6 +81,9 @@ struct UnionMapOptions {
   /// Refuse more candidate bases than this (tasks x inverse-map poses): the work is linear in
   /// it (about 10^8 a second per core), so the limit bounds the time before any is spent.
   double max_candidates = 2e10;
+  /// Also collect each kept voxel's candidates and tasks (what a placement searches); false
+  /// gives the voxels' cells, centres, counts and place-base indices only, in one pass.
+  bool collect_candidates = true;
 };
 
 /// One candidate base in a kept voxel.
