@@ -22,6 +22,9 @@
 #include <iostream>
 #include <memory>
 #include <system_error>
+#ifdef __GLIBC__
+#include <malloc.h>
+#endif
 #endif
 
 #include <string>
@@ -119,6 +122,12 @@ int run_view(const ViewArgs& a) {
     std::cout << "wrote " << a.export_file << '\n';
     return kExitOk;
   }
+#ifdef __GLIBC__
+  // The server's many threads (connections, search workers) would each get a malloc arena of
+  // their own, whose freed memory is kept: with two the memory stays flat under a flood of
+  // searches instead of growing towards one arena per thread.
+  mallopt(M_ARENA_MAX, 2);
+#endif
   viewer::ServerOptions server;
   server.host = a.host;
   server.port = a.port;

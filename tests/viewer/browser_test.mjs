@@ -101,7 +101,8 @@ async function checkPage(browser, url, label) {
 let server = null;
 const browser = await puppeteer.launch({ executablePath: chromium, headless: true, args: chromeFlags });
 try {
-  server = await startViewer(binary, fixtureArgs(dir, fixtures));
+  // The viewer of the loaded results (interactive placement has its own test, live_test.mjs).
+  server = await startViewer(binary, [...fixtureArgs(dir, fixtures), '--no-live']);
   const served = await checkPage(browser, server.url, 'served');
   server.stop();
   server = null;

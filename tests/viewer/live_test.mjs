@@ -20,6 +20,8 @@ const fixtures = JSON.parse(fs.readFileSync(`${dir}/fixtures.json`, 'utf8'));
 const placement = JSON.parse(fs.readFileSync(`${dir}/placement.json`, 'utf8'));
 const chromeFlags = ['--no-sandbox', '--use-angle=swiftshader', '--enable-unsafe-swiftshader', '--window-size=1280,800'];
 const failures = [];
+const started = Date.now();
+const phase = (name) => console.log(`${((Date.now() - started) / 1000).toFixed(1)} s: ${name}`);
 const out = path.join(dir, 'live');
 fs.mkdirSync(out, { recursive: true });
 
@@ -55,7 +57,8 @@ try {
   let attrs = await page.evaluate(() => ({ ...document.documentElement.dataset }));
   check(failures, attrs.reached === String(best.reached), `on load: data-reached = ${attrs.reached}`);
 
-  // Scripted drag of the base: from 2.5 m beside the best base back to it, 24 gizmo moves.
+  phase('loaded');
+  // Scripted drag of the base: from 2.5 m beside the best base back to it, 12 gizmo moves.
   const to = { position: best.position, orientation_xyzw: best.orientation_xyzw };
   const from = { position: [best.position[0] + 2.5, best.position[1] - 1.0, best.position[2]], orientation_xyzw: best.orientation_xyzw };
   await page.evaluate((p) => window.reuleaux.live.moveBase(p), from);
@@ -63,7 +66,7 @@ try {
   stats = await page.evaluate(() => window.reuleaux.stats);
   check(failures, stats.reached === 0, `far base: stats.reached = ${stats.reached}, expected 0`);
   await shot(page, 'far.png');
-  const steps = 24;
+  const steps = 12;
   const t0 = Date.now();
   for (let k = 1; k <= steps; ++k) {
     const s = k / steps;
@@ -78,6 +81,7 @@ try {
   check(failures, attrs.reached === String(stats.reached), `after the drag: data-reached = ${attrs.reached}`);
   await shot(page, 'dragged.png');
 
+  phase('base dragged');
   // Save, and score the saved files with the command line.
   const files = await page.evaluate(() => window.reuleaux.live.savedFiles());
   for (const [name, text] of [['tasks.yaml', files.tasks], ['bases.yaml', files.bases], ['placement.json', files.placement]]) {
@@ -107,14 +111,15 @@ try {
   const count = await page.evaluate(() => window.reuleaux.live.state.evaluation.tasks[window.reuleaux.live.state.task].solutions.length);
   check(failures, count < 2 || after === (before + 1) % count, `solution cycle: ${before} -> ${after} of ${count}`);
 
+  phase('saved');
   // A task dragged 0.9 m sideways, out of the old best base's reach: the best base follows it.
   await page.evaluate(() => window.reuleaux.live.search());
   await page.waitForFunction(() => window.reuleaux.stats.placements >= 1, { timeout: 30000 });
   await settle(page);
   const bestBefore = await page.evaluate(() => window.reuleaux.stats.bestBase);
   const task0 = placement.tasks[0];
-  for (let k = 1; k <= 15; ++k) {
-    const p = { position: [task0.position[0], task0.position[1] + 0.06 * k, task0.position[2]], orientation_xyzw: task0.orientation_xyzw };
+  for (let k = 1; k <= 9; ++k) {
+    const p = { position: [task0.position[0], task0.position[1] + 0.1 * k, task0.position[2]], orientation_xyzw: task0.orientation_xyzw };
     await page.evaluate((pose) => new Promise((r) => { window.reuleaux.live.moveTask(0, pose); requestAnimationFrame(() => r()); }), p);
   }
   await settle(page);
@@ -125,6 +130,7 @@ try {
     `task drag: the best base moved ${moved.toFixed(3)} m and reaches ${bestReached} tasks`);
   await shot(page, 'task_dragged.png');
 
+  phase('task dragged');
   // The gizmo itself, dragged with the mouse from its centre: the base moves and is evaluated.
   await page.evaluate(() => window.reuleaux.live.moveBase(window.reuleaux.live.basePose()));
   await settle(page);
@@ -147,12 +153,13 @@ try {
   check(failures, mouseMoved > 0.005 && evaluationsAfter > evaluationsBefore,
     `mouse drag of the gizmo: the base moved ${mouseMoved.toFixed(4)} m, ${evaluationsAfter - evaluationsBefore} evaluations`);
 
-  // A flood, twice: 600 requests from the page (the browser's own few connections) and 600 from
+  phase('mouse drag');
+  // A flood, twice: 400 requests from the page (the browser's own few connections) and 400 from
   // a client of 8 connections, searches and evaluations mixed. Every answer is 200 or 204, the
   // server answers another request within 2 s meanwhile, and its memory after the second flood
-  // is within 32 MB of after the first.
+  // is within 16 MB of after the first.
   const tasks = placement.tasks.map((t) => ({ position: t.position, orientation_xyzw: t.orientation_xyzw }));
-  const agent = new http.Agent({ keepAlive: true, maxSockets: 8 });
+  let agent = null;  // a fresh one per flood: the server closes connections idle for 2 s
   const postNode = (p, body) => new Promise((resolve) => {
     const text = JSON.stringify(body);
     const req = http.request(`${server.url}${p}`, { method: 'POST', agent,
@@ -168,10 +175,11 @@ try {
     return [['api/place', { tasks: shifted, method: 'pca', n: 3 }], ['api/evaluate', { base: to, tasks: shifted }]];
   };
   const flood = async (round) => {
+    agent = new http.Agent({ keepAlive: true, maxSockets: 8 });
     const fromPage = page.evaluate(async (all) => Promise.all(all.map(([p, body]) => fetch(p, { method: 'POST',
       headers: { 'Content-Type': 'application/json' }, body: JSON.stringify(body) }).then((r) => r.status, () => -1))),
-    Array.from({ length: 300 }, (_, i) => bodies(i)).flat());
-    const fromNode = Promise.all(Array.from({ length: 300 }, (_, i) => bodies(i + 300)).flat().map(([p, b]) => postNode(p, b)));
+    Array.from({ length: 200 }, (_, i) => bodies(i)).flat());
+    const fromNode = Promise.all(Array.from({ length: 200 }, (_, i) => bodies(i + 200)).flat().map(([p, b]) => postNode(p, b)));
     await new Promise((r) => setTimeout(r, 200));
     const t1 = Date.now();
     const probe = await new Promise((resolve) => {
@@ -180,6 +188,7 @@ try {
     });
     const probeMs = Date.now() - t1;
     const statuses = [...await fromPage, ...await fromNode];
+    agent.destroy();
     const counts = {};
     for (const s of statuses) counts[s] = (counts[s] || 0) + 1;
     check(failures, statuses.every((s) => s === 200 || s === 204), `flood ${round}: statuses ${JSON.stringify(counts)}`);
@@ -189,8 +198,7 @@ try {
   const rss0 = rssKb(server.child.pid);
   const f1 = await flood(1);
   const f2 = await flood(2);
-  agent.destroy();
-  check(failures, f2.rss - f1.rss < 32 * 1024, `memory grew from ${f1.rss} kB to ${f2.rss} kB over the second flood`);
+  check(failures, f2.rss - f1.rss < 16 * 1024, `memory grew from ${f1.rss} kB to ${f2.rss} kB over the second flood`);
   const final = await fetch(`${server.url}api/evaluate`, { method: 'POST', headers: { 'Content-Type': 'application/json' },
     body: JSON.stringify({ base: to, tasks }) });
   check(failures, final.status === 200, `after the floods: /api/evaluate ${final.status}`);

@@ -297,6 +297,8 @@ export function startLive(ctx) {
     const data = new Float32Array(u.voxels);
     unionLayer = createMapLayer({ id: 'live', kind: 'union', file: 'union map (live)', resolution_m: u.resolution_m,
       count: u.count, d_min: 0, d_max: u.d_max }, { count: u.count, stride: 4, data });
+    unionLayer.state.size = 0.25;
+    unionLayer.update();
     unionLayer.group.userData.shown = ui.union;
     unionLayer.group.visible = ui.union;
     world.add(unionLayer.group);
@@ -311,6 +313,7 @@ export function startLive(ctx) {
 
   // ---- panel ---------------------------------------------------------------------------------
   const body = section(ctx.panel, 'Interactive placement');
+  ctx.panel.insertBefore(body.parentElement, ctx.panel.children[1]);  // first, under the title
   const help = el('div', { class: 'note' }, 'Drag the gizmo: the base (or the selected task). Keys: b base, t task, w move, e rotate.');
   const controls = el('div', {});
   const summary = el('div', { class: 'summary' });

@@ -139,6 +139,13 @@ async function main() {
     else stats.spheres += layer.count;
   }
 
+  // Placing live, the union map (where bases can go) is the map to see first.
+  const union = maps.find((m) => m.info.kind === 'union');
+  if (liveMode && union) {
+    for (const m of maps) { m.group.userData.shown = m === union; m.group.visible = m === union; }
+    union.state.size = 0.25;  // small, so that the robot and the tasks show through
+    union.update();
+  }
   mark('maps');
   // Placement: the selected base carries the robot, the others get ghosts.
   const placement = info.placement;
