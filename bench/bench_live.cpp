@@ -7,6 +7,7 @@
 
 #include "reuleaux/core/error.hpp"
 #include "reuleaux/core/inverse_reachability.hpp"
+#include "reuleaux/core/union_map.hpp"
 #include "reuleaux/io/scene_loader.hpp"
 #include "reuleaux/io/task_file.hpp"
 #include "reuleaux/pipeline/arm.hpp"
@@ -16,6 +17,7 @@
 #include <benchmark/benchmark.h>
 
 #include <filesystem>
+#include <limits>
 #include <memory>
 #include <numbers>
 #include <optional>
@@ -124,7 +126,9 @@ BENCHMARK(BM_EvaluateUr5_4Tasks)->Unit(benchmark::kMillisecond);
 void BM_EvaluateMobileManipulator_4Tasks(benchmark::State& state) { evaluate(state, mobile()); }
 BENCHMARK(BM_EvaluateMobileManipulator_4Tasks)->Unit(benchmark::kMillisecond);
 
-// One task drag step: the best bases searched again (PCA, n = 3, refined and validated).
+// One task drag step: the best bases searched again (PCA, n = 3, validated), with the local
+// refinement (range(1) = 1: what the page asks for when a drag ends) or without (0: while the
+// drag goes on).
 void BM_PlaceUr5(benchmark::State& state) {
   const Live& l = ur5();
   if (!l.setup) {
@@ -139,7 +143,9 @@ void BM_PlaceUr5(benchmark::State& state) {
   const PlacementProblem problem = l.setup->problem_for(tasks);
   PlacementOptions o;
   o.n_bases = 3;
+  o.refine = state.range(1) != 0;
   std::size_t reached = 0;
+  std::size_t evaluated = 0;
   double dy = 0.0;
   for (auto _ : state) {
     PlacementProblem moved = problem;
@@ -147,12 +153,39 @@ void BM_PlaceUr5(benchmark::State& state) {
     dy = dy > 0.01 ? 0.0 : dy + 0.001;
     const PlacementResult r = place_base(moved, *l.irm, o);
     reached = r.bases.empty() ? 0 : r.bases.front().reached;
+    evaluated = r.bases_evaluated;
     benchmark::DoNotOptimize(r);
   }
   state.counters["reached"] = static_cast<double>(reached);
   state.counters["tasks"] = static_cast<double>(tasks.size());
+  state.counters["evaluated"] = static_cast<double>(evaluated);
 }
-BENCHMARK(BM_PlaceUr5)->Arg(4)->Arg(20)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_PlaceUr5)
+    ->ArgsProduct({{4, 20}, {0, 1}})
+    ->ArgNames({"tasks", "refine"})
+    ->Unit(benchmark::kMillisecond);
+
+// The union map the page draws after each search (every occupied voxel, no candidates).
+void BM_UnionMapForThePage(benchmark::State& state) {
+  const Live& l = ur5();
+  if (!l.setup) {
+    state.SkipWithError(("skipped: " + l.why_not).c_str());
+    return;
+  }
+  UnionMapOptions umo;
+  umo.keep_voxels = std::numeric_limits<std::size_t>::max();
+  umo.collect_candidates = false;
+  umo.threads = 1;
+  std::size_t voxels = 0;
+  for (auto _ : state) {
+    const UnionMap m = build_union_map(l.tasks, *l.irm, umo);
+    voxels = m.voxels.size();
+    benchmark::DoNotOptimize(m);
+  }
+  state.counters["voxels"] = static_cast<double>(voxels);
+  state.counters["irm_poses"] = static_cast<double>(l.irm->poses.size());
+}
+BENCHMARK(BM_UnionMapForThePage)->Unit(benchmark::kMillisecond);
 
 }  // namespace
 
