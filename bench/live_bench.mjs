@@ -1,8 +1,9 @@
 // SPDX-License-Identifier: BSD-3-Clause
-// Interactive placement end to end in headless Chromium (software WebGL): a base moved 40 times
-// and a task moved 20 times through the page's gizmo path, each time waiting for the answer to
-// be drawn. Reports the round trip (move to drawn frame), the server's own time per request and
-// the time from the answer's arrival to the next frame, as in BENCHMARKS.md.
+// Interactive placement end to end in headless Chromium (software WebGL): a base moved 40 times,
+// a task moved 10 times as during a drag and 10 times as at its end, through the page's gizmo
+// path, each time waiting for the answer to be drawn. Reports the round trip (move to drawn
+// frame), the server's own time per request, the time from the answer's arrival to the frame
+// that shows it and the time one frame takes to render, as in BENCHMARKS.md.
 // Usage: node bench/live_bench.mjs REULEAUX CHROMIUM [view options...] (a robot, tasks and an
 // inverse map among them)
 
@@ -43,22 +44,33 @@ try {
       frames.push(stats.answerToFrameMs);
     }
     const task0 = live.state.tasks[0];
-    const task = [];
-    for (let k = 0; k < 20; ++k) {
-      const n = stats.placements;
-      const p = { ...task0, position: [task0.position[0], task0.position[1] + 0.005 * (k % 10), task0.position[2]] };
-      const t0 = performance.now();
-      live.moveTask(0, p);
-      await until(() => stats.placements > n && live.idle());
-      await frame();
-      task.push(performance.now() - t0);
-    }
-    return { base, task, frames, server: live.state.timings, tasks: live.state.tasks.length };
+    const moveTask = async (dragging) => {
+      const times = [];
+      const server = [];
+      for (let k = 0; k < 10; ++k) {
+        const n = stats.placements;
+        const p = { ...task0, position: [task0.position[0], task0.position[1] + 0.005 * k, task0.position[2]] };
+        const t0 = performance.now();
+        live.moveTask(0, p, { dragging });
+        await until(() => stats.placements > n && live.idle());
+        await frame();
+        times.push(performance.now() - t0);
+        server.push(live.state.timings.place[live.state.timings.place.length - 1]);
+      }
+      return { times, server };
+    };
+    const dragging = await moveTask(true);
+    const released = await moveTask(false);
+    window.reuleaux.frameTimes(2);
+    const render = window.reuleaux.frameTimes(10);
+    return { base, dragging, released, frames, render, server: live.state.timings, tasks: live.state.tasks.length };
   });
   console.log(`${result.tasks} tasks`);
   console.log(`base move -> drawn: median ${median(result.base).toFixed(1)} ms (40 moves); server evaluate median ${median(result.server.evaluate).toFixed(2)} ms`);
-  console.log(`task move -> best bases drawn: median ${median(result.task).toFixed(1)} ms (20 moves); server place median ${median(result.server.place).toFixed(1)} ms`);
-  console.log(`answer arrived -> next frame: median ${median(result.frames).toFixed(1)} ms`);
+  for (const [name, r] of [['while dragging (no refinement)', result.dragging], ['drag released (refined)', result.released]]) {
+    console.log(`task move ${name} -> best bases drawn: median ${median(r.times).toFixed(1)} ms (10 moves); server place median ${median(r.server).toFixed(1)} ms`);
+  }
+  console.log(`answer arrived -> next frame drawn: median ${median(result.frames).toFixed(1)} ms; one frame of this scene renders in ${median(result.render).toFixed(1)} ms (median of 10)`);
 } finally {
   server.stop();
   await browser.close();

@@ -148,7 +148,7 @@ export function startLive(ctx) {
   gizmo.addEventListener('dragging-changed', (e) => {
     view.controls.enabled = !e.value;
     // While a task is dragged the searches skip the local refinement; the full one follows.
-    if (!e.value && gizmo.object !== baseHandle) search();
+    if (!e.value && gizmo.object !== baseHandle) search(false);
   });
   const ui = { target: 'base', mode: 'translate' };
   const attachGizmo = () => {
@@ -195,14 +195,16 @@ export function startLive(ctx) {
     stats.evaluated = false;
     evaluateSender.request({ base: basePose(), tasks: tasksPayload() });
   };
-  const search = () => {
+  // While a drag goes on the searches skip the local refinement (a preview at drag speed).
+  const search = (dragging = gizmo.dragging) => {
     if (!state.tasks.length || !live.methods.length) return;
-    const payload = { tasks: tasksPayload(), method: state.method, n: state.n, refine: !gizmo.dragging };
+    const payload = { tasks: tasksPayload(), method: state.method, n: state.n, refine: !dragging };
     if (state.method === 'vertical') payload.floor_z = state.floorZ;
     placeSender.request(payload);
   };
 
-  gizmo.addEventListener('objectChange', () => {
+  gizmo.addEventListener('objectChange', (event) => {
+    const dragging = gizmo.dragging || Boolean(event.dragging);
     if (gizmo.object === baseHandle) {
       if (state.floorOnly) {
         const p = upright(basePose());
@@ -220,7 +222,7 @@ export function startLive(ctx) {
       tasksLayer.move(i, pose);
       followTask();
       evaluate();
-      search();
+      search(dragging);
       renderNumbers();
     }
   });
@@ -544,12 +546,13 @@ export function startLive(ctx) {
     poseMatrix(pose).decompose(baseHandle.position, baseHandle.quaternion, baseHandle.scale);
     gizmo.dispatchEvent({ type: 'objectChange' });
   };
-  const moveTask = (i, pose) => {
+  /// `dragging`: as a step of a drag still going on (a search without refinement).
+  const moveTask = (i, pose, { dragging = false } = {}) => {
     ui.target = 'task';
     selectTask(i);
     poseMatrix(pose).decompose(tasksLayer.triads[i].position, tasksLayer.triads[i].quaternion, tasksLayer.triads[i].scale);
-    gizmo.dispatchEvent({ type: 'objectChange' });
+    gizmo.dispatchEvent({ type: 'objectChange', dragging });
   };
-  return { state, idle, moveBase, moveTask, basePose, savedFiles, search, addTask, deleteTask, selectTask, cycle,
+  return { state, idle, moveBase, moveTask, basePose, savedFiles, search: () => search(false), addTask, deleteTask, selectTask, cycle,
     gizmo, baseHandle, setFloorOnly: (on) => { state.floorOnly = on; attachGizmo(); }, postJson };
 }
