@@ -203,6 +203,24 @@ try {
     body: JSON.stringify({ base: to, tasks }) });
   check(failures, final.status === 200, `after the floods: /api/evaluate ${final.status}`);
   check(failures, errors.length === 0, `console: ${errors.join('; ')}`);
+
+  // Reload: the saved tasks and placement, shown again, put the robot back at the saved base
+  // with the same numbers.
+  phase('floods');
+  server.stop();
+  server = await startViewer(binary, ['--robot', fixtures.urdf, '--base', fixtures.base, '--tip', fixtures.tip,
+    '--scene', fixtures.scene, '--tasks', path.join(out, 'tasks.yaml'), '--placement', path.join(out, 'placement.json')]);
+  const again = await browser.newPage();
+  await again.goto(server.url);
+  await again.waitForFunction(() => window.reuleaux && window.reuleaux.stats.ready && window.reuleaux.stats.evaluated, { timeout: 60000 });
+  await settle(again);
+  const reloaded = await again.evaluate(() => ({ stats: window.reuleaux.stats, base: window.reuleaux.live.basePose(),
+    tasks: window.reuleaux.live.state.tasks }));
+  const savedBase = saved.bases[0];
+  check(failures, reloaded.stats.reached === savedBase.reached && Math.abs(reloaded.stats.score - savedBase.score) < 1e-6
+    && Math.hypot(...reloaded.base.position.map((v, i) => v - savedBase.position[i])) < 1e-9
+    && reloaded.tasks.length === saved.tasks.length,
+  `reloaded: reached ${reloaded.stats.reached}, score ${reloaded.stats.score} at ${reloaded.base.position}; saved ${savedBase.reached}, ${savedBase.score} at ${savedBase.position}`);
   const timings = await page.evaluate(() => ({ ...window.reuleaux.live.state.timings, frame: window.reuleaux.stats.answerToFrameMs }));
   const median = (a) => (a.length ? [...a].sort((x, y) => x - y)[Math.floor(a.length / 2)] : NaN);
   console.log(`drag of ${steps} moves settled in ${dragMs} ms; server evaluate median ${median(timings.evaluate).toFixed(2)} ms, place median ${median(timings.place).toFixed(2)} ms; answer to frame ${timings.frame && timings.frame.toFixed(1)} ms`);

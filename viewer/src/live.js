@@ -71,10 +71,10 @@ const poseFrom = (xyz, rpy) => {
   const q = new THREE.Quaternion().setFromEuler(new THREE.Euler(rpy[0], rpy[1], rpy[2], 'ZYX'));
   return { position: xyz.slice(), orientation_xyzw: [q.x, q.y, q.z, q.w] };
 };
-/// The pose standing upright at its own height, turned only about the world z axis.
-const upright = (pose) => {
+/// The pose standing upright at height `z`, turned only about the world z axis.
+const upright = (pose, z) => {
   const [, , yaw] = rpyOf(pose);
-  return poseFrom(pose.position, [0, 0, yaw]);
+  return poseFrom([pose.position[0], pose.position[1], z], [0, 0, yaw]);
 };
 
 const yamlNumber = (v) => (Number.isFinite(v) ? String(v) : '0');
@@ -106,13 +106,16 @@ export function startLive(ctx) {
     evaluation: null,
     bases: fileBases.map((b) => ({ pose: b.pose, root_pose: b.root_pose, reached: b.reached, task_count: b.task_count,
       score: b.score, tasks: b.tasks.map((t) => ({ ...t, solutions: t.solution.length ? [t.solution] : [] })) })),
-    method: live.methods.includes(info.placement && info.placement.method) ? info.placement.method : live.methods[0],
+    method: null,
     n: Math.max(1, Math.min(fileBases.length || 3, live.max_bases)),
     floorZ: 0,
     floorOnly: live.place === 'root' || (info.placement && info.placement.method === 'vertical'),
     error: null,
     timings: { evaluate: [], place: [] },
   };
+  // The loaded placement's method, else the vertical one for a robot on the floor.
+  state.method = live.methods.includes(info.placement && info.placement.method) ? info.placement.method
+    : state.floorOnly && live.methods.includes('vertical') ? 'vertical' : live.methods[0];
   stats.live = true;
   stats.evaluations = 0;
   stats.placements = 0;
@@ -123,6 +126,7 @@ export function startLive(ctx) {
   const initial = fileBases.length ? fileBases[0].pose
     : toPose(poseMatrix(info.base_pose).multiply(T_placed_root.clone().invert()));
   poseMatrix(initial).decompose(baseHandle.position, baseHandle.quaternion, baseHandle.scale);
+  state.baseHeight = initial.position[2];  // a ground robot's base stays at this height
   world.add(baseHandle);
   const basePose = () => { baseHandle.updateMatrixWorld(true); return toPose(baseHandle.matrixWorld); };
 
@@ -207,7 +211,7 @@ export function startLive(ctx) {
     const dragging = gizmo.dragging || Boolean(event.dragging);
     if (gizmo.object === baseHandle) {
       if (state.floorOnly) {
-        const p = upright(basePose());
+        const p = upright(basePose(), state.baseHeight);
         poseMatrix(p).decompose(baseHandle.position, baseHandle.quaternion, baseHandle.scale);
       }
       evaluate();
@@ -338,7 +342,8 @@ export function startLive(ctx) {
     checkbox(controls, 'base on the floor, yaw only', state.floorOnly, (on) => {
       state.floorOnly = on;
       if (on) {
-        poseMatrix(upright(basePose())).decompose(baseHandle.position, baseHandle.quaternion, baseHandle.scale);
+        state.baseHeight = basePose().position[2];
+        poseMatrix(upright(basePose(), state.baseHeight)).decompose(baseHandle.position, baseHandle.quaternion, baseHandle.scale);
         evaluate();
       }
       attachGizmo();
@@ -355,7 +360,9 @@ export function startLive(ctx) {
         ui.union = on;
         if (unionLayer) { unionLayer.group.userData.shown = on; unionLayer.group.visible = on; view.requestRender(); }
       });
-      controls.append(el('button', { onclick: search }, 'Search bases'));
+      controls.append(el('button', { onclick: () => search(false) }, 'Search bases'));
+    } else {
+      controls.append(el('div', { class: 'note' }, 'no inverse reachability map given: no search for bases'));
     }
     controls.append(el('button', { onclick: () => save() }, 'Save tasks + base'));
   };
@@ -370,7 +377,7 @@ export function startLive(ctx) {
     const base = basePose();
     const [br, bp, by] = rpyOf(base);
     const setBase = (pose) => {
-      poseMatrix(state.floorOnly ? upright(pose) : pose).decompose(baseHandle.position, baseHandle.quaternion, baseHandle.scale);
+      poseMatrix(state.floorOnly ? upright(pose, state.baseHeight) : pose).decompose(baseHandle.position, baseHandle.quaternion, baseHandle.scale);
       evaluate();
       renderNumbers();
       view.requestRender();
@@ -478,6 +485,7 @@ export function startLive(ctx) {
     baseTable.replaceChildren();
     state.bases.forEach((b, i) => baseTable.append(el('tr', { onclick: () => {
       poseMatrix(b.pose).decompose(baseHandle.position, baseHandle.quaternion, baseHandle.scale);
+      state.baseHeight = b.pose.position[2];
       evaluate();
       renderNumbers();
       view.requestRender();
