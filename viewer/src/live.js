@@ -169,19 +169,24 @@ export function startLive(ctx) {
     view.requestRender();
   };
 
+  /// The server's time of the last 1,000 answers, for benchmarks.
+  const record = (times, ms) => {
+    times.push(ms);
+    if (times.length > 1000) times.shift();
+  };
   const evaluateSender = latestWins((payload) => postJson('/api/evaluate', payload), (answer) => {
     state.arrived = performance.now();
     state.evaluation = answer;
     state.error = null;
     stats.evaluations += 1;
-    state.timings.evaluate.push(answer.elapsed_ms);
+    record(state.timings.evaluate, answer.elapsed_ms);
     showEvaluation();
   }, fail);
   const placeSender = latestWins((payload) => postJson('/api/place', payload), (answer) => {
     state.bases = answer.bases;
     state.error = null;
     stats.placements += 1;
-    state.timings.place.push(answer.elapsed_ms);
+    record(state.timings.place, answer.elapsed_ms);
     stats.bestBase = answer.bases.length ? answer.bases[0].pose : null;
     showPlacement(answer);
   }, fail);
