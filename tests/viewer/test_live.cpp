@@ -29,11 +29,15 @@ using nlohmann::json;
 using ::testing::HasSubstr;
 using ::testing::ThrowsMessage;
 
-std::shared_ptr<const pipeline::Arm> ur5_like_arm() {
+/// The UR5-like arm; the searches are tested without self-collision (quick in the sanitizer
+/// build), the evaluation with it.
+std::shared_ptr<const pipeline::Arm> ur5_like_arm(bool self_collision = true) {
   pipeline::RobotRequest r;
   r.urdf = std::filesystem::path(REULEAUX_DATA_DIR) / "robots/ur5_like/ur5_like.urdf";
   r.tip_link = "tool0";
-  return std::make_shared<const pipeline::Arm>(pipeline::load_robot(r), pipeline::ArmOptions{});
+  pipeline::ArmOptions o;
+  o.self_collision = self_collision;
+  return std::make_shared<const pipeline::Arm>(pipeline::load_robot(r), o);
 }
 
 const ReachabilityMap& small_irm(const pipeline::Arm& arm) {
@@ -162,7 +166,7 @@ TEST(LivePlacement, EvaluateAnswersTheUserMethodsNumbers) {
 // /api/place finds bases as place_base does, each scored as /api/evaluate scores it, with every
 // voxel of the union map; /api/report writes the user method's placement result.
 TEST(LivePlacement, PlaceAndReportAgreeWithThePipeline) {
-  const auto arm = ur5_like_arm();
+  const auto arm = ur5_like_arm(false);
   const ReachabilityMap& irm = small_irm(*arm);
   LivePlacement live(LiveOptions{arm, std::nullopt, pipeline::PlacedFrame::ArmBase, irm, 2});
   const json tasks = json::array({task("a", 1.0, 0.3, 0.4), task("b", 1.1, 0.1, 0.4)});
@@ -212,7 +216,7 @@ TEST(LivePlacement, PlaceAndReportAgreeWithThePipeline) {
 // Many searches at once: each is answered (200, or 204 when a newer one superseded it), none
 // fails, and the next one runs normally (no cancel flag left set).
 TEST(LivePlacement, NewerSearchesSupersedeOlderOnes) {
-  const auto arm = ur5_like_arm();
+  const auto arm = ur5_like_arm(false);
   LivePlacement live(
       LiveOptions{arm, std::nullopt, pipeline::PlacedFrame::ArmBase, small_irm(*arm), 1});
   const std::string body =
