@@ -203,6 +203,29 @@ if(REULEAUX_VIEWER_ENABLED)
 endif()
 # ---- end of the web viewer ---------------------------------------------------------------------
 
+# ---- MPI: map builds shared by the ranks of an MPI job (mpirun, srun) --------------------------
+# Its own static library (src/mpi), linked by the command line only: no library layer sees MPI.
+find_package(MPI QUIET COMPONENTS C)
+option(REULEAUX_MPI "Share map builds between the ranks of an MPI job (Open MPI: libopenmpi-dev)"
+       ${MPI_C_FOUND})
+if(REULEAUX_MPI)
+  find_package(MPI REQUIRED COMPONENTS C)
+  file(GLOB REULEAUX_MPI_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/src/mpi/*.cpp)
+  add_library(reuleaux_mpi STATIC ${REULEAUX_MPI_SOURCES})
+  target_link_libraries(reuleaux_mpi PUBLIC reuleaux::pipeline PRIVATE MPI::MPI_C Threads::Threads)
+  # The C interface only, also from C++.
+  target_compile_definitions(reuleaux_mpi PRIVATE OMPI_SKIP_MPICXX MPICH_SKIP_MPICXX)
+  set_target_properties(reuleaux_mpi PROPERTIES POSITION_INDEPENDENT_CODE ON)
+  reuleaux_target_warnings(reuleaux_mpi)
+  reuleaux_target_sanitizers(reuleaux_mpi)
+  target_link_libraries(reuleaux_cli_lib PUBLIC reuleaux_mpi)
+  target_compile_definitions(reuleaux_cli_lib PRIVATE REULEAUX_HAVE_MPI)
+  message(STATUS "MPI: enabled (${MPI_C_LIBRARY_VERSION_STRING})")
+else()
+  message(STATUS "MPI: off")
+endif()
+# ---- end of MPI --------------------------------------------------------------------------------
+
 install(TARGETS reuleaux ${REULEAUX_LAYERS} EXPORT reuleauxTargets
         ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
         LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}

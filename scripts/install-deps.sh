@@ -15,6 +15,7 @@ packages=(
   libcairo2-dev fonts-dejavu-core
   libcpp-httplib-dev nlohmann-json3-dev
   clang libclang-rt-14-dev
+  libopenmpi-dev openmpi-bin
 )
 # The web viewer's bundler and browser tests: node and npm (any install of them will do, e.g.
 # NodeSource's nodejs, which carries its own npm), and Chromium.

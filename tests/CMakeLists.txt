@@ -57,6 +57,7 @@ add_test(NAME layering.includes_follow_the_layers
          COMMAND ${CMAKE_COMMAND} -DROOT=${PROJECT_SOURCE_DIR} -P ${CMAKE_CURRENT_SOURCE_DIR}/check_layering.cmake)
 
 add_subdirectory(cli)
+add_subdirectory(mpi)
 add_subdirectory(plot)
 add_subdirectory(bad_input)
 add_subdirectory(viewer)

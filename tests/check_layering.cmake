@@ -20,7 +20,12 @@ check_layer(core "reuleaux/(robot|io|analysis|pipeline)/|urdf|H5|hdf5|fcl/|tinyx
 check_layer(robot "${above_robot}|urdf|H5|hdf5|tinyxml|yaml|assimp")
 check_layer(io "reuleaux/(analysis|pipeline)/|CLI/")
 check_layer(analysis "reuleaux/(io|pipeline)/|urdf|H5|hdf5|tinyxml|yaml|assimp|CLI/")
-check_layer(pipeline "CLI/")
+check_layer(pipeline "CLI/|reuleaux/mpi/|mpi\\.h")
+# MPI stays in its own layer, seen by the command line only.
+check_layer(mpi "CLI/")
+foreach(layer core robot io analysis)
+  check_layer(${layer} "reuleaux/mpi/|mpi\\.h")
+endforeach()
 if(bad)
   message(FATAL_ERROR "includes that run against the layers:${bad}")
 endif()

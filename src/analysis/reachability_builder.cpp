@@ -242,31 +242,68 @@ BuildStatus run_build(const KinematicChain& chain, const IkSolver& solver, const
       last_checkpoint = Clock::now();
     }
   };
+  // Slot c belongs to the one thread that computed or received chunk c until it is marked done.
+  const auto store = [&](std::size_t c, ChunkResult&& result) {
+    state.chunks[c] = std::move(result);
+    const std::lock_guard lock(mutex);
+    state.done[c] = 1;
+    done_list.push_back(c);
+  };
   // Each worker's evaluator, made by the worker itself on its first chunk.
-  std::vector<std::optional<PoseEvaluator>> evaluators(parallel_worker_count(pending.size(), loop));
-  parallel_for(pending.size(), loop, [&](std::size_t w, std::size_t i) {
+  const std::size_t items = options.distributor != nullptr ? chunks : pending.size();
+  std::vector<std::optional<PoseEvaluator>> evaluators(parallel_worker_count(items, loop));
+  const auto evaluator_of = [&](std::size_t w) -> PoseEvaluator& {
     std::optional<PoseEvaluator>& evaluator = evaluators[w];
     if (!evaluator) {
       evaluator.emplace(chain, solver, options.validator);
       // Storing every solution needs them enumerated; otherwise count 2 pi equivalents only.
       evaluator->set_expand_equivalents(options.store_all_solutions);
     }
-    const std::size_t c = pending[i];
-    ChunkResult result;
-    if (!compute_chunk(chain, plan, c, options, *evaluator, result, poses)) {
-      return;  // cancelled midway: the chunk stays to do
-    }
-    // Slot c belongs to this worker until it is marked done below.
-    state.chunks[c] = std::move(result);
-    const std::lock_guard lock(mutex);
-    state.done[c] = 1;
-    done_list.push_back(c);
-  });
+    return *evaluator;
+  };
+  if (options.distributor == nullptr) {
+    parallel_for(pending.size(), loop, [&](std::size_t w, std::size_t i) {
+      const std::size_t c = pending[i];
+      ChunkResult result;
+      if (!compute_chunk(chain, plan, c, options, evaluator_of(w), result, poses)) {
+        return;  // cancelled midway: the chunk stays to do
+      }
+      store(c, std::move(result));
+    });
+  } else {
+    // Poses are counted when a chunk is stored, wherever it was computed, so that the root's
+    // progress covers every process.
+    const std::size_t samples = plan.offsets.rotation.size();
+    ChunkDistributor& distributor = *options.distributor;
+    distributor.begin(pending, [&](std::size_t c, ChunkResult&& result) {
+      poses.fetch_add((plan.chunk_end(c) - plan.chunk_begin(c)) * samples,
+                      std::memory_order_relaxed);
+      store(c, std::move(result));
+    });
+    // No process computes more chunks than the plan has: each item asks for one, and the items
+    // left once the chunks run out return at once.
+    std::atomic<std::uint64_t> local_poses{0};
+    parallel_for(chunks, loop, [&](std::size_t w, std::size_t) {
+      const std::optional<std::size_t> c = distributor.next();
+      if (!c) {
+        return;
+      }
+      ChunkResult result;
+      if (compute_chunk(chain, plan, *c, options, evaluator_of(w), result, local_poses)) {
+        distributor.deliver(*c, std::move(result));
+      }
+    });
+    distributor.finish(loop.poll, loop.poll_interval_s);
+  }
   account();
   progress.poses_this_run = poses.load();
   progress.elapsed_s = seconds_since(t0);
   if (options.on_progress) {
     options.on_progress(progress);
+  }
+  if (options.distributor != nullptr) {
+    // Only the root holds the results; finish() returned once every chunk was done.
+    return cancelled(options) ? BuildStatus::Cancelled : BuildStatus::Complete;
   }
   return state.complete() ? BuildStatus::Complete : BuildStatus::Cancelled;
 }

@@ -5,6 +5,7 @@
 
 #include "commands.hpp"
 #include "options.hpp"
+#include "ranks.hpp"
 #include <CLI/CLI.hpp>
 
 #include <exception>
@@ -29,6 +30,7 @@ int main(int argc, char** argv) {
     return app.exit(e) == 0 ? reuleaux::cli::kExitOk : reuleaux::cli::kExitError;
   }
   try {
+    reuleaux::cli::check_launch(app);
     return run ? run() : reuleaux::cli::kExitOk;
   } catch (const reuleaux::Error& e) {
     std::cerr << "error: " << e.what() << '\n';

@@ -3,6 +3,7 @@
 
 #include "map_commands.hpp"
 #include "map_options.hpp"
+#include "ranks.hpp"
 
 #include <iostream>
 #include <memory>
@@ -15,8 +16,7 @@ struct CreateArgs {
   std::string output;
 };
 
-int run_create(const CreateArgs& args) {
-  const std::optional<ReachabilityMap> map = build_map(args.build, args.output);
+int report(const CreateArgs& args, const std::optional<ReachabilityMap>& map) {
   if (!map) {
     return kExitInterrupted;  // the checkpoint is on disk
   }
@@ -24,6 +24,18 @@ int run_create(const CreateArgs& args) {
             << map->poses.size() << " poses\n"
             << histogram_text(*map);
   return kExitOk;
+}
+
+int run_create(const CreateArgs& args) {
+  if (!shares_work()) {
+    return report(args, build_map(args.build, args.output));
+  }
+  // Launched by mpirun or srun (possibly as a single process): every rank takes a share.
+  return run_on_ranks([&](pipeline::WorkDistributor& distributor) {
+    const std::optional<ReachabilityMap> map =
+        build_map(args.build, args.output, true, &distributor);
+    return distributor.is_root() ? report(args, map) : kExitOk;
+  });
 }
 
 }  // namespace

@@ -35,6 +35,7 @@ Json metadata_json(const MapMetadata& m) {
               {"solver", m.solver},
               {"collision", m.collision},
               {"tool_version", m.tool_version},
+              {"built_by", m.process_layout},
               {"evaluations", [&] {
                  Json list = Json::array();
                  for (const MapEvaluationRecord& r : m.evaluations) {
@@ -73,6 +74,7 @@ void print_metadata(const MapMetadata& m) {
   line("solver", m.solver);
   line("collision", m.collision);
   line("written by", m.tool_version);
+  line("built by", m.process_layout);
   for (const MapEvaluationRecord& r : m.evaluations) {
     const ConfusionCounts& c = r.counts;
     const auto rate = [](double value, const Interval& ci) {

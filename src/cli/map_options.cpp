@@ -44,7 +44,7 @@ void add_map_build_options(CLI::App& app, MapBuildArgs& args) {
 }
 
 std::optional<ReachabilityMap> build_map(const MapBuildArgs& args, const std::string& output,
-                                         bool write) {
+                                         bool write, pipeline::WorkDistributor* distributor) {
   require_positive("--max-memory", args.max_memory_gib);
   io::check_output_is_not_input(output, {args.robot.urdf, args.robot.srdf, args.robot.acm});
   pipeline::MapBuildRequest request;
@@ -71,19 +71,30 @@ std::optional<ReachabilityMap> build_map(const MapBuildArgs& args, const std::st
   const auto arm = pipeline::make_arm(robot_request(args.robot), arm_opts);
   print_warnings(arm->robot().warnings);
 
-  const InterruptGuard interrupt;
-  ProgressBar bar(true);
+  // Only the root of a shared build reports; the launcher stops a shared build.
+  const bool root = distributor == nullptr || distributor->is_root();
+  std::optional<InterruptGuard> interrupt;
+  ProgressBar bar(root);
   pipeline::MapBuildHooks hooks;
-  hooks.cancel = &interrupt.flag();
-  hooks.on_note = [](const std::string& note) { std::cerr << note << '\n'; };
-  hooks.on_start = [](const pipeline::MapBuildPlanSummary& s) {
-    std::cerr << "map: " << count(s.voxels, "voxel") << " x " << count(s.poses_per_voxel, "pose")
-              << " (" << s.region << ", resolution " << format_number(s.resolution_m) << " m), IK "
-              << s.solver << ", collision " << s.collision << '\n';
-  };
-  hooks.on_progress = [&](const BuildProgress& p) { bar.update(p); };
+  hooks.distributor = distributor;
+  if (distributor == nullptr) {
+    hooks.cancel = &interrupt.emplace().flag();
+  }
+  if (root) {
+    hooks.on_note = [](const std::string& note) { std::cerr << note << '\n'; };
+    hooks.on_start = [](const pipeline::MapBuildPlanSummary& s) {
+      std::cout << to_string(s.processes) << std::endl;
+      std::cerr << "map: " << count(s.voxels, "voxel") << " x " << count(s.poses_per_voxel, "pose")
+                << " (" << s.region << ", resolution " << format_number(s.resolution_m)
+                << " m), IK " << s.solver << ", collision " << s.collision << '\n';
+    };
+    hooks.on_progress = [&](const BuildProgress& p) { bar.update(p); };
+  }
   const pipeline::MapBuildResult result = pipeline::build_reachability_map(*arm, request, hooks);
   bar.finish();
+  if (!root) {
+    return std::nullopt;
+  }
   if (result.status == BuildStatus::Cancelled) {
     std::cerr << "interrupted: " << result.chunks_done << " of " << result.chunks_total
               << " chunks done, saved to " << result.checkpoint.string()

@@ -37,10 +37,13 @@ void add_map_build_options(CLI::App& app, MapBuildArgs& args);
 
 /// Builds the map described by `args` and writes it to `output` (unless `write` is false: the
 /// caller writes something derived from it), with a progress bar on a terminal and Ctrl-C
-/// leaving a checkpoint next to `output`. Returns nothing when interrupted.
-[[nodiscard]] std::optional<ReachabilityMap> build_map(const MapBuildArgs& args,
-                                                       const std::string& output,
-                                                       bool write = true);
+/// leaving a checkpoint next to `output`. Prints "ranks: N, threads: T" on standard output.
+/// Returns nothing when interrupted. With `distributor`, the build is shared with the other
+/// processes of a job: only the root gets the map, and Ctrl-C is left to the launcher (a killed
+/// job resumes from its last checkpoint).
+[[nodiscard]] std::optional<ReachabilityMap> build_map(
+    const MapBuildArgs& args, const std::string& output, bool write = true,
+    pipeline::WorkDistributor* distributor = nullptr);
 
 /// "red (D < 20)  12  3.1%" lines of the D histogram of a map.
 [[nodiscard]] std::string histogram_text(const ReachabilityMap& map);

@@ -136,7 +136,7 @@ void add_view_command(CLI::App& app, Action& run) {
 #ifdef REULEAUX_HAVE_VIEWER
     run = [args] { return run_view(*args); };
 #else
-    run = [] -> int {
+    run = []() -> int {
       throw Error("view: this reuleaux was built without the viewer (REULEAUX_BUILD_VIEWER)");
     };
 #endif

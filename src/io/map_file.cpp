@@ -28,6 +28,7 @@ constexpr const char* kPoses = "/Poses/poses_dataset";
 constexpr const char* kSpheres = "/Spheres/sphere_dataset";
 constexpr const char* kCapability = "/Capability/capability_dataset";
 constexpr const char* kOurs = "/Reuleaux";
+constexpr const char* kBuild = "/Reuleaux/build";
 constexpr std::uint32_t kFormatVersion = 1;
 
 std::string kind_name(MapKind kind) {
@@ -133,6 +134,12 @@ void write_metadata(File& f, const MapMetadata& m, const std::string& kind, doub
   f.write_attribute(kOurs, "region", m.region);
   f.write_attribute(kOurs, "voxels_sampled", Element::UInt64, &m.voxels_sampled, 1);
   write_evaluations(f, m.evaluations);
+  // In a group of its own, so that comparing two builds of one map can leave it out
+  // (h5diff --exclude-path /Reuleaux/build).
+  if (!m.process_layout.empty()) {
+    f.create_group(kBuild);
+    f.write_attribute(kBuild, "processes", m.process_layout);
+  }
 }
 
 MapMetadata read_metadata(const File& f) {
@@ -155,6 +162,9 @@ MapMetadata read_metadata(const File& f) {
   m.region = f.read_string_attribute(kOurs, "region");
   f.read_attribute(kOurs, "voxels_sampled", Element::UInt64, &m.voxels_sampled, 1);
   m.evaluations = read_evaluations(f);
+  if (f.exists(kBuild)) {
+    m.process_layout = f.read_string_attribute(kBuild, "processes");
+  }
   return m;
 }
 

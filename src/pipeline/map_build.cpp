@@ -2,6 +2,7 @@
 #include "reuleaux/pipeline/map_build.hpp"
 
 #include "reuleaux/core/error.hpp"
+#include "reuleaux/core/parallel.hpp"
 #include "reuleaux/io/atomic_file.hpp"
 #include "reuleaux/io/checkpoint_file.hpp"
 #include "reuleaux/io/map_file.hpp"
@@ -9,6 +10,7 @@
 
 #include <chrono>
 #include <iomanip>
+#include <limits>
 #include <memory>
 #include <sstream>
 #include <vector>
@@ -93,7 +95,10 @@ MapBuildResult build_reachability_map(const Arm& arm, const MapBuildRequest& req
   std::shared_ptr<const RobotBodyFilter> filter;
   const BuildPlan plan =
       make_build_plan(plan_options(arm, request, filter), chain.reach_radius(), chain.dof());
-  if (!request.output.empty()) {
+  WorkDistributor* const distributor = hooks.distributor;
+  // Only the root of a shared build touches the files.
+  const bool root = distributor == nullptr || distributor->is_root();
+  if (root && !request.output.empty()) {
     io::check_writable(request.output);
   }
   const auto note = [&](const std::string& text) {
@@ -103,10 +108,16 @@ MapBuildResult build_reachability_map(const Arm& arm, const MapBuildRequest& req
   };
 
   MapBuildResult result;
-  result.checkpoint = !request.checkpoint.empty() ? request.checkpoint
-                      : request.output.empty()    ? std::filesystem::path{}
-                                                  : checkpoint_path(request.output);
+  result.checkpoint = !root                         ? std::filesystem::path{}
+                      : !request.checkpoint.empty() ? request.checkpoint
+                      : request.output.empty()      ? std::filesystem::path{}
+                                                    : checkpoint_path(request.output);
   const std::string print = fingerprint(arm, request, plan);
+  ParallelOptions loop;
+  loop.threads = request.threads;
+  const std::size_t threads = parallel_worker_count(std::numeric_limits<std::size_t>::max(), loop);
+  result.processes =
+      distributor != nullptr ? distributor->agree(print, threads) : ProcessLayout{1, {threads}};
   BuildState state = make_build_state(plan);
   std::error_code ec;
   if (!result.checkpoint.empty() && std::filesystem::exists(result.checkpoint, ec)) {
@@ -127,7 +138,7 @@ MapBuildResult build_reachability_map(const Arm& arm, const MapBuildRequest& req
     hooks.on_start(MapBuildPlanSummary{
         plan.centres.size(), plan.excluded, plan.offsets.rotation.size(), plan.estimated_bytes,
         plan.region, plan.sphere_radius_m, std::string(arm.solver().name()), arm.collision(),
-        plan.chunk_count(), state.done_count()});
+        plan.chunk_count(), state.done_count(), result.processes});
   }
   BuildOptions options;
   options.threads = request.threads;
@@ -136,6 +147,7 @@ MapBuildResult build_reachability_map(const Arm& arm, const MapBuildRequest& req
   options.cancel = hooks.cancel;
   options.on_progress = hooks.on_progress;
   options.checkpoint_interval_s = request.checkpoint_interval_s;
+  options.distributor = distributor;
   if (!result.checkpoint.empty()) {
     options.on_checkpoint = [&](std::span<const std::size_t> done) {
       io::save_checkpoint(result.checkpoint, plan, state, done, print, chain.dof());
@@ -155,6 +167,9 @@ MapBuildResult build_reachability_map(const Arm& arm, const MapBuildRequest& req
     return result;
   }
   result.chunks_done = plan.chunk_count();
+  if (!root) {
+    return result;
+  }
 
   MapMetadata m;
   m.robot_name = arm.robot().model.name();
@@ -166,6 +181,7 @@ MapBuildResult build_reachability_map(const Arm& arm, const MapBuildRequest& req
   m.solver = std::string(arm.solver().name());
   m.collision = arm.collision();
   m.tool_version = kToolVersion;
+  m.process_layout = to_string(result.processes);
   result.map = assemble_map(plan, state, chain.dof(), m);
   if (!request.output.empty()) {
     io::save_map(*result.map, request.output);

@@ -52,4 +52,31 @@ int scaled(int base) {
   return std::max(1, static_cast<int>(std::lround(base * (scale > 0 ? scale : 1.0))));
 }
 
+void expect_same_map_content(const ReachabilityMap& a, const ReachabilityMap& b) {
+  ASSERT_EQ(a.spheres.size(), b.spheres.size());
+  ASSERT_EQ(a.poses.size(), b.poses.size());
+  for (std::size_t s = 0; s < a.spheres.size(); ++s) {
+    const MapSphere& x = a.spheres[s];
+    const MapSphere& y = b.spheres[s];
+    EXPECT_EQ(x.centre, y.centre) << "sphere " << s;
+    EXPECT_EQ(x.sampled, y.sampled) << "sphere " << s;
+    EXPECT_EQ(x.reachable, y.reachable) << "sphere " << s;
+    EXPECT_EQ(x.first_pose, y.first_pose) << "sphere " << s;
+    EXPECT_EQ(x.pose_count, y.pose_count) << "sphere " << s;
+  }
+  for (std::size_t i = 0; i < a.poses.size(); ++i) {
+    const MapPose& x = a.poses[i];
+    const MapPose& y = b.poses[i];
+    EXPECT_EQ(x.sphere, y.sphere) << "pose " << i;
+    EXPECT_EQ(x.sample, y.sample) << "pose " << i;
+    EXPECT_EQ(x.position, y.position) << "pose " << i;
+    EXPECT_EQ(x.orientation.coeffs(), y.orientation.coeffs()) << "pose " << i;
+    EXPECT_EQ(x.solution_count, y.solution_count) << "pose " << i;
+    EXPECT_EQ(x.manipulability, y.manipulability) << "pose " << i;
+  }
+  EXPECT_EQ(a.joint_solutions, b.joint_solutions);
+  EXPECT_EQ(a.all_solutions, b.all_solutions);
+  EXPECT_EQ(a.all_solution_first, b.all_solution_first);
+}
+
 }  // namespace reuleaux::test

@@ -3,6 +3,7 @@
 
 // Shared helpers for the test suite: data paths, pose comparison, seeded random configurations.
 
+#include "reuleaux/core/reachability_map.hpp"
 #include "reuleaux/core/types.hpp"
 #include "reuleaux/robot/kinematic_chain.hpp"
 
@@ -35,6 +36,10 @@ std::filesystem::path shared_robot(const std::string& relative);
 
 /// A uniformly random joint vector inside the chain's limits.
 JointVector random_configuration(const KinematicChain& chain, std::mt19937_64& rng);
+
+/// Expects two maps to hold the same spheres, poses and joint solutions, value for value (the
+/// metadata is not compared).
+void expect_same_map_content(const ReachabilityMap& a, const ReachabilityMap& b);
 
 /// How many random samples heavy tests draw: `base` scaled by REULEAUX_TEST_SCALE (default 1).
 int scaled(int base);

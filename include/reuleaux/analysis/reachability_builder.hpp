@@ -14,6 +14,7 @@
 /// count. Poses whose sphere lies entirely beyond the chain's reach radius (an upper bound on the
 /// tool's distance from the base origin) are unreachable without asking the solver.
 
+#include "reuleaux/analysis/chunk_distributor.hpp"
 #include "reuleaux/core/map_build.hpp"
 #include "reuleaux/robot/ik.hpp"
 #include "reuleaux/robot/kinematic_chain.hpp"
@@ -59,13 +60,19 @@ struct BuildOptions {
   /// are being written by the workers), e.g. to write a checkpoint file.
   std::function<void(std::span<const std::size_t> done_chunks)> on_checkpoint;
   double checkpoint_interval_s = 60.0;
+  /// Optional: shares the build with other processes. The chunks then come from
+  /// distributor->next() instead of the state's pending list and every result goes through
+  /// distributor->deliver(); on the root the state ends up complete, elsewhere it stays empty.
+  /// Progress and checkpoints then count chunks done by every process. Must outlive the call.
+  ChunkDistributor* distributor = nullptr;
 };
 
 enum class BuildStatus { Complete, Cancelled };
 
 /// Computes every chunk of `plan` not yet done in `state` (which must come from
-/// make_build_state(plan), possibly filled by an earlier run or a checkpoint). `solver` must be
-/// built for `chain`. Returns Cancelled when options.cancel stopped it before the end. Throws
+/// make_build_state(plan), possibly filled by an earlier run or a checkpoint), or with
+/// options.distributor this process's share of them. `solver` must be built for `chain`. Returns
+/// Cancelled when options.cancel stopped it before the end. Throws
 /// reuleaux::Error when the state does not match the plan; an exception thrown by the solver or
 /// validator in a worker stops the build and is rethrown here.
 [[nodiscard]] BuildStatus run_build(const KinematicChain& chain, const IkSolver& solver,

@@ -79,6 +79,9 @@ struct MapMetadata {
   /// The sampled workspace, e.g. "cube:half_width=1,lattice=centred" (empty when unknown).
   std::string region;
   std::uint64_t voxels_sampled = 0;  ///< voxels whose spheres were sampled (0 when unknown)
+  /// The processes and threads that built the map, e.g. "ranks: 2, threads: 4" (empty when
+  /// unknown). The only metadata that differs between builds of the same map.
+  std::string process_layout;
   /// Evaluations against exact IK recorded with the map (empty when it was not evaluated).
   std::vector<MapEvaluationRecord> evaluations;
 };

@@ -10,6 +10,7 @@
 #include "reuleaux/core/map_build.hpp"
 #include "reuleaux/core/reachability_map.hpp"
 #include "reuleaux/pipeline/arm.hpp"
+#include "reuleaux/pipeline/work_distributor.hpp"
 
 #include <atomic>
 #include <cstdint>
@@ -59,20 +60,29 @@ struct MapBuildPlanSummary {
   std::string collision;  ///< "self" or "none"
   std::size_t chunks_total = 0;
   std::size_t chunks_done = 0;  ///< already done (resume)
+  ProcessLayout processes;      ///< the processes and threads sharing the build
 };
 
-/// Optional observers of a build. Called from the calling thread.
+/// Optional observers of a build, called from the calling thread, and the processes it is
+/// shared with.
 struct MapBuildHooks {
   std::function<void(const MapBuildPlanSummary&)> on_start;
   std::function<void(const BuildProgress&)> on_progress;
   std::function<void(const std::string&)> on_note;  ///< "resuming ...", warnings
   const std::atomic<bool>* cancel = nullptr;        ///< set to stop (a checkpoint is kept)
+  /// Optional: shares the build with other processes, each calling build_reachability_map with
+  /// the same request and a distributor of its own. The root alone reads and writes the
+  /// checkpoint and the output and gets the map; the others compute the chunks they are given.
+  /// The map is identical to a single-process build but for its process_layout.
+  WorkDistributor* distributor = nullptr;
 };
 
 struct MapBuildResult {
   BuildStatus status = BuildStatus::Complete;
-  std::optional<ReachabilityMap> map;  ///< when complete
-  std::filesystem::path checkpoint;    ///< where an interrupted build was saved
+  /// When complete, on the root of a shared build (elsewhere the map stays empty).
+  std::optional<ReachabilityMap> map;
+  ProcessLayout processes;           ///< the processes and threads that shared the build
+  std::filesystem::path checkpoint;  ///< where an interrupted build was saved
   std::size_t chunks_done = 0;
   std::size_t chunks_total = 0;
   std::uint64_t poses_sampled = 0;

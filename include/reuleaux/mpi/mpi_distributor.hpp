@@ -1,0 +1,73 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#pragma once
+
+/// @file
+/// A map build shared by the ranks of an MPI job. Rank 0 is the root: it computes with its own
+/// worker threads like every rank, and a service thread of its own hands out chunks to the
+/// other ranks' worker threads on request (one chunk per request, in the order of the plan, so
+/// that a slow chunk holds up only the thread computing it) and receives their results, which
+/// it stores into the root's build state. The other ranks keep nothing: each result is sent to
+/// the root as soon as it is computed.
+///
+/// Waiting ranks and the service thread test for messages with short sleeps in between instead
+/// of blocking in MPI, which would keep a core busy: the ranks of a job often share cores with
+/// worker threads. Every MPI call of a process goes through one mutex
+/// (MPI_THREAD_SERIALIZED).
+///
+/// All ranks must run the same program on the same kind of machine: results travel as raw
+/// values.
+
+#include "reuleaux/mpi/mpi_session.hpp"
+#include "reuleaux/pipeline/work_distributor.hpp"
+
+#include <cstdint>
+#include <memory>
+
+namespace reuleaux::mpi {
+
+/// What the ranks exchanged, as seen by one rank.
+struct MpiTraffic {
+  std::uint64_t messages = 0;      ///< sent and received
+  std::uint64_t result_bytes = 0;  ///< bytes of chunk results sent (other ranks) or received (root)
+  std::uint64_t chunks_remote = 0;  ///< chunks computed by other ranks (root) or by this one
+};
+
+/// The WorkDistributor of one rank of MPI_COMM_WORLD. Every rank makes one, and every rank must
+/// then call agree() (a collective call).
+class MpiWorkDistributor final : public pipeline::WorkDistributor {
+ public:
+  /// `session` must outlive the distributor.
+  explicit MpiWorkDistributor(const MpiSession& session);
+  MpiWorkDistributor(const MpiWorkDistributor&) = delete;
+  MpiWorkDistributor& operator=(const MpiWorkDistributor&) = delete;
+  MpiWorkDistributor(MpiWorkDistributor&&) = delete;
+  MpiWorkDistributor& operator=(MpiWorkDistributor&&) = delete;
+  /// Stops the root's service thread if it still runs (after an error).
+  ~MpiWorkDistributor() override;
+
+  [[nodiscard]] bool is_root() const noexcept override;
+  /// Collective. On the root, throws reuleaux::Error naming every rank whose build differs from
+  /// the root's and the first item that differs; the other ranks then get no work and wait for
+  /// the job to be stopped (the root's error is the job's).
+  [[nodiscard]] pipeline::ProcessLayout agree(const std::string& build,
+                                              std::size_t threads) override;
+  void begin(std::span<const std::size_t> pending, Store store) override;
+  [[nodiscard]] std::optional<std::size_t> next() override;
+  void deliver(std::size_t chunk, ChunkResult&& result) override;
+  void finish(const std::function<void()>& poll, double interval_s) override;
+
+  /// The traffic so far.
+  [[nodiscard]] MpiTraffic traffic() const noexcept;
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+/// A chunk result as the bytes sent between ranks, and back; decode throws reuleaux::Error
+/// naming `from` when the bytes are not a well-formed result.
+[[nodiscard]] std::vector<unsigned char> encode_chunk(std::size_t chunk, const ChunkResult& result);
+[[nodiscard]] std::pair<std::size_t, ChunkResult> decode_chunk(
+    const std::vector<unsigned char>& bytes, const std::string& from);
+
+}  // namespace reuleaux::mpi

@@ -1,0 +1,42 @@
+# SPDX-License-Identifier: BSD-3-Clause
+# Map builds shared by the ranks of an MPI job, against single-process builds; and the refusal of
+# launches a build cannot share.
+set(MPI_TEST_DIR ${CMAKE_CURRENT_BINARY_DIR}/maps)
+set(UR5_LIKE ${PROJECT_SOURCE_DIR}/data/robots/ur5_like/ur5_like.urdf)
+
+if(REULEAUX_MPI)
+  function(reuleaux_mpi_test name case urdf)
+    add_test(NAME mpi.${name}
+             COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/mpi_map.sh ${case}
+                     $<TARGET_FILE:reuleaux_cli> ${MPIEXEC_EXECUTABLE} ${urdf}
+                     ${MPI_TEST_DIR}/${name} ${ARGN})
+    # Each job runs up to three ranks on the machine's cores.
+    set_tests_properties(mpi.${name} PROPERTIES SKIP_RETURN_CODE 77 PROCESSORS 2)
+  endfunction()
+  reuleaux_mpi_test(map_identical identical ${UR5_LIKE}
+                    --resolution 0.15 --radius 0.9 --chunk 8)
+  reuleaux_mpi_test(map_resume_after_kill resume ${UR5_LIKE}
+                    --resolution 0.1 --radius 0.9 --chunk 16)
+  reuleaux_mpi_test(map_error_on_one_rank errors ${UR5_LIKE}
+                    --resolution 0.2 --radius 0.8)
+  # The real Panda (7 joints, numeric IK, self-collision), when the shared robots are present.
+  reuleaux_mpi_test(map_identical_panda identical-np2 ${REULEAUX_SHARED_DIR}/robots/panda/panda.urdf
+                    --srdf ${REULEAUX_SHARED_DIR}/robots/panda/panda.srdf --tip panda_hand_tcp
+                    --resolution 0.25 --radius 0.75 --samples fibonacci:8 --chunk 2)
+endif()
+
+# Launched as two processes, a command that does not share its work refuses (without MPI: every
+# command).
+if(REULEAUX_MPI)
+  set(refused_command map info ${PROJECT_SOURCE_DIR}/tests/data/planar_2r.urdf)
+  set(refusal "`reuleaux map info` does not share its work between processes")
+else()
+  set(refused_command map create ${PROJECT_SOURCE_DIR}/tests/data/planar_2r.urdf
+      -o ${MPI_TEST_DIR}/refused.h5)
+  set(refusal "this reuleaux was built without MPI")
+endif()
+add_test(NAME mpi.refuses_what_it_cannot_share
+         COMMAND ${CMAKE_COMMAND} -DEXE=$<TARGET_FILE:reuleaux_cli> "-DARGS=${refused_command}"
+                 -DEXIT=1 "-DERR=launched as one of 2 processes .*${refusal}"
+                 "-DENV=OMPI_COMM_WORLD_SIZE=2"
+                 -P ${PROJECT_SOURCE_DIR}/tests/cli/expect.cmake)
