@@ -9,7 +9,9 @@
 #include <atomic>
 #include <chrono>
 #include <condition_variable>
+#include <deque>
 #include <exception>
+#include <limits>
 #include <mutex>
 #include <sstream>
 #include <thread>
@@ -19,14 +21,14 @@ namespace reuleaux::mpi {
 namespace {
 
 // Message tags. Requests and the end of a rank's work carry no data.
-constexpr int kTagRequest = 1;  // worker rank -> root: a chunk, please
-constexpr int kTagChunk = 2;    // root -> worker rank: int64 chunk index, -1 when none is left
+constexpr int kTagRequest = 1;  // worker rank -> root: uint64 k, up to k chunks please
+constexpr int kTagChunk = 2;    // root -> worker rank: int64 chunk indices, fewer than k at the end
 constexpr int kTagResult = 3;   // worker rank -> root: an encoded chunk result
 constexpr int kTagDone = 4;     // worker rank -> root: this rank's workers have stopped
-constexpr std::int64_t kNoChunk = -1;
+constexpr std::uint64_t kMostAsked = 1024;  // chunks one request may ask for
 
 /// Waits with growing sleeps (20 us to 1 ms): quick answers for quick replies, little CPU spent on
-/// long waits.
+/// long waits (the root's service thread wakes at most 1000 times a second when idle).
 class Backoff {
  public:
   void wait() {
@@ -95,8 +97,17 @@ struct MpiWorkDistributor::Impl {
   bool service_done = false;
   std::exception_ptr service_error;
 
-  // Other ranks: set once the root said that no chunk is left.
-  std::atomic<bool> exhausted{false};
+  // Other ranks: the chunks received and not yet taken, and the one request in flight. A rank
+  // keeps as many chunks in hand as it has worker threads, asking for more while they compute,
+  // so that no thread waits for the root's answer.
+  std::mutex local;
+  std::deque<std::size_t> ready;
+  std::size_t keep = 1;
+  bool in_flight = false;
+  bool exhausted = false;  // the root answered with fewer chunks than asked: none is left
+  std::uint64_t asked = 0;
+  std::vector<std::int64_t> reply;
+  MPI_Request reply_request = MPI_REQUEST_NULL;
 
   std::atomic<std::uint64_t> messages{0};
   std::atomic<std::uint64_t> result_bytes{0};
@@ -114,8 +125,9 @@ struct MpiWorkDistributor::Impl {
     return queue[queue_next++];
   }
 
-  /// Completes `request` with the MPI mutex held only while testing.
-  void wait_for(MPI_Request& request, const char* what) {
+  /// Completes `request` with the MPI mutex held only while testing. Sleeping in between suits
+  /// small messages; a large one moves only while both sides call MPI, so `spin` keeps testing.
+  void wait_for(MPI_Request& request, const char* what, bool spin = false) {
     Backoff backoff;
     for (;;) {
       int flag = 0;
@@ -126,17 +138,21 @@ struct MpiWorkDistributor::Impl {
       if (flag != 0) {
         return;
       }
-      backoff.wait();
+      if (spin) {
+        std::this_thread::yield();
+      } else {
+        backoff.wait();
+      }
     }
   }
 
-  void send(const void* data, int count, int dest, int tag, const char* what) {
+  void send(const void* data, int count, int dest, int tag, const char* what, bool spin = false) {
     MPI_Request request = MPI_REQUEST_NULL;
     {
       const std::lock_guard lock(mpi);
       check(MPI_Isend(data, count, MPI_BYTE, dest, tag, MPI_COMM_WORLD, &request), what);
     }
-    wait_for(request, what);
+    wait_for(request, what, spin);
     messages.fetch_add(1, std::memory_order_relaxed);
   }
 
@@ -163,15 +179,23 @@ struct MpiWorkDistributor::Impl {
       messages.fetch_add(1, std::memory_order_relaxed);
       const int source = status.MPI_SOURCE;
       if (status.MPI_TAG == kTagRequest) {
+        std::uint64_t wanted = 0;
         {
           const std::lock_guard lock(mpi);
-          check(MPI_Recv(nullptr, 0, MPI_BYTE, source, kTagRequest, MPI_COMM_WORLD,
+          check(MPI_Recv(&wanted, sizeof(wanted), MPI_BYTE, source, kTagRequest, MPI_COMM_WORLD,
                          MPI_STATUS_IGNORE),
                 "MPI_Recv (request)");
         }
-        const std::optional<std::size_t> c = pop();
-        const std::int64_t reply = c ? static_cast<std::int64_t>(*c) : kNoChunk;
-        send(&reply, sizeof(reply), source, kTagChunk, "MPI_Isend (chunk)");
+        std::vector<std::int64_t> chunks;
+        for (std::uint64_t k = 0; k < std::min(wanted, kMostAsked); ++k) {
+          const std::optional<std::size_t> c = pop();
+          if (!c) {
+            break;
+          }
+          chunks.push_back(static_cast<std::int64_t>(*c));
+        }
+        send(chunks.data(), static_cast<int>(chunks.size() * sizeof(std::int64_t)), source,
+             kTagChunk, "MPI_Isend (chunks)");
       } else if (status.MPI_TAG == kTagResult) {
         int count = 0;
         {
@@ -196,6 +220,53 @@ struct MpiWorkDistributor::Impl {
                     " from rank " + std::to_string(source));
       }
     }
+  }
+
+  /// Asks the root for chunks up to `keep` in hand (with `local` held, none in flight).
+  void ask() {
+    asked = std::min<std::uint64_t>(keep > ready.size() ? keep - ready.size() : 1, kMostAsked);
+    reply.assign(asked, 0);
+    {
+      const std::lock_guard lock(mpi);
+      check(MPI_Irecv(reply.data(), static_cast<int>(asked * sizeof(std::int64_t)), MPI_BYTE, 0,
+                      kTagChunk, MPI_COMM_WORLD, &reply_request),
+            "MPI_Irecv (chunks)");
+    }
+    send(&asked, sizeof(asked), 0, kTagRequest, "MPI_Isend (request)");
+    in_flight = true;
+  }
+
+  /// Takes the answer to the request in flight when it has come (waiting for it when `wait`),
+  /// with `local` held.
+  void take_answer(bool wait) {
+    MPI_Status status;
+    int flag = 0;
+    Backoff backoff;
+    for (;;) {
+      {
+        const std::lock_guard lock(mpi);
+        check(MPI_Test(&reply_request, &flag, &status), "MPI_Test (chunks)");
+      }
+      if (flag != 0 || !wait) {
+        break;
+      }
+      backoff.wait();
+    }
+    if (flag == 0) {
+      return;
+    }
+    int bytes = 0;
+    {
+      const std::lock_guard lock(mpi);
+      check(MPI_Get_count(&status, MPI_BYTE, &bytes), "MPI_Get_count (chunks)");
+    }
+    const auto n = static_cast<std::size_t>(bytes) / sizeof(std::int64_t);
+    messages.fetch_add(1, std::memory_order_relaxed);
+    for (std::size_t k = 0; k < n; ++k) {
+      ready.push_back(static_cast<std::size_t>(reply[k]));
+    }
+    exhausted = n < asked;
+    in_flight = false;
   }
 
   void run_service() {
@@ -271,6 +342,7 @@ pipeline::ProcessLayout MpiWorkDistributor::agree(const std::string& build, std:
   int refused = rank == 0 && total > 0 ? 1 : 0;
   check(MPI_Bcast(&refused, 1, MPI_INT, 0, MPI_COMM_WORLD), "MPI_Bcast (verdict)");
   d.refused = refused != 0;
+  d.keep = std::max<std::size_t>(threads, 1);
   if (rank == 0 && d.refused) {
     std::string message = "the ranks would build different maps:";
     for (std::size_t r = 0; r < lengths.size(); ++r) {
@@ -308,24 +380,30 @@ std::optional<std::size_t> MpiWorkDistributor::next() {
     d.rethrow_service_error();
     return d.pop();
   }
-  if (d.refused || d.exhausted.load()) {
+  if (d.refused) {
     return std::nullopt;
   }
-  std::int64_t reply = kNoChunk;
-  MPI_Request request = MPI_REQUEST_NULL;
-  {
-    const std::lock_guard lock(d.mpi);
-    check(MPI_Irecv(&reply, sizeof(reply), MPI_BYTE, 0, kTagChunk, MPI_COMM_WORLD, &request),
-          "MPI_Irecv (chunk)");
+  const std::lock_guard lock(d.local);
+  for (;;) {
+    if (d.in_flight) {
+      d.take_answer(d.ready.empty());
+    }
+    if (!d.ready.empty()) {
+      const std::size_t c = d.ready.front();
+      d.ready.pop_front();
+      // Ask for the next ones while this one is computed.
+      if (!d.in_flight && !d.exhausted && d.ready.size() < d.keep) {
+        d.ask();
+      }
+      return c;
+    }
+    if (d.exhausted) {
+      return std::nullopt;
+    }
+    if (!d.in_flight) {
+      d.ask();
+    }
   }
-  d.send(nullptr, 0, 0, kTagRequest, "MPI_Isend (request)");
-  d.wait_for(request, "MPI_Test (chunk)");
-  d.messages.fetch_add(1, std::memory_order_relaxed);
-  if (reply < 0) {
-    d.exhausted = true;
-    return std::nullopt;
-  }
-  return static_cast<std::size_t>(reply);
 }
 
 void MpiWorkDistributor::deliver(std::size_t chunk, ChunkResult&& result) {
@@ -339,7 +417,8 @@ void MpiWorkDistributor::deliver(std::size_t chunk, ChunkResult&& result) {
     throw Error("chunk " + std::to_string(chunk) + "'s result has " + std::to_string(bytes.size()) +
                 " bytes, too many for one MPI message; use fewer voxels per chunk (--chunk)");
   }
-  d.send(bytes.data(), static_cast<int>(bytes.size()), 0, kTagResult, "MPI_Isend (result)");
+  // The root receives as soon as it sees the message; both sides then keep MPI moving.
+  d.send(bytes.data(), static_cast<int>(bytes.size()), 0, kTagResult, "MPI_Isend (result)", true);
   d.result_bytes.fetch_add(bytes.size(), std::memory_order_relaxed);
   d.chunks_remote.fetch_add(1, std::memory_order_relaxed);
 }

@@ -15,8 +15,8 @@ opts=("$@")
 fail() { echo "FAIL: $*" >&2; exit 1; }
 [ -e "$urdf" ] || { echo "skipped: $urdf is absent"; exit 77; }
 rm -rf "$dir" && mkdir -p "$dir"
-# Root in CI containers; more ranks than cores on small machines.
-launch=("$mpiexec" --allow-run-as-root --oversubscribe)
+# Root in CI containers; more ranks than cores on small machines; threads free to use every core.
+launch=("$mpiexec" --allow-run-as-root --oversubscribe --bind-to none)
 
 # The layout recorded in a file, e.g. "ranks: 2, threads: 1".
 layout() { h5dump -a /Reuleaux/build/processes "$1" | sed -n 's/^ *(0): "\(.*\)"$/\1/p'; }

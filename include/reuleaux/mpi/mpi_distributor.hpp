@@ -3,16 +3,18 @@
 
 /// @file
 /// A map build shared by the ranks of an MPI job. Rank 0 is the root: it computes with its own
-/// worker threads like every rank, and a service thread of its own hands out chunks to the
-/// other ranks' worker threads on request (one chunk per request, in the order of the plan, so
-/// that a slow chunk holds up only the thread computing it) and receives their results, which
-/// it stores into the root's build state. The other ranks keep nothing: each result is sent to
-/// the root as soon as it is computed.
+/// worker threads like every rank, and a service thread of its own hands out chunks, in the
+/// order of the plan, to the other ranks on request and receives their results, which it stores
+/// into the root's build state. Each other rank keeps as many chunks in hand as it has worker
+/// threads and asks for more while they compute (so that no thread waits for an answer, and a
+/// slow chunk holds up only the thread computing it), and sends each result to the root as soon
+/// as it is computed, keeping nothing.
 ///
-/// Waiting ranks and the service thread test for messages with short sleeps in between instead
-/// of blocking in MPI, which would keep a core busy: the ranks of a job often share cores with
-/// worker threads. Every MPI call of a process goes through one mutex
-/// (MPI_THREAD_SERIALIZED).
+/// Waiting for small messages (requests, chunk numbers) tests for them with short sleeps in
+/// between instead of blocking in MPI, which would keep a core busy: the ranks of a job often
+/// share cores with worker threads. A result, large, is sent while both sides keep testing,
+/// since MPI moves large messages only while both call it. Every MPI call of a process goes
+/// through one mutex (MPI_THREAD_SERIALIZED).
 ///
 /// All ranks must run the same program on the same kind of machine: results travel as raw
 /// values.
