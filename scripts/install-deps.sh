@@ -16,6 +16,7 @@ packages=(
   libcpp-httplib-dev nlohmann-json3-dev
   pybind11-dev python3-dev python3-numpy python3-pytest python3-matplotlib
   clang libclang-rt-14-dev
+  libopenmpi-dev openmpi-bin
 )
 # The web viewer's bundler and browser tests: node and npm (any install of them will do, e.g.
 # NodeSource's nodejs, which carries its own npm), and Chromium.
