@@ -115,19 +115,7 @@ std::vector<BaseEvaluation> search(const PlacementProblem& problem, const Reacha
   if (opt.method == PlacementMethod::User) {
     pool = evaluate_all(problem, opt.user_bases, s);
   } else {
-    UnionMapOptions umo;
-    umo.resolution_m = opt.resolution_m;
-    umo.keep_voxels = opt.keep_voxels;
-    umo.max_candidates = opt.max_candidates;
-    umo.T_armbase_base = problem.T_base_chainbase.inverse();
-    umo.region = opt.region;
-    umo.threads = opt.threads;
-    if (opt.method == PlacementMethod::Vertical) {
-      umo.floor.enabled = true;
-      umo.floor.z_m = opt.floor_z_m;
-      umo.floor.tolerance_m = opt.floor_tolerance_m;
-      umo.floor.tilt_tolerance_rad = opt.tilt_tolerance_rad;
-    }
+    const UnionMapOptions umo = union_map_options(problem, opt);
     const UnionMap um = build_union_map(problem.T_world_tasks, irm, umo);
     s.workers->throw_if_cancelled();
     s.resolution = um.resolution_m;
@@ -454,6 +442,24 @@ void place_with(const PlacementProblem& problem, const ReachabilityMap& irm,
 }
 
 }  // namespace
+
+UnionMapOptions union_map_options(const PlacementProblem& problem,
+                                  const PlacementOptions& options) {
+  UnionMapOptions umo;
+  umo.resolution_m = options.resolution_m;
+  umo.keep_voxels = options.keep_voxels;
+  umo.max_candidates = options.max_candidates;
+  umo.T_armbase_base = problem.T_base_chainbase.inverse();
+  umo.region = options.region;
+  umo.threads = options.threads;
+  if (options.method == PlacementMethod::Vertical) {
+    umo.floor.enabled = true;
+    umo.floor.z_m = options.floor_z_m;
+    umo.floor.tolerance_m = options.floor_tolerance_m;
+    umo.floor.tilt_tolerance_rad = options.tilt_tolerance_rad;
+  }
+  return umo;
+}
 
 PlacementResult place_base(const PlacementProblem& problem, const ReachabilityMap& irm,
                            const PlacementOptions& options) {

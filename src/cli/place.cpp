@@ -181,7 +181,10 @@ int run_place(const PlaceArgs& a) {
     std::cout << "wrote " << a.output << '\n';
   }
   if (!a.plot.empty()) {
-    write_placement_plot(a.plot, setup.problem(), irm, options, result, a.scene,
+    const UnionMapOptions union_map = setup.union_map_options(setup.problem(), options);
+    write_placement_plot(a.plot, setup.problem(), irm,
+                         options.method == PlacementMethod::User ? nullptr : &union_map, result,
+                         a.scene,
                          arm->robot().model.name() + ": " + a.method + " base placement, top view");
     std::cout << "wrote " << a.plot << '\n';
   }

@@ -15,23 +15,11 @@
 namespace reuleaux::cli {
 namespace {
 
-// The union map the placement searched, with every occupied voxel, seen from above. Its options
-// follow place_base's (src/analysis/base_placement.cpp), which does not return the map itself.
+// The union map the placement searched (`umo`, with every occupied voxel), seen from above.
 std::vector<plot::DensityCell> union_map_density(const PlacementProblem& problem,
-                                                 const ReachabilityMap& irm,
-                                                 const PlacementOptions& opt, double& cell_m) {
-  UnionMapOptions umo;
-  umo.resolution_m = opt.resolution_m;
+                                                 const ReachabilityMap& irm, UnionMapOptions umo,
+                                                 double& cell_m) {
   umo.keep_voxels = std::numeric_limits<std::size_t>::max();
-  umo.T_armbase_base = problem.T_base_chainbase.inverse();
-  umo.region = opt.region;
-  umo.threads = opt.threads;
-  if (opt.method == PlacementMethod::Vertical) {
-    umo.floor.enabled = true;
-    umo.floor.z_m = opt.floor_z_m;
-    umo.floor.tolerance_m = opt.floor_tolerance_m;
-    umo.floor.tilt_tolerance_rad = opt.tilt_tolerance_rad;
-  }
   const UnionMap um = build_union_map(problem.T_world_tasks, irm, umo);
   cell_m = um.resolution_m;
   std::map<std::pair<int, int>, double> columns;
@@ -139,15 +127,15 @@ void check_placement_plot_path(const std::filesystem::path& path) {
 }
 
 void write_placement_plot(const std::filesystem::path& path, const PlacementProblem& problem,
-                          const ReachabilityMap& irm, const PlacementOptions& options,
+                          const ReachabilityMap& irm, const UnionMapOptions* union_map,
                           const PlacementResult& result, const std::string& scene_file,
                           const std::string& title) {
   plot::PlacementPlotData data;
   data.T_world_tasks = problem.T_world_tasks;
   data.title = title;
   data.obstacles = scene_footprints(scene_file);
-  if (options.method != PlacementMethod::User) {
-    data.density = union_map_density(problem, irm, options, data.cell_m);
+  if (union_map != nullptr) {
+    data.density = union_map_density(problem, irm, *union_map, data.cell_m);
   }
   for (const BaseEvaluation& b : result.bases) {
     const Pose& T = b.T_world_base;

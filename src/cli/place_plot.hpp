@@ -16,12 +16,13 @@ namespace reuleaux::cli {
 void check_placement_plot_path(const std::filesystem::path& path);
 
 /// Draws the top view of `result` into `path` (PNG or SVG). The union map's density is that of
-/// the placement: built again from `problem`, `irm` and `options` with every occupied voxel
-/// kept and summed over z (none for the user method). The objects of `scene_file` (when not
+/// the placement: built again from `problem`, `irm` and `union_map` (the placement's options,
+/// PlacementSetup::union_map_options) with every occupied voxel kept and summed over z; none
+/// when `union_map` is null (the user method). The objects of `scene_file` (when not
 /// empty) placed in the world frame are drawn as the convex hulls of their outlines seen from
 /// above. `title` heads the picture.
 void write_placement_plot(const std::filesystem::path& path, const PlacementProblem& problem,
-                          const ReachabilityMap& irm, const PlacementOptions& options,
+                          const ReachabilityMap& irm, const UnionMapOptions* union_map,
                           const PlacementResult& result, const std::string& scene_file,
                           const std::string& title);
 

@@ -99,12 +99,20 @@ PlacementResult PlacementSetup::place(const PlacementProblem& problem, const Rea
   if (problem.chain != problem_.chain || problem.validators != problem_.validators) {
     throw Error("PlacementSetup::place: the problem is not one of this setup");
   }
+  return place_base(problem, irm, on_ground(options));
+}
+
+UnionMapOptions PlacementSetup::union_map_options(const PlacementProblem& problem,
+                                                  const PlacementOptions& options) const {
+  return reuleaux::union_map_options(problem, on_ground(options));
+}
+
+PlacementOptions PlacementSetup::on_ground(const PlacementOptions& options) const {
+  PlacementOptions out = options;
   if (ground_on_floor_ && options.method == PlacementMethod::Vertical) {
-    PlacementOptions on_ground = options;
-    on_ground.floor_z_m -= T_placed_ground_.translation().z();
-    return place_base(problem, irm, on_ground);
+    out.floor_z_m -= T_placed_ground_.translation().z();
   }
-  return place_base(problem, irm, options);
+  return out;
 }
 
 PlacementProblem PlacementSetup::problem_for(std::vector<Pose> T_world_tasks) const {

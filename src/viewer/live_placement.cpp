@@ -131,17 +131,10 @@ PostReply LivePlacement::place(const std::string& body) {
       bases.push_back(base_to_json(b, T_placed_root_, req.tasks.names));
     }
     // Every occupied voxel of the union map the search used, for the page to draw.
-    UnionMapOptions umo;
+    UnionMapOptions umo = setup_->union_map_options(problem, o);
     umo.keep_voxels = std::numeric_limits<std::size_t>::max();
-    umo.max_candidates = o.max_candidates;
-    umo.T_armbase_base = problem.T_base_chainbase.inverse();
     umo.threads = 1;
     umo.collect_candidates = false;
-    if (o.method == PlacementMethod::Vertical) {
-      umo.floor.enabled = true;
-      umo.floor.z_m = o.floor_z_m;
-      umo.floor.tilt_tolerance_rad = o.tilt_tolerance_rad;
-    }
     const double search_ms = ms_since(t0);
     json out{{"method", std::string(to_string(o.method))},
              {"bases", std::move(bases)},

@@ -485,6 +485,10 @@ TEST(PipelinePlacement, HuskyWheelsTouchTheFloor) {
     EXPECT_NEAR((b.T_world_base * setup.T_placed_ground()).translation().z(), 0.0, 1e-9);
     EXPECT_NEAR(b.T_world_base.translation().z(), 0.13228, 1e-9);
   }
+  // The union map drawn for the placement (place --plot, the viewer) is the one searched.
+  const UnionMapOptions drawn = setup.union_map_options(setup.problem(), options);
+  EXPECT_TRUE(drawn.floor.enabled);
+  EXPECT_NEAR(drawn.floor.z_m, 0.13228, 1e-9);
 }
 
 // One base scored by PlacementSetup::evaluate (other tasks through problem_for) gives what the

@@ -106,6 +106,12 @@ struct PlacementResult {
   bool cancelled = false;
 };
 
+/// The union map options place_base uses for `problem` and `options` (resolution, searched
+/// voxels, candidate limit, base region, the floor of the vertical method), for callers that
+/// draw or inspect the union map a placement searched.
+[[nodiscard]] UnionMapOptions union_map_options(const PlacementProblem& problem,
+                                                const PlacementOptions& options);
+
 /// Runs `options.method`. The inverse map `irm` is not used by the User method (pass any
 /// map). Throws reuleaux::Error on an invalid problem (validate_problem), an invalid map, or
 /// invalid options (n or m of 0, no user bases for User, no yaw sample, max_branches of 0).

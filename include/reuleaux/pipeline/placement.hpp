@@ -84,6 +84,11 @@ class PlacementSetup {
   /// which must outlive it. Throws reuleaux::Error as the constructor does on invalid tasks.
   [[nodiscard]] PlacementProblem problem_for(std::vector<Pose> T_world_tasks) const;
 
+  /// The union map options of place() with `options` on `problem` (the ground frame stood on
+  /// the floor as place() does), for drawing the union map a placement searched.
+  [[nodiscard]] UnionMapOptions union_map_options(const PlacementProblem& problem,
+                                                  const PlacementOptions& options) const;
+
   /// place() on `problem` (this setup's problem() or one from problem_for()). Throws
   /// reuleaux::Error for a problem of another setup.
   [[nodiscard]] PlacementResult place(const PlacementProblem& problem, const ReachabilityMap& irm,
@@ -110,6 +115,9 @@ class PlacementSetup {
   std::string placed_link_;
   Pose T_placed_ground_ = Pose::Identity();
   bool ground_on_floor_ = false;  // the vertical method puts the ground frame on the floor
+
+  // `options` with the floor raised by the ground frame's depth when the method stands it there.
+  [[nodiscard]] PlacementOptions on_ground(const PlacementOptions& options) const;
 };
 
 /// Reads the inverse reachability map in `path`; a forward map is inverted (with a note).
