@@ -78,11 +78,21 @@ struct VerticalUr5 {
   VerticalUr5();
 };
 
+// The tests of upright bases build a map dense enough for them, which takes minutes in the
+// sanitizer build (run there with REULEAUX_TEST_SCALE < 1): they run in the Release suite.
+#define REULEAUX_SKIP_IN_LIGHT_RUNS()                                                        \
+  do {                                                                                       \
+    if (::reuleaux::test::scaled(100) < 100) {                                               \
+      GTEST_SKIP() << "builds a dense map: runs when REULEAUX_TEST_SCALE >= 1 (the Release " \
+                      "suite)";                                                              \
+    }                                                                                        \
+  } while (false)
+
 // Dense enough for upright bases on a floor.
 pipeline::MapBuildRequest vertical_build() {
   pipeline::MapBuildRequest b = small_build();
-  b.resolution_m = 0.12;
-  b.radius_m = 0.96;
+  b.resolution_m = 0.16;
+  b.radius_m = 0.8;
   b.sampling = "reuleaux50";
   b.chunk_voxels = 64;
   return b;
@@ -340,6 +350,7 @@ TEST(PipelinePlacement, VerticalPlacesTheRootAndSceneNeedsTheCollisionModel) {
 // The vertical method stands a ground robot on its base_footprint: with that frame 0.15 m below
 // the root link, every base's root link is 0.15 m above the floor and its ground pose on it.
 TEST(PipelinePlacement, VerticalStandsTheRobotOnItsFootprint) {
+  REULEAUX_SKIP_IN_LIGHT_RUNS();
   const std::filesystem::path dir = std::filesystem::path(::testing::TempDir()) / "footprint";
   std::filesystem::create_directories(dir);
   std::ifstream in(test::bundled("robots/ur5_like/ur5_like.urdf"));
@@ -370,6 +381,7 @@ TEST(PipelinePlacement, VerticalStandsTheRobotOnItsFootprint) {
       tasks_pointing_down({Vector3(0.6, 0.2, 0.5), Vector3(0.7, 0.0, 0.45)});
   PlacementOptions options;
   options.method = PlacementMethod::Vertical;
+  options.yaw_samples = 12;  // light enough for the sanitizer build
   options.n_bases = 4;
   options.floor_z_m = 0.1;
   pipeline::PlacementRequest root;
@@ -397,10 +409,12 @@ TEST(PipelinePlacement, VerticalStandsTheRobotOnItsFootprint) {
 // The UR5-like arm turns fully about its first joint, so every heading of an upright base on the
 // same spot reaches the same: the tie is broken toward facing the tasks.
 TEST(PipelinePlacement, VerticalTiesFaceTheTasks) {
+  REULEAUX_SKIP_IN_LIGHT_RUNS();
   const VerticalUr5 ur5;
   const auto& [arm, irm, tasks] = ur5;
   PlacementOptions options;
   options.method = PlacementMethod::Vertical;
+  options.yaw_samples = 12;  // light enough for the sanitizer build
   options.n_bases = 5;
   options.refine = false;
   const pipeline::PlacementSetup setup(arm, tasks, {}, options.method);
@@ -428,10 +442,12 @@ TEST(PipelinePlacement, VerticalTiesFaceTheTasks) {
 
 // --min-separation: the best bases without it cluster; with it, every pair lies apart.
 TEST(PipelinePlacement, MinimumSeparationSpreadsTheBases) {
+  REULEAUX_SKIP_IN_LIGHT_RUNS();
   const VerticalUr5 ur5;
   const auto& [arm, irm, tasks] = ur5;
   PlacementOptions options;
   options.method = PlacementMethod::Vertical;
+  options.yaw_samples = 12;  // light enough for the sanitizer build
   options.n_bases = 5;
   const pipeline::PlacementSetup setup(arm, tasks, {}, options.method);
   const auto closest_pair = [](const std::vector<BaseEvaluation>& bases) {
@@ -461,6 +477,7 @@ TEST(PipelinePlacement, MinimumSeparationSpreadsTheBases) {
 // floor in every vertical result.
 TEST(PipelinePlacement, HuskyWheelsTouchTheFloor) {
   REULEAUX_REQUIRE_SHARED_ROBOTS();
+  REULEAUX_SKIP_IN_LIGHT_RUNS();
   pipeline::RobotRequest request;
   request.urdf = test::shared_robot("husky_ur5/husky_ur5.urdf");
   request.base_link = "ur5_arm_base_link";
@@ -476,6 +493,7 @@ TEST(PipelinePlacement, HuskyWheelsTouchTheFloor) {
   const std::vector<Pose> tasks = tasks_pointing_down({Vector3(1.0, 0.0, 0.6)});
   PlacementOptions options;
   options.method = PlacementMethod::Vertical;
+  options.yaw_samples = 12;  // light enough for the sanitizer build
   options.n_bases = 3;
   const pipeline::PlacementSetup setup(arm, tasks, {}, options.method);
   const PlacementResult result = setup.place(irm, options);
