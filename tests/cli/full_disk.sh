@@ -24,6 +24,10 @@ rc=$?
 grep -q "map.h5.checkpoint: cannot write the file: .*(disk full, or a file size limit?)" \
   "$dir/err.log" || fail "no message naming the checkpoint: $(cat "$dir/err.log")"
 
+# A slow machine may have written a first checkpoint that fitted: it is kept, as it should be,
+# and left out of the next case.
+rm -f "$dir/map.h5.checkpoint"
+
 # The finished map bigger than the limit.
 limited "$exe" map create "$urdf" --resolution 0.2 --radius 0.8 --no-collision --checkpoint-every 1e6 -o "$dir/map.h5" \
   >"$dir/out.log" 2>"$dir/err.log"
