@@ -423,6 +423,7 @@ TaskSet parse_task_csv(std::string_view text, std::string_view source, const Tas
   int cx = -1, cy = -1, cz = -1, cqx = -1, cqy = -1, cqz = -1, cqw = -1, cr = -1, cp = -1,
       cyaw = -1, cname = -1, cframe = -1;
   bool headerless = false;
+  bool quaternion_columns = false;
   while (std::getline(in, line)) {
     ++line_no;
     const std::string t = trim(line);
@@ -437,6 +438,7 @@ TaskSet parse_task_csv(std::string_view text, std::string_view source, const Tas
       header = {"x", "y", "z", "qx", "qy", "qz", "qw"};
       header_line = line_no;
       cx = 0, cy = 1, cz = 2, cqx = 3, cqy = 4, cqz = 5, cqw = 6;
+      quaternion_columns = true;
     } else if (header.empty()) {
       for (const std::string& c : cells) {
         header.push_back(lower(c));
@@ -452,10 +454,25 @@ TaskSet parse_task_csv(std::string_view text, std::string_view source, const Tas
       }
       const bool quat = cqx >= 0 && cqy >= 0 && cqz >= 0 && cqw >= 0;
       const bool rpy = cr >= 0 && cp >= 0 && cyaw >= 0;
+      auto complete = [&](const std::vector<std::pair<const char*, int>>& set) {
+        std::string missing;
+        bool any = false;
+        for (const auto& [name, c] : set) {
+          any = any || c >= 0;
+          missing += c < 0 ? std::string(missing.empty() ? "" : ", ") + name : "";
+        }
+        if (any && !missing.empty()) {
+          throw Error(w("has only part of the columns " + std::string(set.front().first) + "..." +
+                        set.back().first + ": missing " + missing + " (got '" + t + "')"));
+        }
+      };
+      complete({{"qx", cqx}, {"qy", cqy}, {"qz", cqz}, {"qw", cqw}});
+      complete({{"roll", cr}, {"pitch", cp}, {"yaw", cyaw}});
       if (quat == rpy) {
         throw Error(
             w("needs either columns qx, qy, qz, qw or columns roll, pitch, yaw (got '" + t + "')"));
       }
+      quaternion_columns = quat;
       continue;
     }
     const std::size_t index = out.T_world_task.size();
@@ -486,9 +503,10 @@ TaskSet parse_task_csv(std::string_view text, std::string_view source, const Tas
     };
     const std::array<double, 3> p{value(cx), value(cy), value(cz)};
     check_finite(p, "position", w);
-    const Eigen::Quaterniond q = cqx >= 0 ? unit_quaternion(value(cqx), value(cqy), value(cqz),
-                                                            value(cqw), options.unit_tolerance, w)
-                                          : from_rpy(value(cr), value(cp), value(cyaw), w);
+    const Eigen::Quaterniond q = quaternion_columns
+                                     ? unit_quaternion(value(cqx), value(cqy), value(cqz),
+                                                       value(cqw), options.unit_tolerance, w)
+                                     : from_rpy(value(cr), value(cp), value(cyaw), w);
     const std::string frame = cframe >= 0 && !cells[static_cast<std::size_t>(cframe)].empty()
                                   ? cells[static_cast<std::size_t>(cframe)]
                                   : "world";

@@ -11,6 +11,8 @@
 #include "support/test_support.hpp"
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cmath>
 #include <memory>
 #include <optional>
 #include <string>
@@ -42,9 +44,10 @@ RealRobot load(const std::string& urdf, const std::string& base, const std::stri
 
 /// Builds a coarse map and checks every sampled pose: the map holds it exactly when direct IK
 /// returns a solution whose forward kinematics reproduces it, with the same solution count.
+/// Light runs (REULEAUX_TEST_SCALE < 1) check a coarser grid with about `scale` as many voxels.
 void check_map_against_ik(const RealRobot& r, double resolution, double radius) {
   PlanOptions o;
-  o.resolution_m = resolution;
+  o.resolution_m = resolution / std::cbrt(std::min(1.0, test::test_scale()));
   o.radius_m = radius;
   const BuildPlan plan = make_build_plan(o, r.chain->reach_radius(), r.chain->dof());
   BuildState state = make_build_state(plan);

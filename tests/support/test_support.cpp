@@ -46,11 +46,13 @@ JointVector random_configuration(const KinematicChain& chain, std::mt19937_64& r
   return q;
 }
 
-int scaled(int base) {
+double test_scale() {
   const char* env = std::getenv("REULEAUX_TEST_SCALE");
   const double scale = env ? std::strtod(env, nullptr) : 1.0;
-  return std::max(1, static_cast<int>(std::lround(base * (scale > 0 ? scale : 1.0))));
+  return scale > 0 && std::isfinite(scale) ? scale : 1.0;
 }
+
+int scaled(int base) { return std::max(1, static_cast<int>(std::lround(base * test_scale()))); }
 
 void expect_same_map_content(const ReachabilityMap& a, const ReachabilityMap& b) {
   ASSERT_EQ(a.spheres.size(), b.spheres.size());

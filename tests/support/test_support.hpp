@@ -41,7 +41,10 @@ JointVector random_configuration(const KinematicChain& chain, std::mt19937_64& r
 /// metadata is not compared).
 void expect_same_map_content(const ReachabilityMap& a, const ReachabilityMap& b);
 
-/// How many random samples heavy tests draw: `base` scaled by REULEAUX_TEST_SCALE (default 1).
+/// REULEAUX_TEST_SCALE (default 1; the sanitizer builds run with 0.1).
+double test_scale();
+
+/// How many random samples heavy tests draw: `base` scaled by REULEAUX_TEST_SCALE.
 int scaled(int base);
 
 }  // namespace reuleaux::test
