@@ -128,7 +128,7 @@ BENCHMARK(BM_EvaluateMobileManipulator_4Tasks)->Unit(benchmark::kMillisecond);
 
 // One task drag step: the best bases searched again (PCA, n = 3, validated), with the local
 // refinement (range(1) = 1: what the page asks for when a drag ends) or without (0: while the
-// drag goes on).
+// drag goes on), and the union map's cells for the page to draw.
 void BM_PlaceUr5(benchmark::State& state) {
   const Live& l = ur5();
   if (!l.setup) {
@@ -141,9 +141,13 @@ void BM_PlaceUr5(benchmark::State& state) {
     tasks.push_back(down_at(0.55 + 0.12 * std::cos(a), 0.2 * std::sin(a), 0.3));
   }
   const PlacementProblem problem = l.setup->problem_for(tasks);
+  // As the viewer's server does: the inverse map prepared once, the union map's cells returned.
+  const UnionMapSource source = l.setup->prepare_union_source(*l.irm);
   PlacementOptions o;
   o.n_bases = 3;
   o.refine = state.range(1) != 0;
+  o.union_source = &source;
+  o.union_cells = true;
   std::size_t reached = 0;
   std::size_t evaluated = 0;
   double dy = 0.0;
@@ -165,27 +169,38 @@ BENCHMARK(BM_PlaceUr5)
     ->ArgNames({"tasks", "refine"})
     ->Unit(benchmark::kMillisecond);
 
-// The union map the page draws after each search (every occupied voxel, no candidates).
-void BM_UnionMapForThePage(benchmark::State& state) {
+// The union map alone, as the search builds it (the kept voxels with their candidates) and with
+// the page's list of every occupied voxel from the same pass, from the prepared inverse map.
+void BM_UnionMap(benchmark::State& state) {
   const Live& l = ur5();
   if (!l.setup) {
     state.SkipWithError(("skipped: " + l.why_not).c_str());
     return;
   }
+  std::vector<Pose> tasks;
+  for (std::int64_t i = 0; i < state.range(0); ++i) {
+    const double a = 2.0 * std::numbers::pi * static_cast<double>(i) / 20.0;
+    tasks.push_back(down_at(0.55 + 0.12 * std::cos(a), 0.2 * std::sin(a), 0.3));
+  }
   UnionMapOptions umo;
-  umo.keep_voxels = std::numeric_limits<std::size_t>::max();
-  umo.collect_candidates = false;
-  umo.threads = 1;
-  std::size_t voxels = 0;
+  umo.list_cells = true;
+  const UnionMapSource source = prepare_union_source(*l.irm, umo.T_armbase_base);
+  std::size_t cells = 0;
+  std::size_t kept = 0;
   for (auto _ : state) {
-    const UnionMap m = build_union_map(l.tasks, *l.irm, umo);
-    voxels = m.voxels.size();
+    const UnionMap m = build_union_map(tasks, source, umo);
+    cells = m.cells.size();
+    kept = 0;
+    for (const UnionVoxel& v : m.voxels) {
+      kept += v.candidates.size();
+    }
     benchmark::DoNotOptimize(m);
   }
-  state.counters["voxels"] = static_cast<double>(voxels);
+  state.counters["cells"] = static_cast<double>(cells);
+  state.counters["kept_candidates"] = static_cast<double>(kept);
   state.counters["irm_poses"] = static_cast<double>(l.irm->poses.size());
 }
-BENCHMARK(BM_UnionMapForThePage)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_UnionMap)->Arg(4)->Arg(20)->ArgName("tasks")->Unit(benchmark::kMillisecond);
 
 }  // namespace
 

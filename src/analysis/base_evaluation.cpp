@@ -84,6 +84,7 @@ BaseEvaluation evaluate_base(const PlacementProblem& problem, const Pose& T_worl
   const Pose T_chainbase_world = (T_world_base * problem.T_base_chainbase).inverse();
   const double reach = chain.reach_radius() + 1e-9;
   double total = 0.0;
+  const bool rank_only = !options.count_solutions && options.kind != TaskScoreKind::IkSolutions;
   const bool needs_equivalents = std::any_of(
       options.quality.terms.begin(), options.quality.terms.end(),
       [](const ScoreTerm& t) { return t.metric == SolutionMetric::JointLimitDistance; });
@@ -107,37 +108,11 @@ BaseEvaluation evaluate_base(const PlacementProblem& problem, const Pose& T_worl
     std::size_t equivalents = 0;
     ws.branches.clear();
     ws.ranked.clear();
-    for (std::size_t k = 0; k < ws.result.count; ++k) {
-      const auto q = ws.result.solution(k);
-      if (!chain.within_limits(q, 1e-9)) {
-        continue;
-      }
-      // Trust no solver blindly: the solution must reproduce the task pose.
-      const Pose T_fk = forward_kinematics(chain, q, ws.kinematics);
-      const double dp = (T_fk.translation() - T_base_tool.translation()).norm();
-      const double dr = Eigen::AngleAxisd(T_fk.linear().transpose() * T_base_tool.linear()).angle();
-      if (!(dp <= options.fk_tolerance_m) || !(std::abs(dr) <= options.fk_tolerance_rad)) {
-        continue;
-      }
-      bool valid = true;
-      for (std::size_t v = 0; v < problem.validators.size() && valid; ++v) {
-        valid = problem.validators[v]->is_valid(T_world_base, q, *ws.validators[v]);
-      }
-      if (!valid) {
-        continue;
-      }
-      ws.term_values.clear();
-      for (const ScoreTerm& term : options.quality.terms) {
-        if (term.metric == SolutionMetric::Manipulability) {
-          jacobian(chain, ws.kinematics, ws.J);
-          ws.term_values.push_back(manipulability_any(ws.J));
-        } else {
-          ws.term_values.push_back(
-              joint_limit_distance(q, chain.lower_limits(), chain.upper_limits()));
-        }
-      }
-      ws.ranked.emplace_back(combine_scores(ws.term_values, options.quality),
-                             static_cast<Eigen::Index>(k));
+    ws.unchecked.clear();
+    // A valid solution k of quality `quality`: ranked, counted, and its branch noted.
+    auto accept = [&](Eigen::Index k, double quality) {
+      const auto q = ws.result.solution(static_cast<std::size_t>(k));
+      ws.ranked.emplace_back(quality, k);
       equivalents += needs_equivalents ? 1U : count_equivalents(chain, q);
       JointVector w = q;
       for (Eigen::Index j = 0; j < dof; ++j) {
@@ -154,6 +129,57 @@ BaseEvaluation evaluate_base(const PlacementProblem& problem, const Pose& T_worl
       });
       if (is_new) {
         ws.branches.push_back(std::move(w));
+      }
+    };
+    auto valid = [&](const Eigen::Ref<const JointVector>& q) {
+      for (std::size_t v = 0; v < problem.validators.size(); ++v) {
+        if (!problem.validators[v]->is_valid(T_world_base, q, *ws.validators[v])) {
+          return false;
+        }
+      }
+      return true;
+    };
+    for (std::size_t k = 0; k < ws.result.count; ++k) {
+      const auto q = ws.result.solution(k);
+      if (!chain.within_limits(q, 1e-9)) {
+        continue;
+      }
+      // Trust no solver blindly: the solution must reproduce the task pose.
+      const Pose T_fk = forward_kinematics(chain, q, ws.kinematics);
+      const double dp = (T_fk.translation() - T_base_tool.translation()).norm();
+      const double dr = Eigen::AngleAxisd(T_fk.linear().transpose() * T_base_tool.linear()).angle();
+      if (!(dp <= options.fk_tolerance_m) || !(std::abs(dr) <= options.fk_tolerance_rad)) {
+        continue;
+      }
+      if (!rank_only && !valid(q)) {
+        continue;
+      }
+      ws.term_values.clear();
+      for (const ScoreTerm& term : options.quality.terms) {
+        if (term.metric == SolutionMetric::Manipulability) {
+          jacobian(chain, ws.kinematics, ws.J);
+          ws.term_values.push_back(manipulability_any(ws.J));
+        } else {
+          ws.term_values.push_back(
+              joint_limit_distance(q, chain.lower_limits(), chain.upper_limits()));
+        }
+      }
+      const double quality = combine_scores(ws.term_values, options.quality);
+      if (rank_only) {
+        ws.unchecked.emplace_back(quality, static_cast<Eigen::Index>(k));
+      } else {
+        accept(static_cast<Eigen::Index>(k), quality);
+      }
+    }
+    if (rank_only) {
+      // Best quality first; the first valid solution is the task's best.
+      std::stable_sort(ws.unchecked.begin(), ws.unchecked.end(),
+                       [](const auto& a, const auto& b) { return a.first > b.first; });
+      for (const auto& [quality, k] : ws.unchecked) {
+        if (valid(ws.result.solution(static_cast<std::size_t>(k)))) {
+          accept(k, quality);
+          break;
+        }
       }
     }
     if (ws.ranked.empty()) {

@@ -8,6 +8,7 @@
 #include <cmath>
 #include <memory>
 #include <numbers>
+#include <optional>
 #include <string>
 
 namespace reuleaux {
@@ -67,8 +68,12 @@ struct Workers {
 
 struct Search {
   const PlacementOptions* options = nullptr;
+  /// How the search ranks bases (count_solutions off: see BaseEvaluationOptions), and how the
+  /// bases it returns are evaluated.
   BaseEvaluationOptions evaluation;
+  BaseEvaluationOptions exact;
   Workers* workers = nullptr;
+  const UnionMapSource* source = nullptr;  // the inverse map, prepared (not for User)
   std::size_t evaluated = 0;
   double resolution = 0.0;  // of the union map (for the refinement step)
 };
@@ -78,7 +83,8 @@ std::vector<BaseEvaluation> evaluate_all(const PlacementProblem& problem,
                                          bool keep_solutions = false) {
   std::vector<BaseEvaluation> out(bases.size());
   parallel_for(bases.size(), s.workers->loop(4), [&](std::size_t w, std::size_t i) {
-    out[i] = evaluate_base(problem, bases[i], s.evaluation, *s.workers->ws[w], keep_solutions);
+    out[i] = evaluate_base(problem, bases[i], keep_solutions ? s.exact : s.evaluation,
+                           *s.workers->ws[w], keep_solutions);
   });
   s.workers->throw_if_cancelled();
   s.evaluated += bases.size();
@@ -108,15 +114,16 @@ double heading_off(const Pose& T_world_base, const Vector3& target) {
   return std::abs(std::remainder(off, 2.0 * std::numbers::pi));
 }
 
-std::vector<BaseEvaluation> search(const PlacementProblem& problem, const ReachabilityMap& irm,
-                                   Search& s, UnionMapSummary* summary) {
+std::vector<BaseEvaluation> search(const PlacementProblem& problem, Search& s,
+                                   UnionMapSummary* summary) {
   const PlacementOptions& opt = *s.options;
   std::vector<BaseEvaluation> pool;
   if (opt.method == PlacementMethod::User) {
     pool = evaluate_all(problem, opt.user_bases, s);
   } else {
-    const UnionMapOptions umo = union_map_options(problem, opt);
-    const UnionMap um = build_union_map(problem.T_world_tasks, irm, umo);
+    UnionMapOptions umo = union_map_options(problem, opt);
+    umo.list_cells = opt.union_cells && summary != nullptr;
+    UnionMap um = build_union_map(problem.T_world_tasks, *s.source, umo);
     s.workers->throw_if_cancelled();
     s.resolution = um.resolution_m;
     if (summary != nullptr) {
@@ -125,6 +132,7 @@ std::vector<BaseEvaluation> search(const PlacementProblem& problem, const Reacha
       summary->occupied_voxels = um.occupied_voxels;
       summary->kept_voxels = um.voxels.size();
       summary->best_voxel_tasks = um.voxels.empty() ? 0 : um.voxels.front().tasks.size();
+      summary->cells = std::move(um.cells);
     }
 
     std::vector<Pose> bases;
@@ -307,9 +315,9 @@ std::vector<BaseEvaluation> spread_out(std::vector<BaseEvaluation> ranked, std::
 }
 
 // The n best of the method's pool, refined and evaluated with their joint solutions.
-std::vector<BaseEvaluation> best_bases(const PlacementProblem& problem, const ReachabilityMap& irm,
-                                       Search& s, std::size_t n, UnionMapSummary* summary) {
-  std::vector<BaseEvaluation> pool = search(problem, irm, s, summary);
+std::vector<BaseEvaluation> best_bases(const PlacementProblem& problem, Search& s, std::size_t n,
+                                       UnionMapSummary* summary) {
+  std::vector<BaseEvaluation> pool = search(problem, s, summary);
   const PlacementOptions& opt = *s.options;
   if (opt.refine && opt.method != PlacementMethod::User && s.resolution > 0.0) {
     const auto refine_all = [&](int first, int last) {
@@ -384,9 +392,9 @@ void validate_options(const PlacementOptions& opt) {
 }
 
 // The method's bases (and the cover) into `result`.
-void place_with(const PlacementProblem& problem, const ReachabilityMap& irm,
-                const PlacementOptions& options, Search& s, PlacementResult& result) {
-  result.bases = best_bases(problem, irm, s, options.n_bases, &result.union_map);
+void place_with(const PlacementProblem& problem, const PlacementOptions& options, Search& s,
+                PlacementResult& result) {
+  result.bases = best_bases(problem, s, options.n_bases, &result.union_map);
 
   const std::size_t task_count = problem.T_world_tasks.size();
   if (options.cover) {
@@ -406,7 +414,7 @@ void place_with(const PlacementProblem& problem, const ReachabilityMap& irm,
         for (const std::size_t i : uncovered) {
           sub.T_world_tasks.push_back(problem.T_world_tasks[i]);
         }
-        const std::vector<BaseEvaluation> round = best_bases(sub, irm, s, 1, nullptr);
+        const std::vector<BaseEvaluation> round = best_bases(sub, s, 1, nullptr);
         if (round.empty() || round.front().reached == 0) {
           break;
         }
@@ -478,12 +486,23 @@ PlacementResult place_base(const PlacementProblem& problem, const ReachabilityMa
   if (options.method == PlacementMethod::IkSolution) {
     s.evaluation.kind = TaskScoreKind::IkSolutions;
   }
+  s.exact = s.evaluation;
+  s.evaluation.count_solutions = false;
   s.workers = &workers;
+  std::optional<UnionMapSource> own_source;
+  if (options.method != PlacementMethod::User) {
+    if (options.union_source == nullptr) {
+      own_source.emplace(prepare_union_source(irm, problem.T_base_chainbase.inverse()));
+    } else if (options.union_source->irm != &irm) {
+      throw Error("base placement: the prepared union-map source was made from another map");
+    }
+    s.source = own_source ? &*own_source : options.union_source;
+  }
 
   PlacementResult result;
   result.method = options.method;
   try {
-    place_with(problem, irm, options, s, result);
+    place_with(problem, options, s, result);
   } catch (const SearchCancelled&) {
     result.bases.clear();
     result.cover.clear();

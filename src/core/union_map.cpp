@@ -37,32 +37,6 @@ constexpr std::uint32_t kNoVoxel = 0xFFFFFFFFU;
 // Memory allowed for the per-block count arrays of the first pass.
 constexpr std::size_t kMaxBlockBytes = std::size_t{1} << 29;
 
-struct InversePoses {
-  std::vector<Vector3> position;  // the placed base in the tool frame
-  std::vector<Vector3> x_axis;
-  std::vector<Vector3> z_axis;
-  std::vector<Eigen::Quaterniond> orientation;
-  double extent = 0.0;  // max |position|
-};
-
-InversePoses compose_inverse_poses(const ReachabilityMap& irm, const Pose& T_armbase_base) {
-  InversePoses out;
-  const std::size_t n = irm.poses.size();
-  out.position.resize(n);
-  out.x_axis.resize(n);
-  out.z_axis.resize(n);
-  out.orientation.resize(n);
-  for (std::size_t j = 0; j < n; ++j) {
-    const Pose T_tool_base = irm.poses[j].pose() * T_armbase_base;
-    out.position[j] = T_tool_base.translation();
-    out.x_axis[j] = T_tool_base.linear().col(0);
-    out.z_axis[j] = T_tool_base.linear().col(2);
-    out.orientation[j] = Eigen::Quaterniond(T_tool_base.linear()).normalized();
-    out.extent = std::max(out.extent, out.position[j].norm());
-  }
-  return out;
-}
-
 struct Grid {
   Vector3 origin = Vector3::Zero();
   Eigen::Vector3i dims = Eigen::Vector3i::Zero();
@@ -84,7 +58,7 @@ struct Grid {
 // Everything one candidate-key pass needs, shared read-only by the workers.
 struct KeyContext {
   const std::vector<Pose>* tasks = nullptr;
-  const InversePoses* irm = nullptr;
+  const UnionMapSource* irm = nullptr;
   const UnionMapOptions* options = nullptr;
   Grid grid;
   double floor_tolerance = 0.0;
@@ -98,7 +72,7 @@ void task_keys(const KeyContext& c, std::size_t t, std::uint32_t* keys) noexcept
   const Pose& T = (*c.tasks)[t];
   const Eigen::Matrix3d R = T.linear();
   const Vector3 p0 = T.translation();
-  const InversePoses& inv = *c.irm;
+  const UnionMapSource& inv = *c.irm;
   const BaseRegion& region = c.options->region;
   const Grid& g = c.grid;
   const double inv_res = 1.0 / g.resolution;
@@ -139,8 +113,7 @@ void task_keys(const KeyContext& c, std::size_t t, std::uint32_t* keys) noexcept
 
 }  // namespace
 
-UnionMap build_union_map(const std::vector<Pose>& T_world_tasks, const ReachabilityMap& irm,
-                         const UnionMapOptions& options) {
+UnionMapSource prepare_union_source(const ReachabilityMap& irm, const Pose& T_armbase_base) {
   if (irm.kind != MapKind::InverseReachability) {
     throw Error(
         "union map: the map is a forward reachability map; an inverse reachability map "
@@ -149,14 +122,54 @@ UnionMap build_union_map(const std::vector<Pose>& T_world_tasks, const Reachabil
   if (irm.poses.empty()) {
     throw Error("union map: the inverse reachability map has no poses");
   }
+  if (irm.poses.size() >= kNoVoxel) {
+    throw Error("union map: too many map poses (" + std::to_string(irm.poses.size()) + ")");
+  }
+  UnionMapSource out;
+  out.irm = &irm;
+  out.T_armbase_base = T_armbase_base;
+  out.resolution_m = irm.resolution_m;
+  const std::size_t n = irm.poses.size();
+  out.position.resize(n);
+  out.x_axis.resize(n);
+  out.z_axis.resize(n);
+  out.orientation.resize(n);
+  // Composed as quaternions (no matrix-to-quaternion step).
+  const Eigen::Quaterniond q_armbase_base(T_armbase_base.linear());
+  const Vector3 p_armbase_base = T_armbase_base.translation();
+  for (std::size_t j = 0; j < n; ++j) {
+    const MapPose& m = irm.poses[j];
+    const Eigen::Quaterniond q = (m.orientation * q_armbase_base).normalized();
+    const Eigen::Matrix3d R = q.toRotationMatrix();
+    out.position[j] = m.orientation * p_armbase_base + m.position;
+    out.x_axis[j] = R.col(0);
+    out.z_axis[j] = R.col(2);
+    out.orientation[j] = q;
+    out.extent = std::max(out.extent, out.position[j].norm());
+  }
+  return out;
+}
+
+UnionMap build_union_map(const std::vector<Pose>& T_world_tasks, const ReachabilityMap& irm,
+                         const UnionMapOptions& options) {
+  return build_union_map(T_world_tasks, prepare_union_source(irm, options.T_armbase_base), options);
+}
+
+UnionMap build_union_map(const std::vector<Pose>& T_world_tasks, const UnionMapSource& inv,
+                         const UnionMapOptions& options) {
+  if (inv.position.empty()) {
+    throw Error("union map: the inverse reachability map has no poses");
+  }
+  if (!inv.T_armbase_base.isApprox(options.T_armbase_base, 1e-12)) {
+    throw Error("union map: the prepared inverse map places another frame than the options'");
+  }
   if (T_world_tasks.empty()) {
     throw Error("union map: no task poses");
   }
-  if (T_world_tasks.size() >= kNoVoxel || irm.poses.size() >= kNoVoxel) {
-    throw Error("union map: too many tasks or map poses (" + std::to_string(T_world_tasks.size()) +
-                " x " + std::to_string(irm.poses.size()) + ")");
+  if (T_world_tasks.size() >= kNoVoxel) {
+    throw Error("union map: too many tasks (" + std::to_string(T_world_tasks.size()) + ")");
   }
-  const double res = options.resolution_m > 0.0 ? options.resolution_m : irm.resolution_m;
+  const double res = options.resolution_m > 0.0 ? options.resolution_m : inv.resolution_m;
   if (!(res > 0.0) || !std::isfinite(res)) {
     throw Error("union map: resolution must be > 0, got " + std::to_string(res) + " m");
   }
@@ -165,7 +178,6 @@ UnionMap build_union_map(const std::vector<Pose>& T_world_tasks, const Reachabil
                 std::to_string(options.floor.tilt_tolerance_rad) + " rad");
   }
 
-  const InversePoses inv = compose_inverse_poses(irm, options.T_armbase_base);
   UnionMap out;
   out.resolution_m = res;
   out.task_count = T_world_tasks.size();
@@ -235,14 +247,28 @@ UnionMap build_union_map(const std::vector<Pose>& T_world_tasks, const Reachabil
                 " candidate bases, more than the limit of " + text(options.max_candidates) +
                 "; use fewer tasks (a larger path step) or a sparser inverse map");
   }
-  // Each block of consecutive tasks is binned into its own count arrays, so no candidate key is
-  // ever stored; blocks are merged by summing (their task sets are disjoint, so per-cell task
-  // counts add up too). Fewer blocks when the per-block arrays would take too much memory.
+  // Each block of consecutive tasks is binned into its own count arrays; blocks are merged by
+  // summing (their task sets are disjoint, so per-cell task counts add up too). Fewer blocks
+  // when the per-block arrays would take too much memory. The candidates' keys are kept for the
+  // second pass when they fit in options.key_memory_bytes, and computed again otherwise.
   std::size_t blocks = parallel_worker_count(T, ParallelOptions{.threads = options.threads});
   while (blocks > 1 && blocks * cells * 3 * sizeof(std::uint32_t) > kMaxBlockBytes) {
     --blocks;
   }
   auto block_begin = [&](std::size_t b) { return b * T / blocks; };
+  const bool keep_keys =
+      options.collect_candidates &&
+      candidates * sizeof(std::uint32_t) <= static_cast<double>(options.key_memory_bytes);
+  std::vector<std::uint32_t> stored_keys(keep_keys ? P * T : 0);
+  // The keys of task t: stored ones, or computed into `row`.
+  auto keys_of = [&](std::size_t t, std::vector<std::uint32_t>& row) -> const std::uint32_t* {
+    if (keep_keys) {
+      return stored_keys.data() + t * P;
+    }
+    row.resize(P);
+    task_keys(ctx, t, row.data());
+    return row.data();
+  };
 
   struct BlockCounts {
     std::vector<std::uint32_t> count;
@@ -255,11 +281,13 @@ UnionMap build_union_map(const std::vector<Pose>& T_world_tasks, const Reachabil
                  bc.count.assign(cells, 0);
                  bc.tasks.assign(cells, 0);
                  std::vector<std::uint32_t> stamp(cells, kNoVoxel);
-                 std::vector<std::uint32_t> row(P);
+                 std::vector<std::uint32_t> row(keep_keys ? 0 : P);
                  for (std::size_t t = block_begin(b); t < block_begin(b + 1); ++t) {
-                   task_keys(ctx, t, row.data());
+                   std::uint32_t* keys = keep_keys ? stored_keys.data() + t * P : row.data();
+                   task_keys(ctx, t, keys);
                    const auto tt = static_cast<std::uint32_t>(t);
-                   for (const std::uint32_t v : row) {
+                   for (std::size_t j = 0; j < P; ++j) {
+                     const std::uint32_t v = keys[j];
                      if (v == kNoVoxel) {
                        continue;
                      }
@@ -273,15 +301,17 @@ UnionMap build_union_map(const std::vector<Pose>& T_world_tasks, const Reachabil
                    }
                  }
                });
-  std::vector<std::uint32_t> count = std::move(per_block[0].count);
+  // The per-block counts stay for the second pass: they give each block's place in a voxel's
+  // candidate list.
+  std::vector<std::uint32_t> count = per_block[0].count;
   std::vector<std::uint32_t> task_count = std::move(per_block[0].tasks);
   for (std::size_t b = 1; b < blocks; ++b) {
     for (std::size_t v = 0; v < cells; ++v) {
       count[v] += per_block[b].count[v];
       task_count[v] += per_block[b].tasks[v];
     }
+    per_block[b].tasks = {};
   }
-  per_block.clear();
 
   std::vector<std::uint32_t> occupied;
   for (std::size_t v = 0; v < cells; ++v) {
@@ -310,13 +340,30 @@ UnionMap build_union_map(const std::vector<Pose>& T_world_tasks, const Reachabil
     }
     return a < b;
   };
+  const double span = static_cast<double>(out.max_count - out.min_count);
+  auto place_base_index = [&](std::uint32_t v) {
+    return span > 0.0 ? 100.0 * static_cast<double>(count[v] - out.min_count) / span : 100.0;
+  };
+  if (options.list_cells) {
+    out.cells.reserve(out.occupied_voxels);
+    for (std::size_t v = 0; v < cells; ++v) {
+      if (count[v] > 0) {
+        const auto key = static_cast<std::uint32_t>(v);
+        UnionCell& c = out.cells.emplace_back();
+        c.index = g.cell(key);
+        c.centre = out.centre(c.index);
+        c.candidate_count = count[v];
+        c.task_count = task_count[v];
+        c.place_base_index = place_base_index(key);
+      }
+    }
+  }
   std::partial_sort(occupied.begin(), occupied.begin() + static_cast<std::ptrdiff_t>(keep),
                     occupied.end(), better);
   occupied.resize(keep);
 
   std::vector<std::uint32_t> slot(cells, kNoVoxel);
   out.voxels.resize(keep);
-  const double span = static_cast<double>(out.max_count - out.min_count);
   for (std::size_t s = 0; s < keep; ++s) {
     const std::uint32_t v = occupied[s];
     slot[v] = static_cast<std::uint32_t>(s);
@@ -324,47 +371,53 @@ UnionMap build_union_map(const std::vector<Pose>& T_world_tasks, const Reachabil
     vox.index = g.cell(v);
     vox.centre = out.centre(vox.index);
     vox.candidate_count = count[v];
-    vox.place_base_index =
-        span > 0.0 ? 100.0 * static_cast<double>(count[v] - out.min_count) / span : 100.0;
-    vox.candidates.reserve(count[v]);
-    vox.tasks.reserve(task_count[v]);
+    vox.place_base_index = place_base_index(v);
   }
 
   if (!options.collect_candidates) {
     return out;
   }
-  // Pass 2: collect the candidates of the kept cells, per block, then in block (= task) order.
-  std::vector<std::vector<std::vector<UnionCandidate>>> found(
-      blocks, std::vector<std::vector<UnionCandidate>>(keep));
+  // Pass 2: each block writes the candidates of the kept cells straight into their places (the
+  // blocks' tasks ascend, so each voxel's list is ordered by task, then inverse-map pose).
+  std::vector<std::vector<std::uint32_t>> cursor(blocks, std::vector<std::uint32_t>(keep, 0));
+  for (std::size_t k = 0; k < keep; ++k) {
+    const std::uint32_t v = occupied[k];
+    std::uint32_t at = 0;
+    for (std::size_t b = 0; b < blocks; ++b) {
+      cursor[b][k] = at;
+      at += per_block[b].count[v];
+    }
+    out.voxels[k].candidates.resize(at);
+  }
+  per_block.clear();
   parallel_for(blocks, ParallelOptions{.threads = blocks},
                [&](std::size_t /*worker*/, std::size_t b) {
-                 std::vector<std::uint32_t> row(P);
+                 std::vector<std::uint32_t> row;
+                 std::vector<std::uint32_t>& next = cursor[b];
                  for (std::size_t t = block_begin(b); t < block_begin(b + 1); ++t) {
-                   task_keys(ctx, t, row.data());
+                   const std::uint32_t* keys = keys_of(t, row);
                    const Pose& Tt = T_world_tasks[t];
                    const Eigen::Quaterniond q_task(Tt.linear());
                    for (std::size_t j = 0; j < P; ++j) {
-                     const std::uint32_t v = row[j];
+                     const std::uint32_t v = keys[j];
                      if (v == kNoVoxel || slot[v] == kNoVoxel) {
                        continue;
                      }
-                     UnionCandidate c;
+                     const std::uint32_t k = slot[v];
+                     UnionCandidate& c = out.voxels[k].candidates[next[k]++];
                      c.task = static_cast<std::uint32_t>(t);
                      c.irm_pose = static_cast<std::uint32_t>(j);
                      c.position = Tt.linear() * inv.position[j] + Tt.translation();
                      c.orientation = (q_task * inv.orientation[j]).normalized();
-                     found[b][slot[v]].push_back(c);
                    }
                  }
                });
-  for (std::size_t b = 0; b < blocks; ++b) {
-    for (std::size_t k = 0; k < keep; ++k) {
-      UnionVoxel& vox = out.voxels[k];
-      for (const UnionCandidate& c : found[b][k]) {
-        vox.candidates.push_back(c);
-        if (vox.tasks.empty() || vox.tasks.back() != c.task) {
-          vox.tasks.push_back(c.task);
-        }
+  for (std::size_t k = 0; k < keep; ++k) {
+    UnionVoxel& vox = out.voxels[k];
+    vox.tasks.reserve(task_count[occupied[k]]);
+    for (const UnionCandidate& c : vox.candidates) {
+      if (vox.tasks.empty() || vox.tasks.back() != c.task) {
+        vox.tasks.push_back(c.task);
       }
     }
   }

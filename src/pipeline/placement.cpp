@@ -107,6 +107,10 @@ UnionMapOptions PlacementSetup::union_map_options(const PlacementProblem& proble
   return reuleaux::union_map_options(problem, on_ground(options));
 }
 
+UnionMapSource PlacementSetup::prepare_union_source(const ReachabilityMap& irm) const {
+  return reuleaux::prepare_union_source(irm, problem_.T_base_chainbase.inverse());
+}
+
 PlacementOptions PlacementSetup::on_ground(const PlacementOptions& options) const {
   PlacementOptions out = options;
   if (ground_on_floor_ && options.method == PlacementMethod::Vertical) {

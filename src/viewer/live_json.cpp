@@ -146,17 +146,17 @@ json base_to_json(const BaseEvaluation& base, const Pose& T_placed_root,
           {"tasks", std::move(tasks)}};
 }
 
-json union_to_json(const UnionMap& map) {
+json union_to_json(const UnionMapSummary& map) {
   json voxels = json::array();
   double d_max = 0.0;
-  for (const UnionVoxel& v : map.voxels) {
+  for (const UnionCell& v : map.cells) {
     for (const double x : {v.centre.x(), v.centre.y(), v.centre.z(), v.place_base_index}) {
       voxels.push_back(x);
     }
     d_max = std::max(d_max, v.place_base_index);
   }
   return {{"resolution_m", map.resolution_m},
-          {"count", map.voxels.size()},
+          {"count", map.cells.size()},
           {"d_max", d_max},
           {"voxels", std::move(voxels)}};
 }

@@ -73,7 +73,8 @@ struct PlaceRequest {
 [[nodiscard]] nlohmann::json base_to_json(const BaseEvaluation& base, const Pose& T_placed_root,
                                           const std::vector<std::string>& task_names);
 
-/// Every voxel of a union map as flat x y z D numbers.
-[[nodiscard]] nlohmann::json union_to_json(const UnionMap& map);
+/// Every occupied voxel of a search's union map (PlacementOptions::union_cells) as flat x y z D
+/// numbers.
+[[nodiscard]] nlohmann::json union_to_json(const UnionMapSummary& map);
 
 }  // namespace reuleaux::viewer

@@ -2,13 +2,11 @@
 #include "viewer/live_placement.hpp"
 
 #include "reuleaux/core/error.hpp"
-#include "reuleaux/core/union_map.hpp"
 #include "reuleaux/pipeline/placement_report.hpp"
 
 #include "viewer/live_json.hpp"
 
 #include <chrono>
-#include <limits>
 #include <sstream>
 
 namespace reuleaux::viewer {
@@ -44,6 +42,9 @@ LivePlacement::LivePlacement(LiveOptions options) : options_(std::move(options))
       options_.arm, std::vector<Pose>{Pose::Identity()}, request, PlacementMethod::User);
   T_placed_root_ = setup_->T_placed_chainbase() * options_.arm->chain().T_root_base().inverse();
   workspace_ = setup_->make_workspace();
+  if (options_.irm) {
+    union_source_.emplace(setup_->prepare_union_source(*options_.irm));
+  }
 }
 
 LivePlacement::~LivePlacement() = default;
@@ -121,6 +122,8 @@ PostReply LivePlacement::place(const std::string& body) {
   o.threads = options_.threads;
   o.refine = req.refine;
   o.cancel = &lane.cancel;
+  o.union_source = &*union_source_;
+  o.union_cells = true;  // every occupied voxel of the search's union map, for the page to draw
   try {
     const PlacementResult result = setup_->place(problem, *options_.irm, o);
     if (result.cancelled) {
@@ -130,15 +133,10 @@ PostReply LivePlacement::place(const std::string& body) {
     for (const BaseEvaluation& b : result.bases) {
       bases.push_back(base_to_json(b, T_placed_root_, req.tasks.names));
     }
-    // Every occupied voxel of the union map the search used, for the page to draw.
-    UnionMapOptions umo = setup_->union_map_options(problem, o);
-    umo.keep_voxels = std::numeric_limits<std::size_t>::max();
-    umo.threads = 1;
-    umo.collect_candidates = false;
     const double search_ms = ms_since(t0);
     json out{{"method", std::string(to_string(o.method))},
              {"bases", std::move(bases)},
-             {"union", union_to_json(build_union_map(problem.T_world_tasks, *options_.irm, umo))},
+             {"union", union_to_json(result.union_map)},
              {"joint_names", options_.arm->chain().joint_names()},
              {"bases_evaluated", result.bases_evaluated},
              {"search_ms", search_ms},

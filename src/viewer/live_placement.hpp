@@ -78,6 +78,7 @@ class LivePlacement {
 
   LiveOptions options_;
   std::unique_ptr<pipeline::PlacementSetup> setup_;
+  std::optional<UnionMapSource> union_source_;  // options_.irm prepared once for every search
   Pose T_placed_root_ = Pose::Identity();
   std::unique_ptr<EvaluationWorkspace> workspace_;  ///< of evaluate(), under evaluate_lane_
   Lane evaluate_lane_;

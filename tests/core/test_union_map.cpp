@@ -8,6 +8,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <limits>
 #include <map>
 #include <numbers>
 #include <random>
@@ -118,6 +119,50 @@ TEST(UnionMap, MatchesBruteForceBinningForTasksFarFromTheOrigin) {
     }
   }
   EXPECT_LT((um.origin - Vector3(100.0, -50.0, 20.0)).norm(), 3.0);
+
+  // The list of every occupied voxel, from the same pass, is the oracle's.
+  opt.list_cells = true;
+  const UnionMap listed = build_union_map(tasks, irm, opt);
+  ASSERT_EQ(listed.cells.size(), o.count.size());
+  for (std::size_t k = 0; k < listed.cells.size(); ++k) {
+    const UnionCell& cell = listed.cells[k];
+    const Cell c{cell.index.x(), cell.index.y(), cell.index.z()};
+    ASSERT_TRUE(o.count.count(c));
+    EXPECT_EQ(cell.candidate_count, o.count.at(c));
+    EXPECT_EQ(cell.task_count, o.tasks.at(c).size());
+    EXPECT_TRUE(cell.centre.isApprox(listed.centre(cell.index), 1e-12));
+    EXPECT_NEAR(
+        cell.place_base_index,
+        100.0 * static_cast<double>(cell.candidate_count - lo) / static_cast<double>(hi - lo),
+        1e-9);
+    if (k > 0) {  // ascending cells, x fastest
+      const Eigen::Vector3i& a = listed.cells[k - 1].index;
+      EXPECT_LT(std::make_tuple(a.z(), a.y(), a.x()),
+                std::make_tuple(cell.index.z(), cell.index.y(), cell.index.x()));
+    }
+  }
+  EXPECT_TRUE(um.cells.empty());  // only when asked for
+}
+
+TEST(UnionMap, CandidatesPlaceTheMountedFrame) {
+  const ReachabilityMap irm = random_irm(1500, 0.1, 7);
+  std::mt19937_64 rng(8);
+  std::vector<Pose> tasks{random_pose(rng, 0.5), random_pose(rng, 0.5), random_pose(rng, 0.5)};
+  UnionMapOptions opt;
+  opt.keep_voxels = std::numeric_limits<std::size_t>::max();
+  opt.T_armbase_base = random_pose(rng, 0.3);
+  const UnionMap um = build_union_map(tasks, irm, opt);
+  std::size_t seen = 0;
+  for (const UnionVoxel& v : um.voxels) {
+    for (const UnionCandidate& cand : v.candidates) {
+      const Pose expected = tasks[cand.task] * irm.poses[cand.irm_pose].pose() * opt.T_armbase_base;
+      ASSERT_TRUE(cand.pose().isApprox(expected, 1e-9));
+      ASSERT_NEAR(cand.orientation.norm(), 1.0, 1e-12);
+      EXPECT_LE((cand.position - v.centre).cwiseAbs().maxCoeff(), 0.5 * um.resolution_m + 1e-9);
+      ++seen;
+    }
+  }
+  EXPECT_EQ(seen, um.candidate_count);  // every voxel kept: every candidate seen once
 }
 
 TEST(UnionMap, RefusesMoreCandidatesThanTheLimitBeforeAnyWork) {
@@ -218,10 +263,24 @@ TEST(UnionMap, ThreadCountDoesNotChangeTheResult) {
   const UnionMap a = build_union_map(tasks, irm, opt);
   opt.threads = 2;
   const UnionMap b = build_union_map(tasks, irm, opt);
-  ASSERT_EQ(a.voxels.size(), b.voxels.size());
-  for (std::size_t k = 0; k < a.voxels.size(); ++k) {
-    EXPECT_EQ(a.voxels[k].index, b.voxels[k].index);
-    EXPECT_EQ(a.voxels[k].candidate_count, b.voxels[k].candidate_count);
+  opt.key_memory_bytes = 0;  // the second pass computes the keys again
+  const UnionMap c = build_union_map(tasks, irm, opt);
+  for (const UnionMap* other : {&b, &c}) {
+    ASSERT_EQ(a.voxels.size(), other->voxels.size());
+    for (std::size_t k = 0; k < a.voxels.size(); ++k) {
+      const UnionVoxel& x = a.voxels[k];
+      const UnionVoxel& y = other->voxels[k];
+      EXPECT_EQ(x.index, y.index);
+      EXPECT_EQ(x.candidate_count, y.candidate_count);
+      EXPECT_EQ(x.tasks, y.tasks);
+      ASSERT_EQ(x.candidates.size(), y.candidates.size());
+      for (std::size_t i = 0; i < x.candidates.size(); ++i) {
+        EXPECT_EQ(x.candidates[i].task, y.candidates[i].task);
+        EXPECT_EQ(x.candidates[i].irm_pose, y.candidates[i].irm_pose);
+        EXPECT_EQ(x.candidates[i].position, y.candidates[i].position);
+        EXPECT_EQ(x.candidates[i].orientation.coeffs(), y.candidates[i].orientation.coeffs());
+      }
+    }
   }
 }
 

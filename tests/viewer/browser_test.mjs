@@ -50,10 +50,15 @@ async function checkPage(browser, url, label) {
     check(failures, attrs[key] === String(expected[key]), `${label}: data-${key} = ${attrs[key]}, expected ${expected[key]}`);
   }
 
-  // Cut the map open along y so the robot at its base shows, then look at the picture.
+  // Cut the map open along its y axis so the robot at its base shows: the half on the camera's
+  // side goes (which half that is depends on the base's heading). Then look at the picture.
   await page.evaluate(() => {
-    const map = window.reuleaux.maps[0];
-    map.state.clip.max[1] = 0;
+    const { maps, view } = window.reuleaux;
+    const map = maps[0];
+    map.group.updateMatrixWorld(true);
+    const camera = view.camera.position.clone().applyMatrix4(map.group.matrixWorld.clone().invert());
+    if (camera.y > 0) map.state.clip.max[1] = 0;
+    else map.state.clip.min[1] = 0;
     map.update();
   });
   const robotPixels = await page.evaluate(() => window.reuleaux.layerPixels('robot'));

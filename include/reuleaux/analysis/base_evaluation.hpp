@@ -50,6 +50,13 @@ struct BaseEvaluationOptions {
   std::size_t max_branches = 8;
   double fk_tolerance_m = 1e-5;    ///< a solution must reproduce the task within this, m
   double fk_tolerance_rad = 1e-4;  ///< ... and this, rad
+  /// Count every valid solution (true), or only rank the base (false): each task's solutions
+  /// are then validated best quality first and the first valid one ends the task, so that
+  /// `reached`, `quality` and `score` are exact while solution_count and branch_count count
+  /// that one solution (with its 2 pi equivalents). Far fewer collision checks, for searches
+  /// that re-evaluate the bases they return. Ignored by TaskScoreKind::IkSolutions (it ranks by
+  /// branch counts).
+  bool count_solutions = true;
 };
 
 /// Outcome for one task from one base.
@@ -85,6 +92,7 @@ struct EvaluationWorkspace {
   std::vector<JointVector> branches;
   std::vector<double> term_values;
   std::vector<std::pair<double, Eigen::Index>> ranked;
+  std::vector<std::pair<double, Eigen::Index>> unchecked;  ///< ranking only: to validate
 };
 
 /// Evaluates the placed frame at `T_world_base` against every task of `problem` (assumed

@@ -75,6 +75,14 @@ struct PlacementOptions {
   /// Also find a small set of bases that together reach every task (greedy set cover).
   bool cover = false;
   std::size_t max_cover_bases = 8;
+  /// Also return every occupied voxel of the search's union map (UnionMapSummary::cells), for
+  /// a picture of it.
+  bool union_cells = false;
+  /// Optional: the inverse map prepared for this problem's union maps (prepare_union_source
+  /// with the map given to place_base and union_map_options(problem, ...).T_armbase_base),
+  /// for callers that place many times with one map. Null: place_base prepares it. Must
+  /// outlive the call.
+  const UnionMapSource* union_source = nullptr;
   BaseEvaluationOptions evaluation;  ///< kind is set to IkSolutions by the IkSolution method
   std::size_t threads = 0;           ///< 0 = hardware concurrency; results do not depend on it
   /// Optional: when it becomes true the search stops soon (between evaluations) and returns a
@@ -89,6 +97,7 @@ struct UnionMapSummary {
   std::size_t occupied_voxels = 0;
   std::size_t kept_voxels = 0;
   std::size_t best_voxel_tasks = 0;  ///< tasks contributing to the best voxel
+  std::vector<UnionCell> cells;      ///< with PlacementOptions::union_cells: occupied voxels
 };
 
 struct PlacementResult {

@@ -84,6 +84,12 @@ struct UnionMapOptions {
   /// Also collect each kept voxel's candidates and tasks (what a placement searches); false
   /// gives the voxels' cells, centres, counts and place-base indices only, in one pass.
   bool collect_candidates = true;
+  /// Memory (bytes) for keeping every candidate's voxel between the two passes; when the keys
+  /// need more, the second pass computes them again (same result).
+  std::size_t key_memory_bytes = std::size_t{1} << 27;
+  /// Also list every occupied voxel in UnionMap::cells (what a picture of the union map draws),
+  /// from the same pass.
+  bool list_cells = false;
 };
 
 /// One candidate base in a kept voxel.
@@ -106,8 +112,18 @@ struct UnionVoxel {
   Vector3 centre = Vector3::Zero();                 ///< m, world frame
   std::size_t candidate_count = 0;                  ///< n: candidates in the voxel
   double place_base_index = 0.0;                    ///< 100 (n - n_min) / (n_max - n_min)
-  std::vector<std::uint32_t> tasks;                 ///< tasks with candidates here, ascending
-  std::vector<UnionCandidate> candidates;           ///< ordered by task, then inverse-map pose
+  std::vector<std::uint32_t>
+      tasks;  ///< tasks with candidates here, ascending (with collect_candidates)
+  std::vector<UnionCandidate> candidates;  ///< ordered by task, then inverse-map pose (ditto)
+};
+
+/// One occupied voxel of the union map, without its candidates.
+struct UnionCell {
+  Eigen::Vector3i index = Eigen::Vector3i::Zero();  ///< cell in the union map's grid
+  Vector3 centre = Vector3::Zero();                 ///< m, world frame
+  std::size_t candidate_count = 0;                  ///< n: candidates in the voxel
+  std::size_t task_count = 0;                       ///< tasks with candidates in the voxel
+  double place_base_index = 0.0;                    ///< 100 (n - n_min) / (n_max - n_min)
 };
 
 struct UnionMap {
@@ -121,12 +137,42 @@ struct UnionMap {
   std::size_t max_count = 0;  ///< n_max over the occupied voxels
   /// The kept voxels, best first: most tasks, then most candidates, then lowest cell.
   std::vector<UnionVoxel> voxels;
+  /// With UnionMapOptions::list_cells: every occupied voxel, in ascending cell order (x fastest).
+  std::vector<UnionCell> cells;
 
   /// Centre of cell `index`, m, world frame.
   [[nodiscard]] Vector3 centre(const Eigen::Vector3i& index) const noexcept {
     return origin + (index.cast<double>().array() + 0.5).matrix() * resolution_m;
   }
 };
+
+/// An inverse map's poses composed with the placed frame, T_tool_base = T_tool_armbase *
+/// T_armbase_base, in the layout the union map reads. Computing it is a pass over the map that
+/// every union map of that map and mount would repeat: prepare it once to build many (the
+/// viewer's live placement builds one per task drag).
+struct UnionMapSource {
+  const ReachabilityMap* irm = nullptr;  ///< the map it was made from (identity check only)
+  Pose T_armbase_base = Pose::Identity();
+  double resolution_m = 0.0;                    ///< the inverse map's
+  std::vector<Vector3> position;                ///< the placed frame in the tool frame, m
+  std::vector<Vector3> x_axis;                  ///< its x axis in the tool frame
+  std::vector<Vector3> z_axis;                  ///< its z axis in the tool frame
+  std::vector<Eigen::Quaterniond> orientation;  ///< its orientation in the tool frame
+  double extent = 0.0;                          ///< max |position|, m
+};
+
+/// Prepares `irm` (an inverse reachability map with poses; see build_union_map for the errors)
+/// for union maps that place the frame at `T_armbase_base` in the chain's base frame. The
+/// source refers to `irm` only to recognise it.
+[[nodiscard]] UnionMapSource prepare_union_source(const ReachabilityMap& irm,
+                                                  const Pose& T_armbase_base);
+
+/// The union map from a prepared source: the same as build_union_map(tasks, irm, options) for
+/// the map and mount it was prepared from. Throws reuleaux::Error when options.T_armbase_base
+/// is not the source's mount.
+[[nodiscard]] UnionMap build_union_map(const std::vector<Pose>& T_world_tasks,
+                                       const UnionMapSource& source,
+                                       const UnionMapOptions& options);
 
 /// Builds the union map of the task poses `T_world_tasks` and the inverse map `irm`.
 /// Throws reuleaux::Error when the map is not an inverse reachability map, has no poses, when
