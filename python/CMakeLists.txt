@@ -83,4 +83,5 @@ if(REULEAUX_BUILD_TESTS)
       ENVIRONMENT "PYTHONPATH=${REULEAUX_PYTHON_BUILD_DIR};PYTHONDONTWRITEBYTECODE=1"
       PASS_REGULAR_EXPRESSION "wrote .*map_and_placement.png")
   endif()
+  reuleaux_tests_use_build_cache()
 endif()

@@ -56,6 +56,16 @@ gtest_discover_tests(reuleaux_tests DISCOVERY_TIMEOUT 60)
 add_test(NAME layering.includes_follow_the_layers
          COMMAND ${CMAKE_COMMAND} -DROOT=${PROJECT_SOURCE_DIR} -P ${CMAKE_CURRENT_SOURCE_DIR}/check_layering.cmake)
 
+# The command-line tests keep the robots' automatic allowed-collision matrices (computed when no
+# SRDF is given, see pipeline/acm_cache.hpp) in the build tree instead of the user's cache.
+set(REULEAUX_TEST_CACHE_DIR ${PROJECT_BINARY_DIR}/test-cache)
+function(reuleaux_tests_use_build_cache)
+  get_property(tests DIRECTORY PROPERTY TESTS)
+  foreach(t ${tests})
+    set_property(TEST ${t} APPEND PROPERTY ENVIRONMENT "REULEAUX_CACHE_DIR=${REULEAUX_TEST_CACHE_DIR}")
+  endforeach()
+endfunction()
+
 add_subdirectory(cli)
 add_subdirectory(mpi)
 add_subdirectory(plot)

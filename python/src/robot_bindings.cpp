@@ -4,6 +4,7 @@
 #include "reuleaux/core/error.hpp"
 #include "reuleaux/io/scene_loader.hpp"
 #include "reuleaux/io/urdf_loader.hpp"
+#include "reuleaux/pipeline/acm_cache.hpp"
 #include "reuleaux/robot/environment_collision.hpp"
 #include "reuleaux/robot/kinematics.hpp"
 #include "reuleaux/robot/scene.hpp"
@@ -45,6 +46,9 @@ pipeline::ArmOptions arm_options(const std::string& ik, bool collision,
   pipeline::ArmOptions options;
   options.ik = ik;
   options.self_collision = collision;
+  // As the command line: without an SRDF or matrix file, the automatic matrix, cached.
+  options.automatic_acm = true;
+  options.acm_cache_dir = pipeline::default_cache_dir();
   if (max_solutions) {
     if (*max_solutions == 0) {
       throw ArrayError("max_solutions must be >= 1, got 0");

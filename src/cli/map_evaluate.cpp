@@ -66,7 +66,7 @@ int run_evaluate(const EvaluateArgs& args) {
   std::vector<std::string> notes;
   const auto arm = pipeline::make_arm_for_map(robot_request(args.robot), map.metadata,
                                               arm_options(args.solver), notes);
-  print_warnings(arm->robot().warnings);
+  print_arm_notes(*arm);
   print_warnings(notes);
   MapEvaluationOptions options;
   options.samples = args.samples;

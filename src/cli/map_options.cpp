@@ -69,7 +69,7 @@ std::optional<ReachabilityMap> build_map(const MapBuildArgs& args, const std::st
   pipeline::ArmOptions arm_opts = arm_options(args.solver);
   arm_opts.collision_model = true;  // the robot-body voxel filter needs it
   const auto arm = pipeline::make_arm(robot_request(args.robot), arm_opts);
-  print_warnings(arm->robot().warnings);
+  print_arm_notes(*arm);
 
   // Only the root of a shared build reports; the launcher stops a shared build.
   const bool root = distributor == nullptr || distributor->is_root();

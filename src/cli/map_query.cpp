@@ -101,7 +101,7 @@ int run_query_batch(const QueryArgs& args) {
     std::vector<std::string> notes;
     arm = pipeline::make_arm_for_map(robot_request(args.robot), query.map().metadata,
                                      arm_options(args.solver), notes);
-    print_warnings(arm->robot().warnings);
+    print_arm_notes(*arm);
     print_warnings(notes);
   }
   AnswerTable table;
@@ -162,7 +162,7 @@ int run_query(const QueryArgs& args) {
     std::vector<std::string> notes;
     const auto arm = pipeline::make_arm_for_map(robot_request(args.robot), map.metadata,
                                                 arm_options(args.solver), notes);
-    print_warnings(arm->robot().warnings);
+    print_arm_notes(*arm);
     print_warnings(notes);
     const pipeline::ExactAnswer exact = pipeline::solve_exact(*arm, T);
     reachable = exact.solutions > 0;

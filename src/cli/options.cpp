@@ -3,6 +3,7 @@
 
 #include "reuleaux/core/error.hpp"
 #include "reuleaux/io/urdf_loader.hpp"
+#include "reuleaux/pipeline/acm_cache.hpp"
 
 #include "format.hpp"
 #include "option_checks.hpp"
@@ -37,7 +38,8 @@ void add_robot_options(CLI::App& app, RobotArgs& args, RobotPositional positiona
                  "Position of a joint outside the chain, NAME=VALUE (rad or m; repeatable)");
   app.add_option("--acm", args.acm,
                  "Allowed-collision matrix from 'reuleaux collision analyse' (default: adjacent "
-                 "links and the SRDF's pairs)");
+                 "links and the SRDF's pairs; without an SRDF, the matrix 'collision analyse' "
+                 "would write, computed once and cached)");
 }
 
 pipeline::RobotRequest robot_request(const RobotArgs& args) {
@@ -84,12 +86,19 @@ pipeline::RobotRequest robot_request(const RobotArgs& args) {
 void add_solver_options(CLI::App& app, SolverArgs& args) {
   app.add_option("--ik", args.ik, "IK solver: auto, ur, opw, numeric or ikfast:LIBRARY");
   app.add_flag("--no-collision", args.no_collision, "Do not check self-collision");
+  app.add_flag("--adjacent-only", args.adjacent_only,
+               "Without --srdf or --acm, check every link pair but adjacent ones (default: skip "
+               "the pairs 'collision analyse' finds need no check; its matrix is computed once "
+               "per robot description and kept in $REULEAUX_CACHE_DIR, $XDG_CACHE_HOME/reuleaux "
+               "or ~/.cache/reuleaux)");
 }
 
 pipeline::ArmOptions arm_options(const SolverArgs& args) {
   pipeline::ArmOptions o;
   o.ik = args.ik;
   o.self_collision = !args.no_collision;
+  o.automatic_acm = !args.adjacent_only;
+  o.acm_cache_dir = pipeline::default_cache_dir();
   return o;
 }
 
@@ -140,6 +149,16 @@ Pose pose_option(const std::vector<double>& v, const std::string& option) {
 void require_positive(const std::string& option, double value) {
   if (!(std::isfinite(value) && value > 0.0)) {
     throw Error(option + " must be > 0, got " + format_number(value));
+  }
+}
+
+void print_arm_notes(const pipeline::Arm& arm, bool robot_warnings) {
+  if (robot_warnings) {
+    print_warnings(arm.robot().warnings);
+  }
+  print_warnings(arm.warnings());
+  if (arm.collision_description().rfind("self (automatic", 0) == 0) {
+    print_notes({"collision: " + arm.collision_description()});
   }
 }
 

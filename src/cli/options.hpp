@@ -55,9 +55,10 @@ void add_robot_options(CLI::App& app, RobotArgs& args, RobotPositional positiona
 struct SolverArgs {
   std::string ik = "auto";
   bool no_collision = false;
+  bool adjacent_only = false;
 };
 
-/// Adds --ik and --no-collision.
+/// Adds --ik, --no-collision and --adjacent-only.
 void add_solver_options(CLI::App& app, SolverArgs& args);
 
 /// The arm options of `args`.
@@ -69,6 +70,11 @@ void set_house_style(CLI::App& app);
 /// Prints each line as "warning: LINE" (or "note: LINE") on standard error.
 void print_warnings(const std::vector<std::string>& lines);
 void print_notes(const std::vector<std::string>& lines);
+
+/// The warnings of loading the robot (unless `robot_warnings` is false) and of building its arm,
+/// and, when the arm skips the pairs of its automatic allowed-collision matrix, one note saying
+/// so and where the matrix came from.
+void print_arm_notes(const pipeline::Arm& arm, bool robot_warnings = true);
 
 /// The pose of a `--pose x y z qx qy qz qw` option (m, unit quaternion). Throws reuleaux::Error
 /// on a non-finite value or a quaternion whose norm is not 1 (within 1e-3).

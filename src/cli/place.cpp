@@ -145,7 +145,7 @@ int run_place(const PlaceArgs& a) {
   pipeline::ArmOptions arm_opts = arm_options(a.solver);
   arm_opts.collision_model = !a.scene.empty();
   const auto arm = pipeline::make_arm(robot_request(a.robot), arm_opts);
-  print_warnings(arm->robot().warnings);
+  print_arm_notes(*arm);
 
   io::TaskFileOptions file_options;
   file_options.path_step_m = a.step;

@@ -84,6 +84,7 @@ std::unique_ptr<viewer::LivePlacement> make_live(
   arm_opts.collision_model = !a.scene.empty();
   viewer::LiveOptions live;
   live.arm = std::make_shared<const pipeline::Arm>(robot, arm_opts);
+  print_arm_notes(*live.arm, false);  // the robot's own warnings are printed when it is loaded
   if (!a.scene.empty()) {
     live.scene = io::load_scene(a.scene, &robot->model);
   }

@@ -3,6 +3,9 @@
 
 #include "reuleaux/io/acm_file.hpp"
 #include "reuleaux/io/mesh_loader.hpp"
+#include "reuleaux/pipeline/acm_cache.hpp"
+
+#include <cstdio>
 
 namespace reuleaux::pipeline {
 
@@ -19,6 +22,27 @@ Arm::Arm(std::shared_ptr<const Robot> robot, const ArmOptions& options)
   if (!robot_->acm_file.empty()) {
     acm_ = io::load_acm(robot_->acm_file, model);
     collision_description_ = "self (matrix " + robot_->acm_file.string() + ")";
+  } else if (!robot_->srdf && options.automatic_acm && options.self_collision) {
+    const AutomaticAcm automatic = automatic_acm(*robot_, *collision_model_, options.acm_cache_dir);
+    acm_ = automatic.acm;
+    char what[160];
+    std::snprintf(what, sizeof what,
+                  "self (automatic matrix: %zu pairs skipped, %zu of them found by a %zu-sample "
+                  "analysis",
+                  acm_.disabled.size(), automatic.analysed_pairs,
+                  CollisionAnalysisOptions{}.samples);
+    collision_description_ = what;
+    if (automatic.from_cache) {
+      collision_description_ += "; from the cache " + automatic.file.string() + ")";
+    } else {
+      std::snprintf(what, sizeof what, " run now in %.1f s", automatic.seconds);
+      collision_description_ += what;
+      collision_description_ +=
+          automatic.file.empty() ? ")" : "; cached in " + automatic.file.string() + ")";
+    }
+    if (!automatic.warning.empty()) {
+      warnings_.push_back(automatic.warning);
+    }
   } else {
     acm_ = adjacent_links_matrix(model);
     collision_description_ = "self (adjacent links";

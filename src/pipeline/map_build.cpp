@@ -40,11 +40,17 @@ std::string fingerprint(const Arm& arm, const MapBuildRequest& request, const Bu
     s << ";joint " << joint << '=' << exact(value);
   }
   s << ";solver=" << arm.solver().name() << '(' << arm.solver_spec()
-    << ");collision=" << arm.collision() << ";resolution=" << exact(plan.sphere_radius_m)
-    << ";region=" << plan.region << ";voxels=" << plan.centres.size()
-    << ";excluded=" << plan.excluded << ";sampling=" << to_string(plan.sampling)
-    << ";chunk=" << plan.chunk_voxels << ";all_solutions=" << (request.store_all_solutions ? 1 : 0)
-    << ";version=" << kToolVersion;
+    << ");collision=" << arm.collision();
+  if (arm.self_collision() != nullptr) {
+    s << ";skipped_pairs=";
+    for (const AcmEntry& e : arm.allowed_collisions().disabled) {
+      s << e.link1 << '-' << e.link2 << ',';
+    }
+  }
+  s << ";resolution=" << exact(plan.sphere_radius_m) << ";region=" << plan.region
+    << ";voxels=" << plan.centres.size() << ";excluded=" << plan.excluded
+    << ";sampling=" << to_string(plan.sampling) << ";chunk=" << plan.chunk_voxels
+    << ";all_solutions=" << (request.store_all_solutions ? 1 : 0) << ";version=" << kToolVersion;
   return s.str();
 }
 

@@ -46,3 +46,4 @@ set(UR5 ${PROJECT_SOURCE_DIR}/tests/data/ur5_rounded_rpy.urdf)
 add_test(NAME bad_input.make_irm
          COMMAND sh -c "$<TARGET_FILE:reuleaux_cli> map create ${UR5} --resolution 0.4 --samples fibonacci:16 --no-collision -o ${BAD_INPUT_OUT}/ur5.h5 && $<TARGET_FILE:reuleaux_cli> map inverse ${BAD_INPUT_OUT}/ur5.h5 -o ${BAD_INPUT_OUT}/ur5_inv.h5")
 set_tests_properties(bad_input.make_irm PROPERTIES FIXTURES_SETUP bad_maps)
+reuleaux_tests_use_build_cache()

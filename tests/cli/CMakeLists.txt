@@ -172,6 +172,9 @@ add_test(NAME cli.map_interrupt_resume
                  ${PROJECT_SOURCE_DIR}/data/robots/ur5_like/ur5_like.urdf ${MAP_DIR}/resume)
 set_tests_properties(cli.map_interrupt_resume PROPERTIES SKIP_RETURN_CODE 77)
 set(UR5_LIKE_URDF ${PROJECT_SOURCE_DIR}/data/robots/ur5_like/ur5_like.urdf)
+add_test(NAME cli.automatic_acm
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/automatic_acm.sh $<TARGET_FILE:reuleaux_cli>
+                 ${UR5_LIKE_URDF} ${MAP_DIR}/automatic_acm)
 add_test(NAME cli.map_full_disk
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/full_disk.sh $<TARGET_FILE:reuleaux_cli>
                  ${UR5_LIKE_URDF} ${MAP_DIR}/full_disk)
@@ -240,3 +243,4 @@ add_test(NAME cli.info_every_shared_robot
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/info_every_robot.sh $<TARGET_FILE:reuleaux_cli>
                  ${REULEAUX_SHARED_DIR})
 set_tests_properties(cli.info_every_shared_robot PROPERTIES SKIP_RETURN_CODE 77)
+reuleaux_tests_use_build_cache()

@@ -40,3 +40,4 @@ add_test(NAME mpi.refuses_what_it_cannot_share
                  -DEXIT=1 "-DERR=launched as one of 2 processes .*${refusal}"
                  "-DENV=OMPI_COMM_WORLD_SIZE=2"
                  -P ${PROJECT_SOURCE_DIR}/tests/cli/expect.cmake)
+reuleaux_tests_use_build_cache()

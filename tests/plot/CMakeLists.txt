@@ -91,3 +91,4 @@ reuleaux_plot_failure(missing_map "nothing.h5"
 reuleaux_plot_failure(place_bad_extension "top.bmp: unknown picture format '.bmp'"
                       ARGS place --robot ${UR5} --irm ${PLOT_DIR}/nothing.h5
                            --tasks ${CMAKE_CURRENT_SOURCE_DIR}/data/ur5_tasks.yaml --plot top.bmp)
+reuleaux_tests_use_build_cache()

@@ -67,3 +67,4 @@ viewer_failure(bad_place "--place: expected one of arm, root, got 'floor'" view 
                ${CMAKE_CURRENT_BINARY_DIR}/x.html --place floor)
 viewer_failure(bad_port "port" view --port 70000)
 viewer_failure(bad_host "cannot listen on 203\\.0\\.113\\.7" view --host 203.0.113.7)
+reuleaux_tests_use_build_cache()

@@ -16,6 +16,7 @@
 #include "reuleaux/robot/kinematic_chain.hpp"
 #include "reuleaux/robot/self_collision.hpp"
 
+#include <filesystem>
 #include <memory>
 #include <string>
 #include <vector>
@@ -31,6 +32,11 @@ struct ArmOptions {
   /// Build the collision model even without the self-collision check (for scene checks and the
   /// robot-body voxel filter). Implied by self_collision.
   bool collision_model = false;
+  /// Without an SRDF or a matrix file: skip the pairs the robot's self-collision analysis finds
+  /// adjacent, in collision by default, always or never in collision (automatic_acm, kept in
+  /// acm_cache_dir when it is not empty), instead of checking every pair but adjacent links.
+  bool automatic_acm = false;
+  std::filesystem::path acm_cache_dir;
 };
 
 class Arm {
@@ -63,10 +69,13 @@ class Arm {
   [[nodiscard]] const AllowedCollisionMatrix& allowed_collisions() const noexcept { return acm_; }
   /// "self" or "none", as map files record it.
   [[nodiscard]] std::string collision() const { return self_collision_ ? "self" : "none"; }
-  /// For people: "self (adjacent links + SRDF pairs)", "self (matrix F)", "none".
+  /// For people: "self (adjacent links + SRDF pairs)", "self (matrix F)", "self (automatic
+  /// matrix: ...)", "none".
   [[nodiscard]] const std::string& collision_description() const noexcept {
     return collision_description_;
   }
+  /// Warnings of the automatic matrix's cache (ArmOptions::automatic_acm), for people.
+  [[nodiscard]] const std::vector<std::string>& warnings() const noexcept { return warnings_; }
 
  private:
   std::shared_ptr<const Robot> robot_;
@@ -76,6 +85,7 @@ class Arm {
   std::unique_ptr<CollisionModel> collision_model_;
   AllowedCollisionMatrix acm_;
   std::string collision_description_ = "none";
+  std::vector<std::string> warnings_;
   std::unique_ptr<SelfCollisionChecker> self_collision_;
 };
 
