@@ -260,7 +260,12 @@ void register_placement(py::module_& m) {
                              })
       .def_property_readonly(
           "score", [](const PyBase& b) { return b.base->score; },
-          "100 x the mean task score, in [0, 100]")
+          "100 x the mean over tasks of the best solution's quality (0 if not reached), in "
+          "[0, 100], on one scale for every method")
+      .def_property_readonly(
+          "branch_score", [](const PyBase& b) { return b.base->branch_score; },
+          "100 x the mean over tasks of (IK branches / 8, at most 1) x quality: what "
+          "'ik-solution' ranks by")
       .def_property_readonly(
           "reached", [](const PyBase& b) { return b.base->reached; }, "tasks reached")
       .def_property_readonly("total_solutions",

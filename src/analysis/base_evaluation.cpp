@@ -83,7 +83,8 @@ BaseEvaluation evaluate_base(const PlacementProblem& problem, const Pose& T_worl
   out.tasks.resize(problem.T_world_tasks.size());
   const Pose T_chainbase_world = (T_world_base * problem.T_base_chainbase).inverse();
   const double reach = chain.reach_radius() + 1e-9;
-  double total = 0.0;
+  double total = 0.0;         // of the task qualities
+  double branch_total = 0.0;  // of the branch shares times the qualities
   const bool rank_only = !options.count_solutions && options.kind != TaskScoreKind::IkSolutions;
   const bool needs_equivalents = std::any_of(
       options.quality.terms.begin(), options.quality.terms.end(),
@@ -200,24 +201,27 @@ BaseEvaluation evaluate_base(const PlacementProblem& problem, const Pose& T_worl
     }
     ++out.reached;
     out.total_solutions += task.solution_count;
-    const double base_score =
-        options.kind == TaskScoreKind::IkSolutions
-            ? static_cast<double>(std::min(task.branch_count, options.max_branches)) /
-                  static_cast<double>(std::max<std::size_t>(1, options.max_branches))
-            : 1.0;
-    total += base_score * task.quality;
+    total += task.quality;
+    branch_total += static_cast<double>(std::min(task.branch_count, options.max_branches)) /
+                    static_cast<double>(std::max<std::size_t>(1, options.max_branches)) *
+                    task.quality;
   }
-  out.score = 100.0 * total / static_cast<double>(std::max<std::size_t>(1, out.tasks.size()));
+  const double tasks = static_cast<double>(std::max<std::size_t>(1, out.tasks.size()));
+  out.score = 100.0 * total / tasks;
+  out.branch_score = 100.0 * branch_total / tasks;
   return out;
 }
 
 bool better_base(const BaseEvaluation& a, const BaseEvaluation& b, TaskScoreKind kind) noexcept {
   constexpr double kEps = 1e-9;
   if (kind == TaskScoreKind::IkSolutions) {
-    if (std::abs(a.score - b.score) > kEps) {
-      return a.score > b.score;
+    if (std::abs(a.branch_score - b.branch_score) > kEps) {
+      return a.branch_score > b.branch_score;
     }
-    return a.reached > b.reached;
+    if (a.reached != b.reached) {
+      return a.reached > b.reached;
+    }
+    return a.score > b.score + kEps;
   }
   if (a.reached != b.reached) {
     return a.reached > b.reached;

@@ -118,6 +118,9 @@ void write_base(Json& j, const BaseEvaluation& b, std::size_t rank, const Placem
   j.key("score");
   j.number(b.score);
   o << ", ";
+  j.key("branch_score");
+  j.number(b.branch_score);
+  o << ", ";
   j.key("reached");
   o << b.reached << ", ";
   j.key("task_count");
@@ -266,8 +269,10 @@ std::string placement_table(const PlacementReport& report) {
     const bool tilted = std::any_of(bases.begin(), bases.end(), [](const BaseEvaluation& b) {
       return !upright(b.T_world_base);
     });
+    // The ik-solution method ranks by its branch score: shown beside the score.
+    const bool branches = res.method == PlacementMethod::IkSolution;
     o << "  rank       x [m]      y [m]      z [m]" << (tilted ? " roll [deg] pitch [deg]" : "")
-      << "  yaw [deg]  reached   score  map index\n";
+      << "  yaw [deg]  reached   score" << (branches ? "  branch score" : "") << "  map index\n";
     for (std::size_t i = 0; i < bases.size(); ++i) {
       const BaseEvaluation& b = bases[i];
       const Vector3 p = b.T_world_base.translation();
@@ -277,6 +282,7 @@ std::string placement_table(const PlacementReport& report) {
         << (tilted ? fmt("%11.1f", rpy.x()) + fmt("%12.1f", rpy.y()) : std::string())
         << fmt("%11.1f", rpy.z()) << fmt("%6.0f", static_cast<double>(b.reached)) << '/'
         << fmt("%-3.0f", static_cast<double>(b.tasks.size())) << fmt("%7.1f", b.score)
+        << (branches ? fmt("%14.1f", b.branch_score) : std::string())
         << (b.place_base_index < 0.0 ? std::string("          -")
                                      : fmt("%11.1f", b.place_base_index))
         << '\n';

@@ -370,7 +370,12 @@ TEST(BasePlacement, IkSolutionScoresBranchesOverTheMaximum) {
   const PlacementResult r = place_base(s.problem({planar_pose(0.0, 0.0, 0.0)}), s.irm, opt);
   ASSERT_EQ(r.bases.size(), 1U);
   EXPECT_EQ(r.bases[0].tasks[0].branch_count, 2U);
-  EXPECT_DOUBLE_EQ(r.bases[0].score, 100.0 * 2.0 / 4.0);
+  EXPECT_DOUBLE_EQ(r.bases[0].branch_score, 100.0 * 2.0 / 4.0);
+  // The score is on the scale of every other method: the task is reached.
+  EXPECT_DOUBLE_EQ(r.bases[0].score, 100.0);
+  opt.evaluation.kind = TaskScoreKind::Reach;
+  EXPECT_DOUBLE_EQ(place_base(s.problem({planar_pose(0.0, 0.0, 0.0)}), s.irm, opt).bases[0].score,
+                   r.bases[0].score);
 }
 
 TEST(BasePlacement, ResultsDoNotDependOnTheThreadCount) {

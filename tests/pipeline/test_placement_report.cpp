@@ -9,6 +9,7 @@
 #include <gtest/gtest.h>
 #include <yaml-cpp/yaml.h>
 
+#include <cstdio>
 #include <sstream>
 
 namespace reuleaux {
@@ -81,6 +82,30 @@ TEST(PlacementReport, JsonHoldsBasesReachAndSolutions) {
   EXPECT_THAT(table, HasSubstr("[ ] far"));
   EXPECT_THAT(table, HasSubstr("1/2"));
   EXPECT_THAT(table, Not(HasSubstr("roll")));  // upright bases: yaw only
+  EXPECT_THAT(table, Not(HasSubstr("branch score")));
+  EXPECT_DOUBLE_EQ(b["score"].as<double>(), r.bases[0].score);
+  EXPECT_DOUBLE_EQ(b["branch_score"].as<double>(), r.bases[0].branch_score);
+}
+
+TEST(PlacementReport, IkSolutionShowsTheBranchScoreItRanksBy) {
+  Planar3R arm;
+  arm.problem.T_world_tasks = {upright_pose(0.0, 0.0, 0.0, 0.0)};
+  PlacementOptions opt;
+  opt.method = PlacementMethod::User;
+  opt.user_bases = {upright_pose(-0.7, 0.0, 0.0, 0.2)};
+  PlacementResult r = place_base(arm.problem, ReachabilityMap{}, opt);
+  ASSERT_EQ(r.bases.size(), 1U);
+  r.method = PlacementMethod::IkSolution;  // as that method's result would be labelled
+  const pipeline::PlacementReport report{
+      &r, arm.problem.T_world_tasks, {"t"}, arm.chain.joint_names(), "base_link", {}};
+  const std::string table = pipeline::placement_table(report);
+  EXPECT_THAT(table, HasSubstr("reached   score  branch score  map index"));
+  // Both columns, as computed: score 100 (reached, no quality term), branch score its share.
+  const double share = 100.0 * static_cast<double>(r.bases[0].tasks[0].branch_count) / 8.0;
+  EXPECT_DOUBLE_EQ(r.bases[0].branch_score, share);
+  char row[64];
+  std::snprintf(row, sizeof row, "  100.0%14.1f", share);
+  EXPECT_THAT(table, HasSubstr(row));
 }
 
 TEST(PlacementReport, TiltedBasesShowTheirWholeOrientation) {

@@ -37,8 +37,8 @@ void validate_problem(const PlacementProblem& problem);
 
 /// How a task contributes to a base's score.
 enum class TaskScoreKind {
-  Reach,        ///< 1 per reached task (times the best solution's quality)
-  IkSolutions,  ///< distinct valid IK branches / max_branches (times the best quality)
+  Reach,        ///< ranked by tasks reached, then score
+  IkSolutions,  ///< ranked by branch_score (IK branches per task), then tasks reached, then score
 };
 
 /// Options of evaluate_base (named apart from MapEvaluationOptions, which scores maps).
@@ -74,8 +74,14 @@ struct BaseEvaluation {
   std::vector<TaskReach> tasks;          ///< one per task
   std::size_t reached = 0;               ///< tasks reached
   std::size_t total_solutions = 0;       ///< valid solutions over all tasks
-  /// 100 * mean over tasks of the task score (0 for unreached tasks), in [0, 100].
+  /// 100 * mean over tasks of the best valid solution's quality (0 for unreached tasks), in
+  /// [0, 100]: the same scale for every placement method (100 = every task reached, with
+  /// quality 1 when no quality term is asked for).
   double score = 0.0;
+  /// 100 * mean over tasks of min(branch_count, max_branches) / max_branches times the quality,
+  /// in [0, 100]: how many distinct IK branches reach the tasks, what TaskScoreKind::IkSolutions
+  /// ranks by (exact unless BaseEvaluationOptions::count_solutions is off).
+  double branch_score = 0.0;
   /// Where the base came from: the place-base index of its union-map voxel (-1 for none).
   double place_base_index = -1.0;
 };
@@ -108,7 +114,7 @@ struct EvaluationWorkspace {
                                            std::size_t stop_below_reached = 0);
 
 /// True when `a` ranks strictly before `b`: more tasks reached, then a higher score; for
-/// TaskScoreKind::IkSolutions the score comes first.
+/// TaskScoreKind::IkSolutions a higher branch_score comes first.
 [[nodiscard]] bool better_base(const BaseEvaluation& a, const BaseEvaluation& b,
                                TaskScoreKind kind) noexcept;
 
