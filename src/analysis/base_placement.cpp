@@ -5,7 +5,9 @@
 #include "reuleaux/core/parallel.hpp"
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
+#include <limits>
 #include <memory>
 #include <numbers>
 #include <optional>
@@ -467,6 +469,96 @@ UnionMapOptions union_map_options(const PlacementProblem& problem,
     umo.floor.tilt_tolerance_rad = options.tilt_tolerance_rad;
   }
   return umo;
+}
+
+PlacementEstimate estimate_placement(const PlacementProblem& problem, const ReachabilityMap& irm,
+                                     const PlacementOptions& options) {
+  validate_problem(problem);
+  validate_options(options);
+  using Clock = std::chrono::steady_clock;
+  const auto since = [](Clock::time_point t0) {
+    return std::chrono::duration<double>(Clock::now() - t0).count();
+  };
+  PlacementEstimate e;
+  const std::size_t T = problem.T_world_tasks.size();
+  const std::size_t n = options.n_bases;
+  const double threads = static_cast<double>(
+      parallel_worker_count(std::size_t{1} << 20, ParallelOptions{.threads = options.threads}));
+  EvaluationWorkspace ws(problem);
+  std::optional<Pose> sample_base;
+  double union_seconds = 0.0;
+  if (options.method == PlacementMethod::User) {
+    e.evaluations = options.user_bases.size() + n;
+    sample_base = options.user_bases.front();
+  } else {
+    // The union map: one task's pass timed, the grid and memory bounded from the sizes.
+    const auto t0 = Clock::now();
+    const UnionMapSource source = prepare_union_source(irm, problem.T_base_chainbase.inverse());
+    const double prepare = since(t0);
+    UnionMapOptions umo = union_map_options(problem, options);
+    umo.threads = 1;
+    const auto t1 = Clock::now();
+    const UnionMap one = build_union_map({problem.T_world_tasks.front()}, source, umo);
+    const double per_task = since(t1);
+    union_seconds = prepare + per_task * static_cast<double>(T) / threads;
+    for (const UnionVoxel& v : one.voxels) {
+      if (!v.candidates.empty()) {
+        sample_base = v.candidates.front().pose();
+        break;
+      }
+    }
+    const double P = static_cast<double>(source.position.size());
+    e.candidates = P * static_cast<double>(T);
+    const double res = options.resolution_m > 0.0 ? options.resolution_m : irm.resolution_m;
+    Vector3 lo = problem.T_world_tasks.front().translation();
+    Vector3 hi = lo;
+    for (const Pose& T_task : problem.T_world_tasks) {
+      lo = lo.cwiseMin(T_task.translation());
+      hi = hi.cwiseMax(T_task.translation());
+    }
+    e.grid_voxels = 1.0;
+    for (int a = 0; a < (options.method == PlacementMethod::Vertical ? 2 : 3); ++a) {
+      e.grid_voxels *= std::floor((hi[a] - lo[a] + 2.0 * (source.extent + res)) / res) + 2.0;
+    }
+    const double blocks = std::min(threads, static_cast<double>(T));
+    const double per_voxel =
+        options.method == PlacementMethod::Pca ? 1.0
+        : options.method == PlacementMethod::Vertical
+            ? static_cast<double>(options.yaw_samples) + 1.0
+            : static_cast<double>(std::max<std::size_t>(1, options.candidates_per_voxel));
+    e.evaluations =
+        static_cast<std::size_t>(static_cast<double>(options.keep_voxels) * per_voxel) + n;
+    // Count arrays per block, merged counts, slots; the keys kept between the passes; every
+    // candidate kept (an upper bound: only the searched voxels' are); the prepared map.
+    const double keys =
+        e.candidates * 4.0 <= static_cast<double>(umo.key_memory_bytes) ? e.candidates * 4.0 : 0.0;
+    e.memory_bytes = e.grid_voxels * (12.0 * blocks + 16.0) + keys +
+                     e.candidates * static_cast<double>(sizeof(UnionCandidate)) +
+                     P * static_cast<double>(3 * sizeof(Vector3) + sizeof(Eigen::Quaterniond));
+  }
+  if (options.refine && options.method != PlacementMethod::User) {
+    const std::size_t moves = 2 * (options.method == PlacementMethod::Vertical ? 3 : 4);
+    const std::size_t wide =
+        std::max(n, std::min(options.refine_candidates,
+                             options.refine_task_budget / std::max<std::size_t>(1, T)));
+    e.evaluations += (wide + 2 * n) * 8 * moves;  // up to 8 rounds per level
+  }
+  if (options.cover) {
+    e.evaluations *= 1 + options.max_cover_bases;
+  }
+  e.memory_bytes += static_cast<double>(e.evaluations) * static_cast<double>(T) * sizeof(TaskReach);
+  double per_base = 0.0;
+  if (sample_base) {
+    // The fastest of three (the first one also warms the workspace up).
+    per_base = std::numeric_limits<double>::infinity();
+    for (int k = 0; k < 3; ++k) {
+      const auto t2 = Clock::now();
+      static_cast<void>(evaluate_base(problem, *sample_base, options.evaluation, ws));
+      per_base = std::min(per_base, since(t2));
+    }
+  }
+  e.seconds = union_seconds + per_base * static_cast<double>(e.evaluations) / threads;
+  return e;
 }
 
 PlacementResult place_base(const PlacementProblem& problem, const ReachabilityMap& irm,

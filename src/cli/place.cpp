@@ -10,6 +10,7 @@
 #include "reuleaux/pipeline/placement_report.hpp"
 
 #include "commands.hpp"
+#include "format.hpp"
 #include "option_checks.hpp"
 #include "options.hpp"
 #include "place_plot.hpp"
@@ -168,6 +169,22 @@ int run_place(const PlaceArgs& a) {
   print_notes(notes);
   print_notes(setup.notes());
 
+  // Said before the work starts: its size (bounded by --max-candidates, refused above) and a
+  // timed estimate.
+  const PlacementEstimate work = setup.estimate(irm, options);
+  std::cerr << "work: ";
+  if (options.method != PlacementMethod::User) {
+    std::cerr << count(tasks.T_world_task.size(), "task") << " x "
+              << count(irm.poses.size(), "inverse-map pose") << " = "
+              << format_number(work.candidates) << " candidate bases (--max-candidates "
+              << format_number(options.max_candidates) << "), ";
+  }
+  std::cerr << "at most " << count(work.evaluations, "base") << " to validate, about "
+            << format_number(work.seconds, 2) << " s";
+  if (work.memory_bytes > 0.0) {
+    std::cerr << ", at most " << format_number(work.memory_bytes / 1048576.0, 3) << " MiB";
+  }
+  std::cerr << '\n';
   const PlacementResult result = setup.place(irm, options);
   const pipeline::PlacementReport report{&result,
                                          tasks.T_world_task,

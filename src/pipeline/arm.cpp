@@ -35,7 +35,7 @@ Arm::Arm(std::shared_ptr<const Robot> robot, const ArmOptions& options)
     if (automatic.from_cache) {
       collision_description_ += "; from the cache " + automatic.file.string() + ")";
     } else {
-      std::snprintf(what, sizeof what, " run now in %.1f s", automatic.seconds);
+      std::snprintf(what, sizeof what, " run now in %.2g s", automatic.seconds);
       collision_description_ += what;
       collision_description_ +=
           automatic.file.empty() ? ")" : "; cached in " + automatic.file.string() + ")";

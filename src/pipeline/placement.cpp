@@ -107,6 +107,11 @@ UnionMapOptions PlacementSetup::union_map_options(const PlacementProblem& proble
   return reuleaux::union_map_options(problem, on_ground(options));
 }
 
+PlacementEstimate PlacementSetup::estimate(const ReachabilityMap& irm,
+                                           const PlacementOptions& options) const {
+  return estimate_placement(problem_, irm, on_ground(options));
+}
+
 UnionMapSource PlacementSetup::prepare_union_source(const ReachabilityMap& irm) const {
   return reuleaux::prepare_union_source(irm, problem_.T_base_chainbase.inverse());
 }

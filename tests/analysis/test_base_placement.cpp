@@ -378,6 +378,36 @@ TEST(BasePlacement, IkSolutionScoresBranchesOverTheMaximum) {
                    r.bases[0].score);
 }
 
+TEST(BasePlacement, EstimateBoundsTheWorkOfEveryMethod) {
+  const PlanarSetup s(full_range_arm());
+  const std::vector<Pose> tasks = triangle_tasks(Vector3(1.0, 1.0, 0.0), 0.1);
+  const PlacementProblem problem = s.problem(tasks);
+  for (const PlacementMethod m :
+       {PlacementMethod::Pca, PlacementMethod::GraspReachability, PlacementMethod::IkSolution,
+        PlacementMethod::Vertical, PlacementMethod::User}) {
+    for (const bool cover : {false, true}) {
+      SCOPED_TRACE(std::string(to_string(m)) + (cover ? " with cover" : ""));
+      PlacementOptions opt;
+      opt.method = m;
+      opt.cover = cover;
+      opt.user_bases = {planar_pose(0.3, 0.9, 0.0), planar_pose(1.6, 1.2, 2.0)};
+      const PlacementEstimate e = estimate_placement(problem, s.irm, opt);
+      const PlacementResult r = place_base(problem, s.irm, opt);
+      EXPECT_GE(e.evaluations, r.bases_evaluated);
+      EXPECT_GT(e.seconds, 0.0);
+      if (m == PlacementMethod::User) {
+        EXPECT_EQ(e.candidates, 0.0);
+        continue;
+      }
+      EXPECT_EQ(e.candidates, static_cast<double>(tasks.size() * s.irm.poses.size()));
+      EXPECT_EQ(e.candidates, static_cast<double>(r.union_map.candidates));  // no region here
+      const UnionMap um = build_union_map(tasks, s.irm, union_map_options(problem, opt));
+      EXPECT_GE(e.grid_voxels, static_cast<double>(um.dims.prod()));
+      EXPECT_GE(e.memory_bytes, static_cast<double>(um.dims.prod()) * 12.0);
+    }
+  }
+}
+
 TEST(BasePlacement, ResultsDoNotDependOnTheThreadCount) {
   const PlanarSetup s(full_range_arm());
   const std::vector<Pose> tasks = triangle_tasks(Vector3(1.0, 1.0, 0.0), 0.1);

@@ -121,6 +121,25 @@ struct PlacementResult {
 [[nodiscard]] UnionMapOptions union_map_options(const PlacementProblem& problem,
                                                 const PlacementOptions& options);
 
+/// What a placement will cost, said before it starts (place_base's work is bounded by the
+/// options: --max-candidates refuses larger union maps before any work).
+struct PlacementEstimate {
+  double candidates = 0.0;      ///< tasks x inverse-map poses: the union map's candidate bases
+  double grid_voxels = 0.0;     ///< at most this many cells in the union map's grid
+  std::size_t evaluations = 0;  ///< at most this many bases validated (search and refinement)
+  double memory_bytes = 0.0;    ///< at most this much memory for the search's own data
+  /// From a timed sample (the union map of one task, one base validated) scaled to the whole
+  /// search on `threads` workers, with `evaluations` bases validated: what the search takes at
+  /// most (it usually stops its refinement early), to within the sample's noise.
+  double seconds = 0.0;
+};
+
+/// Estimates place_base(problem, irm, options) from the sizes and a quick timed sample. Throws
+/// as place_base does on invalid input.
+[[nodiscard]] PlacementEstimate estimate_placement(const PlacementProblem& problem,
+                                                   const ReachabilityMap& irm,
+                                                   const PlacementOptions& options);
+
 /// Runs `options.method`. The inverse map `irm` is not used by the User method (pass any
 /// map). Throws reuleaux::Error on an invalid problem (validate_problem), an invalid map, or
 /// invalid options (n or m of 0, no user bases for User, no yaw sample, max_branches of 0).

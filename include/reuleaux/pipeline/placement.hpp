@@ -89,6 +89,10 @@ class PlacementSetup {
   [[nodiscard]] UnionMapOptions union_map_options(const PlacementProblem& problem,
                                                   const PlacementOptions& options) const;
 
+  /// estimate_placement of place(irm, options), said before it runs.
+  [[nodiscard]] PlacementEstimate estimate(const ReachabilityMap& irm,
+                                           const PlacementOptions& options) const;
+
   /// `irm` prepared once for the union maps of this setup's placements
   /// (PlacementOptions::union_source), for callers that place many times with one map.
   [[nodiscard]] UnionMapSource prepare_union_source(const ReachabilityMap& irm) const;
