@@ -2,12 +2,15 @@
 #include "reuleaux/analysis/map_evaluation.hpp"
 
 #include "reuleaux/analysis/reachability_builder.hpp"
+#include "reuleaux/core/chunk_distributor.hpp"
 #include "reuleaux/core/error.hpp"
 #include "reuleaux/core/parallel.hpp"
 #include "reuleaux/robot/kinematics.hpp"
 
+#include <algorithm>
 #include <exception>
 #include <iomanip>
+#include <numeric>
 #include <optional>
 #include <random>
 #include <sstream>
@@ -71,6 +74,34 @@ std::size_t draw_fk_poses(const KinematicChain& chain, const Vector3& lo, const 
     }
   }
   return drawn;
+}
+
+constexpr std::size_t kPosesPerChunk = 256;
+constexpr unsigned kTruth = 1U;      // exact IK reaches the pose
+constexpr unsigned kPredicted = 2U;  // the map says it is reachable
+
+/// A chunk's outcomes (one byte per pose) as bytes: themselves, checked on the way back.
+ChunkCodec<std::vector<std::uint8_t>> outcome_codec(std::size_t poses) {
+  return {[](std::size_t, const std::vector<std::uint8_t>& outcomes) {
+            return ChunkBytes(outcomes.begin(), outcomes.end());
+          },
+          [poses](std::size_t c, const ChunkBytes& bytes, const std::string& from) {
+            const std::size_t begin = c * kPosesPerChunk;
+            const std::size_t expected =
+                begin < poses ? std::min(kPosesPerChunk, poses - begin) : std::size_t{0};
+            if (expected == 0 || bytes.size() != expected) {
+              throw Error("the evaluation result of chunk " + std::to_string(c) + " from " + from +
+                          " has " + std::to_string(bytes.size()) + " outcomes, expected " +
+                          std::to_string(expected));
+            }
+            for (const unsigned char b : bytes) {
+              if (b > (kTruth | kPredicted)) {
+                throw Error("the evaluation result of chunk " + std::to_string(c) + " from " +
+                            from + " holds an invalid outcome " + std::to_string(b));
+              }
+            }
+            return std::vector<std::uint8_t>(bytes.begin(), bytes.end());
+          }};
 }
 
 ConfusionCounts count_outcomes(const std::vector<std::uint8_t>& predicted,
@@ -141,19 +172,43 @@ EvaluationResult evaluate_map(const ReachabilityMap& map, const KinematicChain& 
 
   std::vector<std::uint8_t> truth(poses.size(), 0);
   std::vector<std::uint8_t> predicted(poses.size(), 0);
+  // Chunks of consecutive poses; a chunk's result is one outcome per pose, stored by index.
+  const std::size_t chunks = (poses.size() + kPosesPerChunk - 1) / kPosesPerChunk;
+  std::vector<std::size_t> pending(chunks);
+  std::iota(pending.begin(), pending.end(), std::size_t{0});
+  const ParallelOptions loop{.threads = options.threads};
   // One evaluator per worker, made by the worker itself on its first pose.
-  const ParallelOptions loop{.threads = options.threads, .chunk = 256};
-  std::vector<std::optional<PoseEvaluator>> evaluators(parallel_worker_count(poses.size(), loop));
-  parallel_for(poses.size(), loop, [&](std::size_t worker, std::size_t i) {
-    std::optional<PoseEvaluator>& evaluator = evaluators[worker];
-    if (!evaluator) {
-      evaluator.emplace(chain, solver, options.validator);
-    }
-    truth[i] = evaluator->evaluate(poses[i]) > 0 ? 1 : 0;
-    predicted[i] =
-        estimate_pose(map, lookup, offsets ? &*offsets : nullptr, poses[i]).predicted_reachable ? 1
-                                                                                                : 0;
-  });
+  std::vector<std::optional<PoseEvaluator>> evaluators(
+      parallel_worker_count(chunk_loop_items(chunks, chunks, options.distributor), loop));
+  run_chunks(
+      pending, chunks, loop, options.distributor, outcome_codec(poses.size()),
+      [&](std::size_t worker, std::size_t c, std::vector<std::uint8_t>& outcomes) {
+        std::optional<PoseEvaluator>& evaluator = evaluators[worker];
+        if (!evaluator) {
+          evaluator.emplace(chain, solver, options.validator);
+        }
+        const std::size_t begin = c * kPosesPerChunk;
+        const std::size_t end = std::min(begin + kPosesPerChunk, poses.size());
+        outcomes.resize(end - begin);
+        for (std::size_t i = begin; i < end; ++i) {
+          const bool reached = evaluator->evaluate(poses[i]) > 0;
+          const bool expected = estimate_pose(map, lookup, offsets ? &*offsets : nullptr, poses[i])
+                                    .predicted_reachable;
+          outcomes[i - begin] =
+              static_cast<std::uint8_t>((reached ? kTruth : 0U) | (expected ? kPredicted : 0U));
+        }
+        return true;
+      },
+      [&](std::size_t c, std::vector<std::uint8_t>&& outcomes) {
+        // Each chunk writes its own range of poses.
+        for (std::size_t k = 0; k < outcomes.size(); ++k) {
+          truth[c * kPosesPerChunk + k] = (outcomes[k] & kTruth) != 0 ? 1 : 0;
+          predicted[c * kPosesPerChunk + k] = (outcomes[k] & kPredicted) != 0 ? 1 : 0;
+        }
+      });
+  if (options.distributor != nullptr && !options.distributor->is_root()) {
+    return result;  // the counts are the root's
+  }
   result.uniform = count_outcomes(predicted, truth, 0, uniform_end);
   result.forward_kinematics = count_outcomes(predicted, truth, uniform_end, poses.size());
   return result;

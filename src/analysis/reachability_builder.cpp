@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "reuleaux/analysis/reachability_builder.hpp"
 
+#include "reuleaux/core/chunk_result_codec.hpp"
 #include "reuleaux/core/error.hpp"
 #include "reuleaux/core/parallel.hpp"
 
@@ -250,8 +251,8 @@ BuildStatus run_build(const KinematicChain& chain, const IkSolver& solver, const
     done_list.push_back(c);
   };
   // Each worker's evaluator, made by the worker itself on its first chunk.
-  const std::size_t items = options.distributor != nullptr ? chunks : pending.size();
-  std::vector<std::optional<PoseEvaluator>> evaluators(parallel_worker_count(items, loop));
+  std::vector<std::optional<PoseEvaluator>> evaluators(
+      parallel_worker_count(chunk_loop_items(pending.size(), chunks, options.distributor), loop));
   const auto evaluator_of = [&](std::size_t w) -> PoseEvaluator& {
     std::optional<PoseEvaluator>& evaluator = evaluators[w];
     if (!evaluator) {
@@ -261,40 +262,25 @@ BuildStatus run_build(const KinematicChain& chain, const IkSolver& solver, const
     }
     return *evaluator;
   };
-  if (options.distributor == nullptr) {
-    parallel_for(pending.size(), loop, [&](std::size_t w, std::size_t i) {
-      const std::size_t c = pending[i];
-      ChunkResult result;
-      if (!compute_chunk(chain, plan, c, options, evaluator_of(w), result, poses)) {
-        return;  // cancelled midway: the chunk stays to do
-      }
-      store(c, std::move(result));
-    });
-  } else {
-    // Poses are counted when a chunk is stored, wherever it was computed, so that the root's
-    // progress covers every process.
-    const std::size_t samples = plan.offsets.rotation.size();
-    ChunkDistributor& distributor = *options.distributor;
-    distributor.begin(pending, [&](std::size_t c, ChunkResult&& result) {
-      poses.fetch_add((plan.chunk_end(c) - plan.chunk_begin(c)) * samples,
-                      std::memory_order_relaxed);
-      store(c, std::move(result));
-    });
-    // No process computes more chunks than the plan has: each item asks for one, and the items
-    // left once the chunks run out return at once.
-    std::atomic<std::uint64_t> local_poses{0};
-    parallel_for(chunks, loop, [&](std::size_t w, std::size_t) {
-      const std::optional<std::size_t> c = distributor.next();
-      if (!c) {
-        return;
-      }
-      ChunkResult result;
-      if (compute_chunk(chain, plan, *c, options, evaluator_of(w), result, local_poses)) {
-        distributor.deliver(*c, std::move(result));
-      }
-    });
-    distributor.finish(loop.poll, loop.poll_interval_s);
-  }
+  // In a shared build, poses are counted when a chunk is stored, wherever it was computed, so
+  // that the root's progress covers every process.
+  const bool shared = options.distributor != nullptr;
+  const std::size_t samples = plan.offsets.rotation.size();
+  std::atomic<std::uint64_t> local_poses{0};
+  run_chunks(
+      pending, chunks, loop, options.distributor, chunk_result_codec(),
+      [&](std::size_t w, std::size_t c, ChunkResult& result) {
+        // A chunk cancelled midway returns false and stays to do.
+        return compute_chunk(chain, plan, c, options, evaluator_of(w), result,
+                             shared ? local_poses : poses);
+      },
+      [&](std::size_t c, ChunkResult&& result) {
+        if (shared) {
+          poses.fetch_add((plan.chunk_end(c) - plan.chunk_begin(c)) * samples,
+                          std::memory_order_relaxed);
+        }
+        store(c, std::move(result));
+      });
   account();
   progress.poses_this_run = poses.load();
   progress.elapsed_s = seconds_since(t0);

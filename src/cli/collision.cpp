@@ -9,6 +9,7 @@
 #include "json.hpp"
 #include "option_checks.hpp"
 #include "options.hpp"
+#include "ranks.hpp"
 
 #include <iostream>
 #include <memory>
@@ -26,10 +27,15 @@ struct AnalyseArgs {
   bool json = false;
 };
 
-int run_analyse(const AnalyseArgs& args) {
+/// Analyses on this process alone, or with `distributor` as one of the processes sharing the
+/// analysis (only the root reports and writes).
+int analyse(const AnalyseArgs& args, pipeline::WorkDistributor* distributor) {
+  const bool root = distributor == nullptr || distributor->is_root();
   io::check_output_is_not_input(args.output, {args.robot.urdf, args.robot.srdf, args.robot.acm});
   const auto robot = pipeline::load_robot(robot_request(args.robot));
-  print_warnings(robot->warnings);
+  if (root) {
+    print_warnings(robot->warnings);
+  }
   CollisionAnalysisOptions options;
   options.samples = args.samples;
   options.always_samples = std::min<std::size_t>(1000, args.samples);
@@ -37,7 +43,10 @@ int run_analyse(const AnalyseArgs& args) {
   options.threads = args.threads;
   options.mesh_test = args.hulls ? MeshTest::ConvexPieces : MeshTest::Exact;
   const pipeline::CollisionAnalysisRun run =
-      pipeline::analyse_collisions(*robot, options, args.output);
+      pipeline::analyse_collisions(*robot, options, args.output, distributor);
+  if (!root) {
+    return kExitOk;
+  }
   const CollisionAnalysisResult& r = run.result;
   if (args.json) {
     Json j;
@@ -52,8 +61,14 @@ int run_analyse(const AnalyseArgs& args) {
     j["always"] = r.always;
     j["never"] = r.never;
     j["checked_pairs"] = r.checked;
+    if (distributor != nullptr) {
+      j["processes"] = pipeline::to_string(run.processes);
+    }
     std::cout << j.dump(2) << '\n';
     return kExitOk;
+  }
+  if (distributor != nullptr) {
+    std::cout << pipeline::to_string(run.processes) << '\n';
   }
   std::cout << robot->model.name() << ": " << r.acm.disabled.size() << " pairs disabled ("
             << run.srdf_pairs << " from the SRDF, " << r.adjacent << " adjacent, "
@@ -62,6 +77,15 @@ int run_analyse(const AnalyseArgs& args) {
             << count(args.samples, "sample") << "), " << count(r.checked, "pair")
             << " checked\nwritten: " << args.output << '\n';
   return kExitOk;
+}
+
+int run_analyse(const AnalyseArgs& args) {
+  if (!shares_work()) {
+    return analyse(args, nullptr);
+  }
+  // Launched by mpirun or srun (possibly as a single process): every rank takes a share.
+  return run_on_ranks(
+      [&](pipeline::WorkDistributor& distributor) { return analyse(args, &distributor); });
 }
 
 }  // namespace

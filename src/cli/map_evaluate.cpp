@@ -8,11 +8,13 @@
 #include "json.hpp"
 #include "map_commands.hpp"
 #include "map_options.hpp"
+#include "ranks.hpp"
 
 #include <chrono>
 #include <iomanip>
 #include <iostream>
 #include <memory>
+#include <optional>
 
 namespace reuleaux::cli {
 namespace {
@@ -61,21 +63,38 @@ void print_set(const char* title, const ConfusionCounts& c) {
   print_rate("false pos rate:", c.false_positive_rate(), c.false_positive_rate_interval());
 }
 
-int run_evaluate(const EvaluateArgs& args) {
+/// Evaluates on this process alone, or with `distributor` as one of the processes sharing the
+/// evaluation (only the root reports and records).
+int evaluate(const EvaluateArgs& args, pipeline::WorkDistributor* distributor) {
+  const bool root = distributor == nullptr || distributor->is_root();
   ReachabilityMap map = io::load_map(args.file);
   std::vector<std::string> notes;
   const auto arm = pipeline::make_arm_for_map(robot_request(args.robot), map.metadata,
                                               arm_options(args.solver), notes);
-  print_warnings(arm->robot().warnings);
-  print_warnings(notes);
+  if (root) {
+    print_warnings(arm->robot().warnings);
+    print_warnings(notes);
+  }
   MapEvaluationOptions options;
   options.samples = args.samples;
   options.fk_samples = args.samples;
   options.seed = args.seed;
   options.threads = args.threads;
   const auto t0 = std::chrono::steady_clock::now();
-  const EvaluationResult r = pipeline::evaluate_accuracy(*arm, map, options);
+  std::optional<pipeline::ProcessLayout> processes;
+  EvaluationResult r;
+  if (distributor != nullptr) {
+    pipeline::SharedEvaluation shared =
+        pipeline::evaluate_accuracy(*arm, map, options, *distributor);
+    r = shared.result;
+    processes = std::move(shared.processes);
+  } else {
+    r = pipeline::evaluate_accuracy(*arm, map, options);
+  }
   const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  if (!root) {
+    return kExitOk;
+  }
   const std::string exact =
       "ik=" + std::string(arm->solver().name()) + ",collision=" + arm->collision();
   if (args.record) {
@@ -93,6 +112,9 @@ int run_evaluate(const EvaluateArgs& args) {
     j["uniform"] = set_json(r.uniform);
     j["forward_kinematics"] = set_json(r.forward_kinematics);
     j["recorded"] = args.record;
+    if (processes) {
+      j["processes"] = pipeline::to_string(*processes);
+    }
     j["seconds"] = s;
     std::cout << j.dump(2) << '\n';
     return kExitOk;
@@ -100,6 +122,9 @@ int run_evaluate(const EvaluateArgs& args) {
   const auto box = [](const Vector3& v) {
     return format_number(v.x(), 4) + " " + format_number(v.y(), 4) + " " + format_number(v.z(), 4);
   };
+  if (processes) {
+    std::cout << pipeline::to_string(*processes) << '\n';
+  }
   std::cout << "positions:      [" << box(r.box_min) << "] .. [" << box(r.box_max) << "] m\n"
             << "exact answer:   IK " << arm->solver().name() << ", collision " << arm->collision()
             << "\nintervals:      Wilson 95 %\n";
@@ -111,6 +136,15 @@ int run_evaluate(const EvaluateArgs& args) {
     std::cout << "recorded in:    " << args.file << '\n';
   }
   return kExitOk;
+}
+
+int run_evaluate(const EvaluateArgs& args) {
+  if (!shares_work()) {
+    return evaluate(args, nullptr);
+  }
+  // Launched by mpirun or srun (possibly as a single process): every rank takes a share.
+  return run_on_ranks(
+      [&](pipeline::WorkDistributor& distributor) { return evaluate(args, &distributor); });
 }
 
 }  // namespace

@@ -43,6 +43,11 @@ std::string command_of(const CLI::App& app) {
   return command;
 }
 
+/// The commands that share their work between the processes of an MPI job.
+bool shared_command(const std::string& command) {
+  return command == "map create" || command == "map evaluate" || command == "collision analyse";
+}
+
 #ifdef REULEAUX_HAVE_MPI
 constexpr bool kHaveMpi = true;
 #else
@@ -78,7 +83,7 @@ void check_launch(const CLI::App& app) {
     return;
   }
   const std::string command = command_of(app);
-  if (kHaveMpi && command == "map create") {
+  if (kHaveMpi && shared_command(command)) {
     return;
   }
   const std::string head =
@@ -87,11 +92,13 @@ void check_launch(const CLI::App& app) {
     throw Error(head +
                 "this reuleaux was built without MPI (-DREULEAUX_MPI=OFF), so every "
                 "process would compute the same result; run it as one process, or build "
-                "with MPI (libopenmpi-dev) to share `map create` between them");
+                "with MPI (libopenmpi-dev) to share `map create`, `map evaluate` or "
+                "`collision analyse` between them");
   }
   throw Error(head + "`reuleaux " + command +
-              "` does not share its work between processes (only `map create` does), so every "
-              "process would compute the same result; run it as one process");
+              "` does not share its work between processes (only `map create`, `map evaluate` and "
+              "`collision analyse` do), so every process would compute the same result; run it "
+              "as one process");
 }
 
 int run_on_ranks(const std::function<int(pipeline::WorkDistributor&)>& work) {

@@ -2,7 +2,8 @@
 #pragma once
 
 // Runs launched by an MPI launcher (mpirun, srun): how many processes it started, the commands
-// that share their work between them, and a build run on every rank with errors stopping all.
+// that share their work between them (map create, map evaluate, collision analyse), and a job run
+// on every rank with errors stopping all.
 
 #include "reuleaux/pipeline/work_distributor.hpp"
 

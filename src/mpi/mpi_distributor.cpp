@@ -9,6 +9,7 @@
 #include <atomic>
 #include <chrono>
 #include <condition_variable>
+#include <cstring>
 #include <deque>
 #include <exception>
 #include <limits>
@@ -23,8 +24,10 @@ namespace {
 // Message tags. Requests and the end of a rank's work carry no data.
 constexpr int kTagRequest = 1;  // worker rank -> root: uint64 k, up to k chunks please
 constexpr int kTagChunk = 2;    // root -> worker rank: int64 chunk indices, fewer than k at the end
-constexpr int kTagResult = 3;   // worker rank -> root: an encoded chunk result
-constexpr int kTagDone = 4;     // worker rank -> root: this rank's workers have stopped
+// worker rank -> root: an encoded chunk result, then the chunk's index (uint64; at the end, so
+// that the root takes it off without moving the result)
+constexpr int kTagResult = 3;
+constexpr int kTagDone = 4;                 // worker rank -> root: this rank's workers have stopped
 constexpr std::uint64_t kMostAsked = 1024;  // chunks one request may ask for
 
 /// Waits with growing sleeps (20 us to 1 ms): quick answers for quick replies, little CPU spent on
@@ -87,7 +90,8 @@ struct MpiWorkDistributor::Impl {
   std::mutex queue_mutex;
   std::vector<std::size_t> queue;
   std::size_t queue_next = 0;
-  Store store;
+  std::size_t chunk_limit = 0;  // above every chunk of the queue
+  Receive receive;
 
   // Root: the service thread serving the other ranks.
   std::thread service;
@@ -208,8 +212,20 @@ struct MpiWorkDistributor::Impl {
         }
         result_bytes.fetch_add(static_cast<std::uint64_t>(count), std::memory_order_relaxed);
         chunks_remote.fetch_add(1, std::memory_order_relaxed);
-        auto [c, result] = decode_chunk(bytes, "rank " + std::to_string(source));
-        store(c, std::move(result));
+        const std::string from = "rank " + std::to_string(source);
+        std::uint64_t chunk = 0;
+        if (bytes.size() < sizeof(chunk)) {
+          throw Error("a chunk result from " + from + " has " + std::to_string(bytes.size()) +
+                      " bytes, too few for its chunk index");
+        }
+        std::memcpy(&chunk, bytes.data() + bytes.size() - sizeof(chunk), sizeof(chunk));
+        if (chunk >= chunk_limit) {
+          throw Error("a chunk result from " + from + " names chunk " + std::to_string(chunk) +
+                      ", which was not handed out");
+        }
+        bytes.resize(bytes.size() - sizeof(chunk));
+        receive(static_cast<std::size_t>(chunk), std::move(bytes), from);
+        bytes = {};
       } else if (status.MPI_TAG == kTagDone) {
         const std::lock_guard lock(mpi);
         check(MPI_Recv(nullptr, 0, MPI_BYTE, source, kTagDone, MPI_COMM_WORLD, MPI_STATUS_IGNORE),
@@ -344,7 +360,7 @@ pipeline::ProcessLayout MpiWorkDistributor::agree(const std::string& build, std:
   d.refused = refused != 0;
   d.keep = std::max<std::size_t>(threads, 1);
   if (rank == 0 && d.refused) {
-    std::string message = "the ranks would build different maps:";
+    std::string message = "the ranks were given different jobs:";
     for (std::size_t r = 0; r < lengths.size(); ++r) {
       if (lengths[r] > 0) {
         message += " rank " + std::to_string(r) + " has " +
@@ -359,14 +375,15 @@ pipeline::ProcessLayout MpiWorkDistributor::agree(const std::string& build, std:
   return layout;
 }
 
-void MpiWorkDistributor::begin(std::span<const std::size_t> pending, Store store) {
+void MpiWorkDistributor::begin(std::span<const std::size_t> pending, Receive receive) {
   Impl& d = *impl_;
   if (!d.root()) {
     return;
   }
   d.queue.assign(pending.begin(), pending.end());
   d.queue_next = 0;
-  d.store = std::move(store);
+  d.chunk_limit = d.queue.empty() ? 0 : *std::max_element(d.queue.begin(), d.queue.end()) + 1;
+  d.receive = std::move(receive);
   if (d.session.size() > 1) {
     d.service = std::thread([&d] { d.run_service(); });
   } else {
@@ -406,20 +423,21 @@ std::optional<std::size_t> MpiWorkDistributor::next() {
   }
 }
 
-void MpiWorkDistributor::deliver(std::size_t chunk, ChunkResult&& result) {
+void MpiWorkDistributor::send(std::size_t chunk, ChunkBytes&& bytes) {
   Impl& d = *impl_;
-  if (d.root()) {
-    d.store(chunk, std::move(result));
-    return;
-  }
-  const std::vector<unsigned char> bytes = encode_chunk(chunk, result);
-  if (bytes.size() > static_cast<std::size_t>(std::numeric_limits<int>::max())) {
-    throw Error("chunk " + std::to_string(chunk) + "'s result has " + std::to_string(bytes.size()) +
-                " bytes, too many for one MPI message; use fewer voxels per chunk (--chunk)");
+  const auto index = static_cast<std::uint64_t>(chunk);
+  ChunkBytes message = std::move(bytes);
+  message.resize(message.size() + sizeof(index));
+  std::memcpy(message.data() + message.size() - sizeof(index), &index, sizeof(index));
+  if (message.size() > static_cast<std::size_t>(std::numeric_limits<int>::max())) {
+    throw Error("chunk " + std::to_string(chunk) + "'s result has " +
+                std::to_string(message.size()) +
+                " bytes, too many for one MPI message; use smaller chunks (map create: --chunk)");
   }
   // The root receives as soon as it sees the message; both sides then keep MPI moving.
-  d.send(bytes.data(), static_cast<int>(bytes.size()), 0, kTagResult, "MPI_Isend (result)", true);
-  d.result_bytes.fetch_add(bytes.size(), std::memory_order_relaxed);
+  d.send(message.data(), static_cast<int>(message.size()), 0, kTagResult, "MPI_Isend (result)",
+         true);
+  d.result_bytes.fetch_add(message.size(), std::memory_order_relaxed);
   d.chunks_remote.fetch_add(1, std::memory_order_relaxed);
 }
 

@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "reuleaux/robot/collision_analysis.hpp"
 
+#include "reuleaux/core/byte_codec.hpp"
+#include "reuleaux/core/chunk_distributor.hpp"
 #include "reuleaux/core/error.hpp"
 #include "reuleaux/core/parallel.hpp"
 
@@ -8,6 +10,7 @@
 
 #include <algorithm>
 #include <atomic>
+#include <mutex>
 #include <numbers>
 #include <numeric>
 #include <random>
@@ -42,6 +45,45 @@ std::vector<double> random_positions(const RobotModel& model, const std::vector<
     }
   }
   return q;
+}
+
+constexpr std::size_t kSamplesPerChunk = 8;
+
+/// What one chunk of samples showed, per candidate pair.
+struct SampleChunk {
+  /// Collisions among the chunk's samples below always_samples (empty when it has none).
+  std::vector<std::uint32_t> counts;
+  std::vector<std::uint8_t> seen;  ///< 1 when the chunk saw the pair in collision
+};
+
+/// A chunk's counts and sightings as bytes: the two sizes, then the values.
+ChunkCodec<SampleChunk> sample_chunk_codec(std::size_t pairs, std::size_t always_samples) {
+  return {[](std::size_t, const SampleChunk& chunk) {
+            ByteWriter w;
+            w.put(static_cast<std::uint64_t>(chunk.counts.size()));
+            w.put(static_cast<std::uint64_t>(chunk.seen.size()));
+            w.put_all(chunk.counts);
+            w.put_all(chunk.seen);
+            return w.take();
+          },
+          [pairs, always_samples](std::size_t c, const ChunkBytes& bytes, const std::string& from) {
+            const std::string what =
+                "collision analysis chunk " + std::to_string(c) + "'s result from " + from;
+            ByteReader r(bytes, what);
+            const auto counts = r.get<std::uint64_t>();
+            const auto seen = r.get<std::uint64_t>();
+            const std::uint64_t expected_counts = c * kSamplesPerChunk < always_samples ? pairs : 0;
+            if (counts != expected_counts || seen != pairs) {
+              throw Error(what + " holds " + std::to_string(counts) + " counts and " +
+                          std::to_string(seen) + " pair flags, expected " +
+                          std::to_string(expected_counts) + " and " + std::to_string(pairs));
+            }
+            SampleChunk chunk;
+            r.get_all(chunk.counts, counts);
+            r.get_all(chunk.seen, seen);
+            r.expect_end();
+            return chunk;
+          }};
 }
 
 }  // namespace
@@ -112,76 +154,86 @@ CollisionAnalysisResult analyse_self_collisions(const RobotModel& model,
   for (std::size_t s = 0; s < options.samples; ++s) {
     configurations.push_back(random_positions(model, defaults, rng));
   }
-  // Per-worker scratch; the per-worker counts and the shared flags below are sums and unions,
-  // which do not depend on how the samples were spread over the workers.
-  struct Scratch {
-    detail::NarrowPhase np;
-    std::vector<std::size_t> counts;
-    std::vector<std::size_t> open;
-    bool started = false;
-  };
-  ParallelOptions loop{.threads = options.threads, .chunk = 8};
-  std::vector<Scratch> scratch(parallel_worker_count(options.samples, loop));
 
-  // "Always": count collisions over the first always_samples configurations.
+  // One pass over the samples in chunks. Over the first always_samples every pair is tested and
+  // its collisions counted ("Always"); after them a pair is tested only until it is seen in
+  // collision ("Never" is the pairs never seen). The counts are sums and the sightings unions
+  // over the chunks, so the result does not depend on which thread or process ran a chunk. A
+  // pair seen by any chunk of this process is not tested again here: the chunk that saw it
+  // reports it.
   const std::size_t always_samples = std::min(options.always_samples, options.samples);
-  if (always_samples > 0) {
-    for (Scratch& w : scratch) {
-      w.counts.assign(candidates.size(), 0);
-    }
-    parallel_for(always_samples, loop, [&](std::size_t w, std::size_t s) {
-      const std::vector<Pose> T = model.link_poses(configurations[s]);
-      for (std::size_t p = 0; p < candidates.size(); ++p) {
-        scratch[w].counts[p] +=
-            collides(T, candidates[p].first, candidates[p].second, scratch[w].np) ? 1U : 0U;
-      }
-    });
-    std::vector<std::pair<std::size_t, std::size_t>> remaining;
-    for (std::size_t p = 0; p < candidates.size(); ++p) {
-      std::size_t total = 0;
-      for (const Scratch& w : scratch) {
-        total += w.counts[p];
-      }
-      if (static_cast<double>(total) >=
-          options.always_fraction * static_cast<double>(always_samples)) {
-        disable(acm, candidates[p].first, candidates[p].second, "Always");
-        ++result.always;
-      } else {
-        remaining.push_back(candidates[p]);
-      }
-    }
-    candidates = std::move(remaining);
+  const std::size_t pairs = candidates.size();
+  const std::size_t chunks = (options.samples + kSamplesPerChunk - 1) / kSamplesPerChunk;
+  std::vector<std::size_t> pending(chunks);
+  std::iota(pending.begin(), pending.end(), std::size_t{0});
+  const ParallelOptions loop{.threads = options.threads};
+  std::vector<detail::NarrowPhase> phases(
+      parallel_worker_count(chunk_loop_items(chunks, chunks, options.distributor), loop));
+  std::vector<std::atomic<bool>> known(pairs);
+  std::atomic<std::size_t> known_count{0};
+  std::vector<std::size_t> totals(pairs, 0);
+  std::vector<std::uint8_t> seen(pairs, 0);
+  std::mutex totals_mutex;
+  run_chunks(
+      pending, chunks, loop, options.distributor, sample_chunk_codec(pairs, always_samples),
+      [&](std::size_t w, std::size_t c, SampleChunk& out) {
+        const std::size_t begin = c * kSamplesPerChunk;
+        const std::size_t end = std::min(begin + kSamplesPerChunk, options.samples);
+        out.seen.assign(pairs, 0);
+        if (begin < always_samples) {
+          out.counts.assign(pairs, 0);
+        }
+        for (std::size_t s = begin; s < end; ++s) {
+          const bool counting = s < always_samples;
+          if (!counting && known_count.load(std::memory_order_relaxed) == pairs) {
+            break;  // every pair has been seen: nothing left to learn from these samples
+          }
+          const std::vector<Pose> T = model.link_poses(configurations[s]);
+          for (std::size_t p = 0; p < pairs; ++p) {
+            if (!counting && known[p].load(std::memory_order_relaxed)) {
+              continue;
+            }
+            if (!collides(T, candidates[p].first, candidates[p].second, phases[w])) {
+              continue;
+            }
+            if (counting) {
+              ++out.counts[p];
+            }
+            out.seen[p] = 1;
+            if (!known[p].exchange(true, std::memory_order_relaxed)) {
+              known_count.fetch_add(1, std::memory_order_relaxed);
+            }
+          }
+        }
+        return true;
+      },
+      [&](std::size_t, SampleChunk&& chunk) {
+        const std::lock_guard lock(totals_mutex);
+        for (std::size_t p = 0; p < chunk.counts.size(); ++p) {
+          totals[p] += chunk.counts[p];
+        }
+        for (std::size_t p = 0; p < pairs; ++p) {
+          seen[p] |= chunk.seen[p];
+        }
+      });
+  if (options.distributor != nullptr && !options.distributor->is_root()) {
+    return result;  // the sightings are the root's
   }
-
-  // "Never": a pair seen in collision once is not tested again. A worker's open list drops only
-  // pairs seen, so once one list is empty every pair has been seen and the rest is skipped.
-  std::vector<std::atomic<bool>> seen(candidates.size());
-  std::atomic<bool> all_seen{candidates.empty()};
-  loop.cancel = &all_seen;
-  parallel_for(options.samples, loop, [&](std::size_t w, std::size_t s) {
-    Scratch& ws = scratch[w];
-    if (!ws.started) {
-      ws.open.resize(candidates.size());
-      std::iota(ws.open.begin(), ws.open.end(), std::size_t{0});
-      ws.started = true;
+  // "Always" pairs first, then "Never", each in pair order.
+  std::vector<std::uint8_t> always(pairs, 0);
+  for (std::size_t p = 0; p < pairs; ++p) {
+    if (always_samples > 0 && static_cast<double>(totals[p]) >=
+                                  options.always_fraction * static_cast<double>(always_samples)) {
+      always[p] = 1;
+      disable(acm, candidates[p].first, candidates[p].second, "Always");
+      ++result.always;
     }
-    const std::vector<Pose> T = model.link_poses(configurations[s]);
-    std::erase_if(ws.open, [&](std::size_t p) {
-      if (seen[p].load(std::memory_order_relaxed)) {
-        return true;
-      }
-      if (collides(T, candidates[p].first, candidates[p].second, ws.np)) {
-        seen[p].store(true, std::memory_order_relaxed);
-        return true;
-      }
-      return false;
-    });
-    if (ws.open.empty()) {
-      all_seen = true;
+  }
+  for (std::size_t p = 0; p < pairs; ++p) {
+    if (always[p] != 0) {
+      continue;
     }
-  });
-  for (std::size_t p = 0; p < candidates.size(); ++p) {
-    if (!seen[p].load()) {
+    if (seen[p] == 0) {
       disable(acm, candidates[p].first, candidates[p].second, "Never");
       ++result.never;
     } else {

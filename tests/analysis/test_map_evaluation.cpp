@@ -8,6 +8,7 @@
 
 #include "placement_fixtures.hpp"
 #include "support/positioner.hpp"
+#include "support/shared_work.hpp"
 #include "support/test_support.hpp"
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
@@ -174,6 +175,31 @@ TEST(MapEvaluation, PredictionsAgreeWithExactIkAwayFromTheShellBoundary) {
   EXPECT_EQ(one.box_min, Vector3::Constant(-0.9));
   EXPECT_THAT([&] { (void)evaluate_map(invert_map(f.map), f.chain, f.ik, options); },
               ::testing::ThrowsMessage<Error>(::testing::HasSubstr("not an inverse map")));
+}
+
+TEST(MapEvaluation, SharedByThreeProcessesCountsAsOneProcess) {
+  const Fixture f;
+  MapEvaluationOptions options;
+  options.samples = static_cast<std::size_t>(test::scaled(3000));
+  options.fk_samples = options.samples / 2;
+  options.threads = 1;
+  const EvaluationResult alone = evaluate_map(f.map, f.chain, f.ik, options);
+  options.threads = 2;
+  const auto shared = test::run_shared(3, [&](pipeline::WorkDistributor& distributor) {
+    MapEvaluationOptions mine = options;
+    mine.distributor = &distributor;
+    return evaluate_map(f.map, f.chain, f.ik, mine);
+  });
+  const EvaluationResult& root = *shared.results[0];
+  EXPECT_EQ(root.uniform, alone.uniform);
+  EXPECT_EQ(root.forward_kinematics, alone.forward_kinematics);
+  EXPECT_EQ(root.fk_drawn, alone.fk_drawn);
+  EXPECT_GT(root.uniform.true_positive, 0U);
+  EXPECT_GT(root.uniform.true_negative, 0U);
+  // Every process computed some of the poses; only the root counts them.
+  EXPECT_GT(shared.chunks_taken[1], 0U);
+  EXPECT_GT(shared.chunks_taken[2], 0U);
+  EXPECT_EQ(shared.results[1]->uniform.total(), 0U);
 }
 
 TEST(MapEvaluation, ForwardKinematicsPosesAreAllReachable) {

@@ -1,6 +1,6 @@
 # SPDX-License-Identifier: BSD-3-Clause
-# Map builds shared by the ranks of an MPI job, against single-process builds; and the refusal of
-# launches a build cannot share.
+# Map builds, map evaluations and collision analyses shared by the ranks of an MPI job, against
+# single-process runs; and the refusal of launches a command cannot share.
 set(MPI_TEST_DIR ${CMAKE_CURRENT_BINARY_DIR}/maps)
 set(UR5_LIKE ${PROJECT_SOURCE_DIR}/data/robots/ur5_like/ur5_like.urdf)
 
@@ -13,6 +13,16 @@ if(REULEAUX_MPI)
     # Each job runs up to three ranks on the machine's cores.
     set_tests_properties(mpi.${name} PROPERTIES SKIP_RETURN_CODE 77 PROCESSORS 2)
   endfunction()
+  function(reuleaux_mpi_command_test name case urdf)
+    add_test(NAME mpi.${name}
+             COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/mpi_commands.sh ${case}
+                     $<TARGET_FILE:reuleaux_cli> ${MPIEXEC_EXECUTABLE} ${urdf}
+                     ${MPI_TEST_DIR}/${name})
+    set_tests_properties(mpi.${name} PROPERTIES SKIP_RETURN_CODE 77 PROCESSORS 2)
+  endfunction()
+  reuleaux_mpi_command_test(evaluate_identical evaluate ${UR5_LIKE})
+  reuleaux_mpi_command_test(collision_identical collision ${UR5_LIKE})
+  reuleaux_mpi_command_test(commands_error_on_one_rank errors ${UR5_LIKE})
   reuleaux_mpi_test(map_identical identical ${UR5_LIKE}
                     --resolution 0.15 --radius 0.9 --chunk 8)
   reuleaux_mpi_test(map_resume_after_kill resume ${UR5_LIKE}

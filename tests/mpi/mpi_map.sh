@@ -95,7 +95,7 @@ errors)
   "${launch[@]}" -np 2 "$exe" map create "$urdf" "${opts[@]}" -o "$dir/differ.h5" : \
     -np 1 "$exe" map create "$urdf" "${opts[@]}" --samples fibonacci:8 -o "$dir/differ.h5" \
     >"$dir/differ.out" 2>"$dir/differ.err" && fail "a job whose ranks differ succeeded"
-  grep -q "error: rank 0 of 3: the ranks would build different maps: rank 2 has sampling=fibonacci" \
+  grep -q "error: rank 0 of 3: the ranks were given different jobs: rank 2 has sampling=fibonacci" \
     "$dir/differ.err" || fail "differing ranks message: $(cat "$dir/differ.err")"
   [ -e "$dir/differ.h5" ] && fail "output written by a failed job"
   [ -e "$dir/differ.h5.checkpoint" ] && fail "checkpoint written by a failed job"

@@ -3,6 +3,7 @@
 #include "reuleaux/robot/self_collision.hpp"
 
 #include "support/collision_support.hpp"
+#include "support/shared_work.hpp"
 #include "support/test_support.hpp"
 #include <gtest/gtest.h>
 
@@ -78,6 +79,41 @@ TEST(CollisionAnalysis, ResultDoesNotDependOnThreadsAndKeepsTheStartMatrix) {
     EXPECT_EQ(kept->reason, e.reason);
   }
   EXPECT_EQ(one.adjacent, 0U);  // the SRDF already disabled them
+}
+
+TEST(CollisionAnalysis, SharedByThreeProcessesGivesTheOneProcessMatrix) {
+  REULEAUX_REQUIRE_SHARED_ROBOTS();
+  const auto r = test::load_collision_robot("ur5", "base_link", "tool0");
+  CollisionAnalysisOptions options;
+  options.samples = static_cast<std::size_t>(test::scaled(600));
+  options.always_samples = options.samples / 3;
+  // Low enough that some pairs count as always colliding, so both kinds of chunk results travel.
+  options.always_fraction = 0.02;
+  options.mesh_test = MeshTest::ConvexPieces;
+  options.threads = 1;
+  const AllowedCollisionMatrix start{r->model.links().size(), {}};
+  const auto alone = analyse_self_collisions(r->model, r->collision, start, options);
+  ASSERT_GT(alone.always, 0U);
+  ASSERT_GT(alone.never, 0U);
+  ASSERT_GT(alone.checked, 0U);
+  options.threads = 2;
+  const auto shared = test::run_shared(3, [&](pipeline::WorkDistributor& distributor) {
+    CollisionAnalysisOptions mine = options;
+    mine.distributor = &distributor;
+    return analyse_self_collisions(r->model, r->collision, start, mine);
+  });
+  const CollisionAnalysisResult& root = *shared.results[0];
+  ASSERT_EQ(root.acm.disabled.size(), alone.acm.disabled.size());
+  for (std::size_t i = 0; i < alone.acm.disabled.size(); ++i) {
+    EXPECT_EQ(root.acm.disabled[i].link1, alone.acm.disabled[i].link1);
+    EXPECT_EQ(root.acm.disabled[i].link2, alone.acm.disabled[i].link2);
+    EXPECT_EQ(root.acm.disabled[i].reason, alone.acm.disabled[i].reason);
+  }
+  EXPECT_EQ(root.always, alone.always);
+  EXPECT_EQ(root.never, alone.never);
+  EXPECT_EQ(root.checked, alone.checked);
+  EXPECT_GT(shared.chunks_taken[1], 0U);
+  EXPECT_GT(shared.chunks_taken[2], 0U);
 }
 
 }  // namespace

@@ -13,6 +13,7 @@
 ///   answer still decides (a configuration may be invalid by collision, and the validator judges
 ///   every solution IK finds). The set measures how well the map accepts the work the robot can do.
 
+#include "reuleaux/core/chunk_distributor.hpp"
 #include "reuleaux/core/confusion_counts.hpp"
 #include "reuleaux/core/map_lookup.hpp"
 #include "reuleaux/core/reachability_map.hpp"
@@ -35,6 +36,10 @@ struct MapEvaluationOptions {
   std::uint64_t seed = 1;
   std::size_t threads = 0;                    ///< 0: hardware_concurrency
   const StateValidator* validator = nullptr;  ///< the exact answer's validity check
+  /// Optional: shares the evaluation with other processes, which must evaluate the same map
+  /// with the same options (see run_chunks): every process draws the same poses and computes its
+  /// share of them; the counts are the root's (elsewhere they stay 0). Must outlive the call.
+  ChunkDistributor* distributor = nullptr;
 };
 
 struct EvaluationResult {
@@ -52,9 +57,10 @@ struct EvaluationResult {
 void evaluation_box(const ReachabilityMap& map, Vector3& lo, Vector3& hi);
 
 /// Evaluates `map` (a forward map of `chain`) with `solver`. Deterministic for a seed, whatever
-/// the thread count. The forward-kinematics set draws at most 100 configurations per pose it
-/// needs, so a box that the tool rarely enters yields fewer poses. Throws reuleaux::Error for an
-/// inverse map, an empty map without a region, or a map whose sampling cannot be parsed.
+/// the thread count (and, with options.distributor, the number of processes). The
+/// forward-kinematics set draws at most 100 configurations per pose it needs, so a box that the
+/// tool rarely enters yields fewer poses. Throws reuleaux::Error for an inverse map, an empty map
+/// without a region, or a map whose sampling cannot be parsed.
 [[nodiscard]] EvaluationResult evaluate_map(const ReachabilityMap& map, const KinematicChain& chain,
                                             const IkSolver& solver,
                                             const MapEvaluationOptions& options = {});

@@ -14,7 +14,7 @@
 /// count. Poses whose sphere lies entirely beyond the chain's reach radius (an upper bound on the
 /// tool's distance from the base origin) are unreachable without asking the solver.
 
-#include "reuleaux/analysis/chunk_distributor.hpp"
+#include "reuleaux/core/chunk_distributor.hpp"
 #include "reuleaux/core/map_build.hpp"
 #include "reuleaux/robot/ik.hpp"
 #include "reuleaux/robot/kinematic_chain.hpp"
@@ -60,9 +60,9 @@ struct BuildOptions {
   /// are being written by the workers), e.g. to write a checkpoint file.
   std::function<void(std::span<const std::size_t> done_chunks)> on_checkpoint;
   double checkpoint_interval_s = 60.0;
-  /// Optional: shares the build with other processes. The chunks then come from
-  /// distributor->next() instead of the state's pending list and every result goes through
-  /// distributor->deliver(); on the root the state ends up complete, elsewhere it stays empty.
+  /// Optional: shares the build with other processes (see run_chunks). The chunks then come from
+  /// distributor->next() instead of the state's pending list and the other processes send their
+  /// results to the root; on the root the state ends up complete, elsewhere it stays empty.
   /// Progress and checkpoints then count chunks done by every process. Must outlive the call.
   ChunkDistributor* distributor = nullptr;
 };

@@ -2,13 +2,13 @@
 #pragma once
 
 /// @file
-/// A map build shared by the ranks of an MPI job. Rank 0 is the root: it computes with its own
-/// worker threads like every rank, and a service thread of its own hands out chunks, in the
-/// order of the plan, to the other ranks on request and receives their results, which it stores
-/// into the root's build state. Each other rank keeps as many chunks in hand as it has worker
-/// threads and asks for more while they compute (so that no thread waits for an answer, and a
-/// slow chunk holds up only the thread computing it), and sends each result to the root as soon
-/// as it is computed, keeping nothing.
+/// A job (map build, map evaluation, collision analysis) shared by the ranks of an MPI job. Rank 0
+/// is the root: it computes with its own worker threads like every rank, and a service thread of
+/// its own hands out chunks, in the order of the job, to the other ranks on request and receives
+/// their results, as bytes, which it passes to the job's receive function. Each other rank keeps as
+/// many chunks in hand as it has worker threads and asks for more while they compute (so that no
+/// thread waits for an answer, and a slow chunk holds up only the thread computing it), and sends
+/// each result to the root as soon as it is computed, keeping nothing.
 ///
 /// Waiting for small messages (requests, chunk numbers) tests for them with short sleeps in
 /// between instead of blocking in MPI, which would keep a core busy: the ranks of a job often
@@ -17,7 +17,8 @@
 /// through one mutex (MPI_THREAD_SERIALIZED).
 ///
 /// All ranks must run the same program on the same kind of machine: results travel as raw
-/// values.
+/// values. A result message is the job's encoding of the result followed by the chunk's
+/// index (8 bytes).
 
 #include "reuleaux/mpi/mpi_session.hpp"
 #include "reuleaux/pipeline/work_distributor.hpp"
@@ -29,13 +30,14 @@ namespace reuleaux::mpi {
 
 /// What the ranks exchanged, as seen by one rank.
 struct MpiTraffic {
-  std::uint64_t messages = 0;      ///< sent and received
-  std::uint64_t result_bytes = 0;  ///< bytes of chunk results sent (other ranks) or received (root)
+  std::uint64_t messages = 0;  ///< sent and received
+  /// Bytes of chunk results sent (other ranks) or received (root), chunk indices included.
+  std::uint64_t result_bytes = 0;
   std::uint64_t chunks_remote = 0;  ///< chunks computed by other ranks (root) or by this one
 };
 
-/// The WorkDistributor of one rank of MPI_COMM_WORLD. Every rank makes one, and every rank must
-/// then call agree() (a collective call).
+/// The WorkDistributor of one rank of MPI_COMM_WORLD for one job. Every rank makes one, and every
+/// rank must then call agree() (a collective call).
 class MpiWorkDistributor final : public pipeline::WorkDistributor {
  public:
   /// `session` must outlive the distributor.
@@ -48,14 +50,15 @@ class MpiWorkDistributor final : public pipeline::WorkDistributor {
   ~MpiWorkDistributor() override;
 
   [[nodiscard]] bool is_root() const noexcept override;
-  /// Collective. On the root, throws reuleaux::Error naming every rank whose build differs from
+  /// Collective. On the root, throws reuleaux::Error naming every rank whose job differs from
   /// the root's and the first item that differs; the other ranks then get no work and wait for
   /// the job to be stopped (the root's error is the job's).
   [[nodiscard]] pipeline::ProcessLayout agree(const std::string& build,
                                               std::size_t threads) override;
-  void begin(std::span<const std::size_t> pending, Store store) override;
+  void begin(std::span<const std::size_t> pending, Receive receive) override;
   [[nodiscard]] std::optional<std::size_t> next() override;
-  void deliver(std::size_t chunk, ChunkResult&& result) override;
+  /// Throws reuleaux::Error when the result is too large for one MPI message.
+  void send(std::size_t chunk, ChunkBytes&& bytes) override;
   void finish(const std::function<void()>& poll, double interval_s) override;
 
   /// The traffic so far.
@@ -65,11 +68,5 @@ class MpiWorkDistributor final : public pipeline::WorkDistributor {
   struct Impl;
   std::unique_ptr<Impl> impl_;
 };
-
-/// A chunk result as the bytes sent between ranks, and back; decode throws reuleaux::Error
-/// naming `from` when the bytes are not a well-formed result.
-[[nodiscard]] std::vector<unsigned char> encode_chunk(std::size_t chunk, const ChunkResult& result);
-[[nodiscard]] std::pair<std::size_t, ChunkResult> decode_chunk(
-    const std::vector<unsigned char>& bytes, const std::string& from);
 
 }  // namespace reuleaux::mpi

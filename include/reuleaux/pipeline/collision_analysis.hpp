@@ -7,6 +7,7 @@
 /// configurations show always, by default or never in collision.
 
 #include "reuleaux/pipeline/robot.hpp"
+#include "reuleaux/pipeline/work_distributor.hpp"
 #include "reuleaux/robot/collision_analysis.hpp"
 
 #include <filesystem>
@@ -14,15 +15,20 @@
 namespace reuleaux::pipeline {
 
 struct CollisionAnalysisRun {
-  CollisionAnalysisResult result;
-  std::size_t srdf_pairs = 0;  ///< pairs disabled by the SRDF before the analysis
+  CollisionAnalysisResult result;  ///< on the root of a shared analysis; partial elsewhere
+  std::size_t srdf_pairs = 0;      ///< pairs disabled by the SRDF before the analysis
+  ProcessLayout processes;         ///< the processes that shared the analysis
 };
 
 /// Analyses the robot's self-collisions and, when `output` is not empty, writes the matrix
-/// there (YAML, read back with --acm). Throws reuleaux::Error on missing meshes, invalid options
-/// or an unwritable output.
+/// there (YAML, read back with --acm). With `distributor`, the analysis is shared with the other
+/// processes of a job (each calls this with its own distributor and the same robot and
+/// options); only the root checks and writes `output`. Throws reuleaux::Error on missing meshes,
+/// invalid options, an unwritable output, or (before any work) processes given different robots
+/// or options.
 [[nodiscard]] CollisionAnalysisRun analyse_collisions(const Robot& robot,
-                                                      const CollisionAnalysisOptions& options,
-                                                      const std::filesystem::path& output);
+                                                      CollisionAnalysisOptions options,
+                                                      const std::filesystem::path& output,
+                                                      WorkDistributor* distributor = nullptr);
 
 }  // namespace reuleaux::pipeline

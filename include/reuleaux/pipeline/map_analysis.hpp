@@ -9,6 +9,7 @@
 #include "reuleaux/core/capability_map.hpp"
 #include "reuleaux/core/reachability_map.hpp"
 #include "reuleaux/pipeline/arm.hpp"
+#include "reuleaux/pipeline/work_distributor.hpp"
 
 #include <string>
 
@@ -24,5 +25,18 @@ namespace reuleaux::pipeline {
 /// self-collision check (options.validator is set from the arm).
 [[nodiscard]] EvaluationResult evaluate_accuracy(const Arm& arm, const ReachabilityMap& map,
                                                  MapEvaluationOptions options);
+
+/// An evaluation shared by processes, with their layout.
+struct SharedEvaluation {
+  EvaluationResult result;  ///< the counts on the root; empty elsewhere
+  ProcessLayout processes;
+};
+
+/// evaluate_accuracy shared with the other processes of `distributor` (each calls it with its own
+/// distributor; the root's result holds the counts). Throws reuleaux::Error, before any work,
+/// when the processes were given different maps, robots or options.
+[[nodiscard]] SharedEvaluation evaluate_accuracy(const Arm& arm, const ReachabilityMap& map,
+                                                 MapEvaluationOptions options,
+                                                 WorkDistributor& distributor);
 
 }  // namespace reuleaux::pipeline

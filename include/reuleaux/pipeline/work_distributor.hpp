@@ -2,12 +2,13 @@
 #pragma once
 
 /// @file
-/// A build shared by several processes (e.g. the ranks of an MPI job): the chunk exchange of
-/// reuleaux/analysis/chunk_distributor.hpp plus what the pipeline needs around it, namely which
-/// process is the root (it alone reads the checkpoint, reports progress and writes the files)
-/// and a check, before any work, that every process is about to compute the same build.
+/// A job shared by several processes (e.g. the ranks of an MPI job: a map build, a map
+/// evaluation, a collision analysis): the chunk exchange of reuleaux/core/chunk_distributor.hpp
+/// plus what the pipeline needs around it, namely a check, before any work, that every process is
+/// about to compute the same job, and the layout of the processes. The root alone reads the
+/// checkpoint, reports progress and writes the files.
 
-#include "reuleaux/analysis/chunk_distributor.hpp"
+#include "reuleaux/core/chunk_distributor.hpp"
 
 #include <cstddef>
 #include <string>
@@ -24,15 +25,14 @@ struct ProcessLayout {
 /// "ranks: 2, threads: 4" (or "threads: 4,2" when the processes differ).
 [[nodiscard]] std::string to_string(const ProcessLayout& layout);
 
-/// Shares one build among processes. One per process, used by build_reachability_map.
+/// Shares one job among processes. One per process and job, used by build_reachability_map,
+/// evaluate_accuracy and analyse_collisions.
 class WorkDistributor : public ChunkDistributor {
  public:
-  /// True on the process that holds the results and writes the files.
-  [[nodiscard]] virtual bool is_root() const noexcept = 0;
-  /// Called by every process before any work with its description of the build (everything the
-  /// results depend on) and its worker thread count; returns the layout of all processes. Throws
-  /// reuleaux::Error, naming this process and the first item that differs, when its build is not
-  /// the root's.
+  /// Called by every process before any work with its description of the job (everything the
+  /// results depend on, as "key=value" items separated by ';') and its worker thread count;
+  /// returns the layout of all processes. Throws reuleaux::Error, naming the processes and the
+  /// first item that differs, when a process's job is not the root's.
   [[nodiscard]] virtual ProcessLayout agree(const std::string& build, std::size_t threads) = 0;
 };
 

@@ -12,6 +12,7 @@
 /// Pairs already disabled in the matrix given as a start (e.g. from an SRDF) are not analysed.
 /// "Never" is a statistical statement: more samples make it safer.
 
+#include "reuleaux/core/chunk_distributor.hpp"
 #include "reuleaux/robot/allowed_collision_matrix.hpp"
 #include "reuleaux/robot/collision_model.hpp"
 #include "reuleaux/robot/robot_model.hpp"
@@ -29,6 +30,10 @@ struct CollisionAnalysisOptions {
   std::size_t threads = 0;            ///< 0: the hardware's concurrency
   /// Exact mesh tests, or the conservative convex pieces (faster; fewer pairs found "Never").
   MeshTest mesh_test = MeshTest::Exact;
+  /// Optional: shares the sampled configurations with other processes, which must analyse the
+  /// same robot with the same options (see run_chunks); the result is the root's (elsewhere only
+  /// the adjacent and default pairs are filled in). Must outlive the call.
+  ChunkDistributor* distributor = nullptr;
 };
 
 struct CollisionAnalysisResult {
@@ -40,8 +45,8 @@ struct CollisionAnalysisResult {
   std::size_t checked = 0;  ///< pairs left enabled
 };
 
-/// Runs the analysis. The result does not depend on `threads`. Throws reuleaux::Error when
-/// `start` was made for another robot or the options are out of range.
+/// Runs the analysis. The result does not depend on `threads` (nor on the processes sharing it).
+/// Throws reuleaux::Error when `start` was made for another robot or the options are out of range.
 [[nodiscard]] CollisionAnalysisResult analyse_self_collisions(
     const RobotModel& model, const CollisionModel& collision, const AllowedCollisionMatrix& start,
     const CollisionAnalysisOptions& options = {});
