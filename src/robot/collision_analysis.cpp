@@ -159,8 +159,8 @@ CollisionAnalysisResult analyse_self_collisions(const RobotModel& model,
   // its collisions counted ("Always"); after them a pair is tested only until it is seen in
   // collision ("Never" is the pairs never seen). The counts are sums and the sightings unions
   // over the chunks, so the result does not depend on which thread or process ran a chunk. A
-  // pair seen by any chunk of this process is not tested again here: the chunk that saw it
-  // reports it.
+  // pair seen by any chunk this process computed or stored is not tested again here: the chunk
+  // that saw it reports it.
   const std::size_t always_samples = std::min(options.always_samples, options.samples);
   const std::size_t pairs = candidates.size();
   const std::size_t chunks = (options.samples + kSamplesPerChunk - 1) / kSamplesPerChunk;
@@ -214,6 +214,10 @@ CollisionAnalysisResult analyse_self_collisions(const RobotModel& model,
         }
         for (std::size_t p = 0; p < pairs; ++p) {
           seen[p] |= chunk.seen[p];
+          // What another process saw, this one need not test again (its chunk has reported it).
+          if (chunk.seen[p] != 0 && !known[p].exchange(true, std::memory_order_relaxed)) {
+            known_count.fetch_add(1, std::memory_order_relaxed);
+          }
         }
       });
   if (options.distributor != nullptr && !options.distributor->is_root()) {

@@ -45,6 +45,15 @@ else()
       -o ${MPI_TEST_DIR}/refused.h5)
   set(refusal "this reuleaux was built without MPI")
 endif()
+if(NOT REULEAUX_MPI)
+  # The commands an MPI build shares are refused too.
+  add_test(NAME mpi.refuses_collision_analyse_without_mpi
+           COMMAND ${CMAKE_COMMAND} -DEXE=$<TARGET_FILE:reuleaux_cli>
+                   "-DARGS=collision;analyse;${PROJECT_SOURCE_DIR}/tests/data/planar_2r.urdf;-o;${MPI_TEST_DIR}/refused.yaml"
+                   -DEXIT=1 "-DERR=launched as one of 3 processes .*${refusal}"
+                   "-DENV=OMPI_COMM_WORLD_SIZE=3"
+                   -P ${PROJECT_SOURCE_DIR}/tests/cli/expect.cmake)
+endif()
 add_test(NAME mpi.refuses_what_it_cannot_share
          COMMAND ${CMAKE_COMMAND} -DEXE=$<TARGET_FILE:reuleaux_cli> "-DARGS=${refused_command}"
                  -DEXIT=1 "-DERR=launched as one of 2 processes .*${refusal}"
