@@ -27,6 +27,10 @@ Pose random_base(std::mt19937_64& rng) {
 }
 
 TEST(BaseRanking, RankingOnlyEvaluationGivesTheFullEvaluationsReachAndScore) {
+  if (test::test_scale() < 1.0) {
+    GTEST_SKIP() << "needs a few hundred random bases to meet tasks whose best solution "
+                    "collides: runs when REULEAUX_TEST_SCALE >= 1 (the Release suite)";
+  }
   pipeline::RobotRequest r;
   r.urdf = test::bundled("robots/ur5_like/ur5_like.urdf");
   r.tip_link = "tool0";
@@ -58,7 +62,7 @@ TEST(BaseRanking, RankingOnlyEvaluationGivesTheFullEvaluationsReachAndScore) {
     full.quality.terms = terms;
     BaseEvaluationOptions ranking = full;
     ranking.count_solutions = false;
-    for (int i = 0; i < test::scaled(120); ++i) {
+    for (int i = 0; i < 120; ++i) {
       const Pose T = random_base(rng);
       const BaseEvaluation a = evaluate_base(problem, T, full, ws);
       const BaseEvaluation b = evaluate_base(problem, T, ranking, ws);
