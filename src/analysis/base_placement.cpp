@@ -493,7 +493,13 @@ PlacementEstimate estimate_placement(const PlacementProblem& problem, const Reac
   } else {
     // The union map: one task's pass timed, the grid and memory bounded from the sizes.
     const auto t0 = Clock::now();
-    const UnionMapSource source = prepare_union_source(irm, problem.T_base_chainbase.inverse());
+    std::optional<UnionMapSource> own;
+    if (options.union_source == nullptr) {
+      own.emplace(prepare_union_source(irm, problem.T_base_chainbase.inverse()));
+    } else if (options.union_source->irm != &irm) {
+      throw Error("base placement: the prepared union-map source was made from another map");
+    }
+    const UnionMapSource& source = own ? *own : *options.union_source;
     const double prepare = since(t0);
     UnionMapOptions umo = union_map_options(problem, options);
     umo.threads = 1;

@@ -19,6 +19,7 @@
 #include <iostream>
 #include <memory>
 #include <numbers>
+#include <optional>
 
 namespace reuleaux::cli {
 namespace {
@@ -171,6 +172,12 @@ int run_place(const PlaceArgs& a) {
 
   // Said before the work starts: its size (bounded by --max-candidates, refused above) and a
   // timed estimate.
+  // The inverse map prepared once, for the estimate and the search.
+  std::optional<UnionMapSource> source;
+  if (options.method != PlacementMethod::User) {
+    source.emplace(setup.prepare_union_source(irm));
+    options.union_source = &*source;
+  }
   const PlacementEstimate work = setup.estimate(irm, options);
   std::cerr << "work: ";
   if (options.method != PlacementMethod::User) {
