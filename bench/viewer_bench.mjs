@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: BSD-3-Clause
 // Viewer benchmark in headless Chromium with software WebGL (SwiftShader): page ready time,
-// frame time and filter time with a map, as in BENCHMARKS.md.
+// frame time (still, and while the camera moves) and filter time with a map, as in BENCHMARKS.md.
 // Usage: node bench/viewer_bench.mjs REULEAUX CHROMIUM MAP.h5 [view options...]
 // REULEAUX_BENCH_SCREENSHOT=FILE.png also saves the last page's screenshot.
 
@@ -36,6 +36,10 @@ try {
         r.frameTimes(3);
         const frames = r.frameTimes(20);
         const map = r.maps[0];
+        map.setMoving(true);
+        const moving = r.frameTimes(20);
+        const drawnMoving = map.drawn;
+        map.setMoving(false);
         map.group.visible = false;
         const withoutMap = r.frameTimes(10);
         map.group.visible = true;
@@ -44,7 +48,7 @@ try {
         const filter = (performance.now() - t0) / 5;
         map.state.dMin = 0;
         map.update();
-        return { stats: r.stats, frames, filter, withoutMap };
+        return { stats: r.stats, frames, moving, drawnMoving, filter, withoutMap };
       });
       if (process.env.REULEAUX_BENCH_SCREENSHOT) {
         const png = await page.evaluate(() => window.reuleaux.screenshot());
@@ -53,11 +57,12 @@ try {
     }
     await page.close();
   }
-  const { stats, frames, filter, withoutMap } = result;
+  const { stats, frames, moving, drawnMoving, filter, withoutMap } = result;
   console.log(`spheres ${stats.spheres}, links ${stats.links}, canvas 980x800`);
   console.log(`page ready (navigation start to first full frame): median ${median(readies).toFixed(0)} ms of ${readies.map((x) => x.toFixed(0)).join(', ')}`);
   console.log(`phases of the last load (ms since navigation start): ${JSON.stringify(stats.timings)}`);
   console.log(`frame time: median ${median(frames).toFixed(1)} ms, min ${Math.min(...frames).toFixed(1)} ms, max ${Math.max(...frames).toFixed(1)} ms (20 frames)`);
+  console.log(`frame time while the camera moves (${drawnMoving} spheres drawn): median ${median(moving).toFixed(1)} ms, max ${Math.max(...moving).toFixed(1)} ms (20 frames)`);
   console.log(`frame time without the map: median ${median(withoutMap).toFixed(1)} ms (10 frames)`);
   console.log(`D filter re-pack of all spheres: ${filter.toFixed(1)} ms`);
 } finally {

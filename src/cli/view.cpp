@@ -117,6 +117,7 @@ int run_view(const ViewArgs& a) {
 
   viewer::ViewLoaded loaded;
   viewer::ResourceTable table = viewer::build_view_content(inputs, &loaded);
+  print_warnings(loaded.warnings);
   viewer::add_asset_folder(table, find_assets(a.assets));
   if (!a.export_file.empty()) {
     viewer::save_html(table, a.export_file);

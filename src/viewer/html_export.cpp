@@ -2,10 +2,9 @@
 #include "viewer/html_export.hpp"
 
 #include "reuleaux/core/error.hpp"
+#include "reuleaux/io/atomic_file.hpp"
 
 #include <nlohmann/json.hpp>
-
-#include <fstream>
 
 namespace reuleaux::viewer {
 
@@ -92,16 +91,9 @@ std::string export_html(const ResourceTable& table) {
 }
 
 void save_html(const ResourceTable& table, const std::filesystem::path& file) {
-  const std::string page = export_html(table);
-  std::ofstream out(file, std::ios::binary);
-  if (!out) {
-    throw Error(file.string() + ": cannot open the page for writing");
-  }
-  out.write(page.data(), static_cast<std::streamsize>(page.size()));
-  out.flush();
-  if (!out) {
-    throw Error(file.string() + ": writing the page failed");
-  }
+  // Written under a temporary name and renamed when complete: a failed or interrupted export
+  // leaves no half-written page.
+  io::write_text_file_atomically(file, export_html(table));
 }
 
 }  // namespace reuleaux::viewer

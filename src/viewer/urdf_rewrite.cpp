@@ -9,9 +9,6 @@
 
 namespace reuleaux::viewer {
 
-namespace {
-
-/// Comments may name files and folders on the server; the browser needs none of them.
 void remove_comments(tinyxml2::XMLNode& node) {
   for (tinyxml2::XMLNode* child = node.FirstChild(); child != nullptr;) {
     tinyxml2::XMLNode* next = child->NextSibling();
@@ -23,8 +20,6 @@ void remove_comments(tinyxml2::XMLNode& node) {
     child = next;
   }
 }
-
-}  // namespace
 
 std::string rewrite_urdf_meshes(std::string_view xml, const std::string& source,
                                 const std::map<std::string, std::string, std::less<>>& url_of_uri) {

@@ -10,7 +10,15 @@
 #include <string>
 #include <string_view>
 
+namespace tinyxml2 {
+class XMLNode;
+}
+
 namespace reuleaux::viewer {
+
+/// Removes every comment under `node` (comments may name files and folders on the server; the
+/// browser needs none of them).
+void remove_comments(tinyxml2::XMLNode& node);
 
 /// Rewrites the `filename` of every `<mesh>` in `xml` through `url_of_uri` (mesh URI as written
 /// in the file -> served URL). A `<visual>` or `<collision>` whose mesh URI has no URL (a mesh

@@ -7,6 +7,7 @@
 #include "reuleaux/io/scene_loader.hpp"
 #include "reuleaux/io/task_file.hpp"
 
+#include "viewer/collada_images.hpp"
 #include "viewer/json_fields.hpp"
 #include "viewer/map_encoding.hpp"
 #include "viewer/urdf_rewrite.hpp"
@@ -27,6 +28,7 @@ namespace fs = std::filesystem;
 
 constexpr std::size_t kMaxMeshBytes = std::size_t{256} << 20;
 constexpr std::size_t kMaxTextBytes = std::size_t{256} << 20;
+constexpr std::size_t kMaxImageBytes = std::size_t{64} << 20;
 
 std::string lower_extension(const fs::path& p) {
   std::string ext = p.extension().string();
@@ -36,36 +38,70 @@ std::string lower_extension(const fs::path& p) {
   return ext;
 }
 
-/// Adds a mesh file under `prefix` + index + extension, each distinct file once.
+/// Adds a mesh file under `prefix` + index + extension, each distinct file once. With
+/// `textures`, the images a COLLADA mesh names are served too (under `prefix` + "texture/");
+/// without, they are removed from it (the viewer draws such meshes in one colour).
 class MeshServer {
  public:
-  MeshServer(ResourceTable& table, std::string prefix)
-      : table_(table), prefix_(std::move(prefix)) {}
+  MeshServer(ResourceTable& table, std::string prefix, bool textures)
+      : table_(table), prefix_(std::move(prefix)), textures_(textures) {}
 
   std::string add(const std::string& path, const std::string& what) {
     const auto known = url_of_path_.find(path);
     if (known != url_of_path_.end()) {
       return known->second;
     }
-    const std::string url =
-        prefix_ + std::to_string(url_of_path_.size()) + lower_extension(fs::path(path));
-    Resource r{content_type_for(lower_extension(fs::path(path))),
-               read_file_bytes(path, what, kMaxMeshBytes)};
+    const std::string ext = lower_extension(fs::path(path));
+    const std::string url = prefix_ + std::to_string(url_of_path_.size()) + ext;
+    Resource r{content_type_for(ext), read_file_bytes(path, what, kMaxMeshBytes)};
+    if (ext == ".dae") {
+      std::vector<std::string> ignored;
+      r.body = rewrite_collada_images(
+          r.body, path, what + " '" + fs::path(path).filename().string() + "'",
+          [this](const fs::path& file, std::string& why) { return add_image(file, why); },
+          textures_ ? warnings_ : ignored);
+    }
     table_[url] = std::move(r);
     url_of_path_.emplace(path, url);
     return url;
   }
 
+  /// What could not be served, a line each.
+  [[nodiscard]] const std::vector<std::string>& warnings() const { return warnings_; }
+
  private:
+  std::optional<std::string> add_image(const fs::path& file, std::string& why) {
+    if (!textures_) {
+      why = "scene obstacles are drawn in one colour";
+      return std::nullopt;
+    }
+    const auto known = url_of_image_.find(file.string());
+    if (known != url_of_image_.end()) {
+      return known->second;
+    }
+    if (auto problem = image_file_problem(file, kMaxImageBytes)) {
+      why = std::move(*problem);
+      return std::nullopt;
+    }
+    const std::string ext = lower_extension(file);
+    const std::string url = prefix_ + "texture/" + std::to_string(url_of_image_.size()) + ext;
+    table_[url] = Resource{content_type_for(ext), read_file_bytes(file, "texture", kMaxImageBytes)};
+    url_of_image_.emplace(file.string(), url);
+    return url;
+  }
+
   ResourceTable& table_;
   std::string prefix_;
+  bool textures_;
   std::map<std::string, std::string> url_of_path_;
+  std::map<std::string, std::string> url_of_image_;
+  std::vector<std::string> warnings_;
 };
 
 json robot_json(const ViewRobot& robot, ResourceTable& table) {
   const RobotModel& model = robot.model;
   const KinematicChain chain(model, robot.chain);
-  MeshServer meshes(table, "/robot/mesh/");
+  MeshServer meshes(table, "/robot/mesh/", true);
   std::map<std::string, std::string, std::less<>> url_of_uri;
   for (const Link& link : model.links()) {
     for (const auto* parts : {&link.visual, &link.collision}) {
@@ -93,7 +129,8 @@ json robot_json(const ViewRobot& robot, ResourceTable& table) {
           {"tip_link", chain.tip_link()},
           {"chain_joints", chain.joint_names()},
           {"T_root_chainbase", pose_json(chain.T_root_base())},
-          {"initial_joints", initial}};
+          {"initial_joints", initial},
+          {"warnings", meshes.warnings()}};
 }
 
 json metadata_json(const MapMetadata& m) {
@@ -199,7 +236,7 @@ std::string_view shape_name(ShapeType type) {
 
 json scene_json(const fs::path& file, const RobotModel* model, ResourceTable& table) {
   const Scene scene = io::load_scene(file, model);
-  MeshServer meshes(table, "/scene/mesh/");
+  MeshServer meshes(table, "/scene/mesh/", false);
   json objects = json::array();
   for (const SceneObject& o : scene.objects) {
     const Geometry& g = o.geometry;
@@ -368,6 +405,9 @@ ResourceTable build_view_content(const ViewInputs& inputs, ViewLoaded* loaded) {
     const json& placement = scene["placement"];
     loaded->place = placement.is_object() ? placement["place"].get<std::string>()
                                           : (inputs.place.empty() ? "arm" : inputs.place);
+    if (scene["robot"].is_object()) {
+      loaded->warnings = scene["robot"]["warnings"].get<std::vector<std::string>>();
+    }
   }
   return table;
 }

@@ -7,16 +7,19 @@
 ///     /api/scene            JSON: robot, maps, tasks, scene objects, placement (see below)
 ///     /api/map/N            binary map N (viewer/map_encoding.hpp)
 ///     /robot/robot.urdf     the robot's URDF, mesh filenames replaced by /robot/mesh/K.EXT
-///     /robot/mesh/K.EXT     the robot's mesh files (STL, COLLADA, OBJ, ...)
+///     /robot/mesh/K.EXT     the robot's mesh files (STL, COLLADA, OBJ, ...); a COLLADA file's
+///                           image references replaced by /robot/mesh/texture/K.EXT
+///     /robot/mesh/texture/K.EXT  the images the robot's COLLADA meshes name (PNG, JPEG)
 ///     /scene/mesh/K.EXT     mesh files of the scene's obstacles
 ///
 /// /api/scene: {"version": 1, "robot": null | {"name", "urdf", "root_link", "base_link",
 /// "tip_link", "chain_joints": [name...], "T_root_chainbase": POSE, "initial_joints": {name: q},
-/// "warnings": [...]}, "base_pose": POSE (the robot root in the world when no base is chosen),
-/// "maps": [{"id", "url", "file", "kind": "reachability"|"inverse_reachability"|"capability"|
-/// "union" (of an inverse map and the tasks, world frame, D = place-base index),
-/// "count", "floats_per_item", "resolution_m", "d_min", "d_max", "metadata": {...}}],
-/// "tasks": [{"name", "position", "orientation_xyzw"}], "scene": null | {"source", "objects":
+/// "warnings": [line...] (textures that cannot be served)}, "base_pose": POSE (the robot root in
+/// the world when no base is chosen), "maps": [{"id", "url", "file", "kind":
+/// "reachability"|"inverse_reachability"|"capability"| "union" (of an inverse map and the tasks,
+/// world frame, D = place-base index), "count", "floats_per_item", "resolution_m", "d_min",
+/// "d_max", "metadata": {...}}], "tasks": [{"name", "position", "orientation_xyzw"}], "scene": null
+/// | {"source", "objects":
 /// [{"name", "type": "box"|"cylinder"|"sphere"|"mesh", "size", "frame", "pose": POSE, "mesh",
 /// "scale"}]}, "placement": null | {"file", "method", "place": "arm"|"root", "joint_names",
 /// "bases": [BASE...], "cover": [BASE...], "uncovered_tasks"}} with POSE = {"position",
@@ -69,6 +72,9 @@ struct ViewLoaded {
   std::vector<ReachabilityMap> inverse_maps;  ///< the inverse maps among ViewInputs::maps
   /// The frame the placement's bases are, resolved: "arm" or "root".
   std::string place = "arm";
+  /// What the page will lack, a line each (e.g. a texture image a mesh names that cannot be
+  /// served); also in /api/scene as robot.warnings.
+  std::vector<std::string> warnings;
 };
 
 /// Loads every input and builds the served resources. Throws reuleaux::Error naming the file,

@@ -12,6 +12,7 @@ target_link_libraries(reuleaux_viewer_tests PRIVATE reuleaux_viewer nlohmann_jso
                       tinyxml2::tinyxml2 GTest::gtest GTest::gmock GTest::gtest_main)
 target_compile_definitions(reuleaux_viewer_tests PRIVATE
   REULEAUX_TEST_DATA_DIR="${PROJECT_SOURCE_DIR}/tests/data"
+  REULEAUX_VIEWER_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data"
   REULEAUX_DATA_DIR="${PROJECT_SOURCE_DIR}/data")
 reuleaux_target_warnings(reuleaux_viewer_tests)
 reuleaux_target_sanitizers(reuleaux_viewer_tests)

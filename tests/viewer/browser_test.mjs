@@ -3,14 +3,15 @@
 // and as an exported page from a file:// URL. Checks that the page loads without console
 // errors, reports the scene the files hold (links, spheres, capability cones, tasks, bases) in
 // window.reuleaux.stats and the data-* attributes of <html>, and that the robot and the spheres
-// are visible in the screenshot. Usage: node browser_test.mjs REULEAUX FIXTURE_DIR CHROMIUM VIEWER_DIR
+// are visible in the screenshot. A robot whose COLLADA meshes carry a texture shows its colours,
+// served and exported. Usage: node browser_test.mjs REULEAUX FIXTURE_DIR CHROMIUM VIEWER_DIR
 // (VIEWER_DIR holds node_modules with puppeteer-core).
 
 import fs from 'node:fs';
 import path from 'node:path';
 import { execFileSync } from 'node:child_process';
 import { createRequire } from 'node:module';
-import { pathToFileURL } from 'node:url';
+import { fileURLToPath, pathToFileURL } from 'node:url';
 import { startViewer, fixtureArgs, check, finish } from './server.mjs';
 
 const [binary, dir, chromium, viewerDir] = process.argv.slice(2);
@@ -26,7 +27,9 @@ const chromeFlags = ['--no-sandbox', '--use-angle=swiftshader', '--enable-unsafe
   '--window-size=1280,800'];
 const failures = [];
 
-async function checkPage(browser, url, label) {
+/// Opens `url` and waits until the page is ready; checks that it reports no error and that the
+/// console and the network saw none.
+async function openPage(browser, url, label) {
   const page = await browser.newPage();
   await page.setViewport({ width: 1280, height: 800 });
   const errors = [];
@@ -41,6 +44,40 @@ async function checkPage(browser, url, label) {
   const stats = await page.evaluate(() => window.reuleaux.stats);
   check(failures, !stats.error, `${label}: the page reports an error: ${stats.error}`);
   check(failures, errors.length === 0, `${label}: ${errors.join('; ')}`);
+  return { page, readyMs, stats };
+}
+
+/// Decodes a PNG data URL in the page and counts its pixels whose hue is near each of `hues`
+/// (saturated, not dark) and its light grey ones (brighter than the floor grid).
+async function pixelCensus(page, png, hues) {
+  return page.evaluate(async (dataUrl, wanted) => {
+    const image = new Image();
+    image.src = dataUrl;
+    await image.decode();
+    const canvas = document.createElement('canvas');
+    canvas.width = image.width;
+    canvas.height = image.height;
+    const ctx = canvas.getContext('2d');
+    ctx.drawImage(image, 0, 0);
+    const px = ctx.getImageData(0, 0, image.width, image.height).data;
+    const counts = wanted.map(() => 0);
+    let grey = 0;
+    for (let i = 0; i < px.length; i += 4) {
+      const r = px[i], g = px[i + 1], b = px[i + 2];
+      const max = Math.max(r, g, b), min = Math.min(r, g, b);
+      if (max - min < 0.1 * max) { if (max > 150) ++grey; continue; }
+      if ((max - min) / max < 0.6 || max < 64) continue;
+      const d = max - min;
+      let h = max === r ? ((g - b) / d) % 6 : max === g ? (b - r) / d + 2 : (r - g) / d + 4;
+      h = (h * 60 + 360) % 360;
+      wanted.forEach((c, k) => { if (Math.min(Math.abs(h - c), 360 - Math.abs(h - c)) < 12) ++counts[k]; });
+    }
+    return { width: image.width, height: image.height, counts, grey };
+  }, png, hues);
+}
+
+async function checkPage(browser, url, label) {
+  const { page, readyMs, stats } = await openPage(browser, url, label);
   for (const key of Object.keys(expected)) {
     check(failures, stats[key] === expected[key], `${label}: stats.${key} = ${stats[key]}, expected ${expected[key]}`);
   }
@@ -61,6 +98,24 @@ async function checkPage(browser, url, label) {
     else map.state.clip.min[1] = 0;
     map.update();
   });
+  // While the camera moves, the map draws an even sample of its spheres (here a quarter), and
+  // all of them again once the camera has stopped.
+  const moving = await page.evaluate(async () => {
+    const { maps, view } = window.reuleaux;
+    const map = maps[0];
+    const all = map.drawn;
+    map.movingBudget = Math.floor(map.visible / 4);
+    view.camera.position.z += 0.05;
+    view.controls.update();
+    const during = { moving: view.moving, drawn: map.drawn, pixels: window.reuleaux.layerPixels('maps') };
+    await new Promise((resolve) => setTimeout(resolve, 600));
+    return { all, visible: map.visible, budget: map.movingBudget, during, after: { moving: view.moving, drawn: map.drawn } };
+  });
+  check(failures, moving.all === moving.visible && moving.visible > 100, `${label}: before a move ${moving.all} of ${moving.visible} spheres drawn`);
+  check(failures, moving.during.moving && moving.during.drawn === moving.budget && moving.during.pixels > 500,
+    `${label}: while moving ${JSON.stringify(moving.during)}, budget ${moving.budget}`);
+  check(failures, !moving.after.moving && moving.after.drawn === moving.visible,
+    `${label}: after the move ${JSON.stringify(moving.after)} of ${moving.visible}`);
   const robotPixels = await page.evaluate(() => window.reuleaux.layerPixels('robot'));
   const mapPixels = await page.evaluate(() => window.reuleaux.layerPixels('maps'));
   check(failures, robotPixels > 2000, `${label}: the robot alone covers ${robotPixels} pixels`);
@@ -70,37 +125,29 @@ async function checkPage(browser, url, label) {
   const file = path.join(dir, `${label}.png`);
   fs.writeFileSync(file, Buffer.from(png.slice(png.indexOf(',') + 1), 'base64'));
   // Decode the PNG itself and count the pixels of the map's class colours and of the robot's
-  // light grey (brighter than the grid).
-  const census = await page.evaluate(async (dataUrl) => {
-    const image = new Image();
-    image.src = dataUrl;
-    await image.decode();
-    const canvas = document.createElement('canvas');
-    canvas.width = image.width;
-    canvas.height = image.height;
-    const ctx = canvas.getContext('2d');
-    ctx.drawImage(image, 0, 0);
-    const px = ctx.getImageData(0, 0, image.width, image.height).data;
-    const hues = [0, 60, 120, 192, 240];
-    const classes = [0, 0, 0, 0, 0];
-    let grey = 0;
-    for (let i = 0; i < px.length; i += 4) {
-      const r = px[i], g = px[i + 1], b = px[i + 2];
-      const max = Math.max(r, g, b), min = Math.min(r, g, b);
-      if (max - min < 0.1 * max) { if (max > 150) ++grey; continue; }
-      if ((max - min) / max < 0.6 || max < 64) continue;
-      const d = max - min;
-      let h = max === r ? ((g - b) / d) % 6 : max === g ? (b - r) / d + 2 : (r - g) / d + 4;
-      h = (h * 60 + 360) % 360;
-      hues.forEach((c, k) => { if (Math.min(Math.abs(h - c), 360 - Math.abs(h - c)) < 12) ++classes[k]; });
-    }
-    return { width: image.width, height: image.height, classes, grey };
-  }, png);
-  const classesSeen = census.classes.filter((n) => n > 50).length;
-  check(failures, classesSeen >= 3, `${label}: screenshot shows ${classesSeen} of the 5 class colours (${census.classes})`);
+  // light grey.
+  const census = await pixelCensus(page, png, [0, 60, 120, 192, 240]);
+  const classesSeen = census.counts.filter((n) => n > 50).length;
+  check(failures, classesSeen >= 3, `${label}: screenshot shows ${classesSeen} of the 5 class colours (${census.counts})`);
   check(failures, census.grey > 1000, `${label}: screenshot has ${census.grey} robot-grey pixels`);
   await page.close();
   return { readyMs, robotPixels, mapPixels, census, stats };
+}
+
+// The textured robot (tests/viewer/data/textured): a checker of magenta (hue 300) and orange
+// (hue 30) on both links. Without its texture the meshes are drawn white-grey.
+const textured = fileURLToPath(new URL('./data/textured/textured.urdf', import.meta.url));
+
+async function checkTextured(browser, url, label) {
+  const { page, stats } = await openPage(browser, url, label);
+  check(failures, stats.links === 3, `${label}: stats.links = ${stats.links}, expected 3`);
+  const png = await page.evaluate(() => window.reuleaux.screenshot());
+  fs.writeFileSync(path.join(dir, `${label}.png`), Buffer.from(png.slice(png.indexOf(',') + 1), 'base64'));
+  const [magenta, orange] = (await pixelCensus(page, png, [300, 30])).counts;
+  check(failures, magenta > 2000 && orange > 2000,
+    `${label}: the texture's colours cover ${magenta} magenta and ${orange} orange pixels`);
+  await page.close();
+  return { magenta, orange };
 }
 
 let server = null;
@@ -111,12 +158,21 @@ try {
   const served = await checkPage(browser, server.url, 'served');
   server.stop();
   server = null;
-  console.log(`served page ready in ${served.readyMs} ms; robot ${served.robotPixels} px, map ${served.mapPixels} px, classes ${served.census.classes}, grey ${served.census.grey}`);
+  console.log(`served page ready in ${served.readyMs} ms; robot ${served.robotPixels} px, map ${served.mapPixels} px, classes ${served.census.counts}, grey ${served.census.grey}`);
 
   const page = path.resolve(dir, 'exported.html');
   execFileSync(binary, ['view', '--export', page, ...fixtureArgs(dir, fixtures)], { stdio: 'inherit' });
   const exported = await checkPage(browser, pathToFileURL(page).href, 'exported');
   console.log(`exported page ready in ${exported.readyMs} ms; ${(fs.statSync(page).size / 1e6).toFixed(1)} MB`);
+
+  server = await startViewer(binary, ['--robot', textured, '--no-live']);
+  const servedTexture = await checkTextured(browser, server.url, 'textured-served');
+  server.stop();
+  server = null;
+  const texturedPage = path.resolve(dir, 'textured.html');
+  execFileSync(binary, ['view', '--export', texturedPage, '--robot', textured], { stdio: 'inherit' });
+  const exportedTexture = await checkTextured(browser, pathToFileURL(texturedPage).href, 'textured-exported');
+  console.log(`textured robot: served ${servedTexture.magenta}/${servedTexture.orange}, exported ${exportedTexture.magenta}/${exportedTexture.orange} magenta/orange pixels`);
 
   // A plain `chromium --headless --dump-dom` sees the same attributes.
   const dom = execFileSync(chromium, ['--headless', ...chromeFlags, '--virtual-time-budget=30000',

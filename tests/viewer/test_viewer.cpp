@@ -5,6 +5,7 @@
 #include "reuleaux/core/error.hpp"
 #include "reuleaux/io/urdf_loader.hpp"
 
+#include "viewer/collada_images.hpp"
 #include "viewer/html_export.hpp"
 #include "viewer/http_server.hpp"
 #include "viewer/map_encoding.hpp"
@@ -201,6 +202,158 @@ TEST(ViewContent, ServesPackageMeshesUnderTheirOwnUrls) {
   const auto scene = nlohmann::json::parse(table.at("/api/scene").body);
   EXPECT_EQ(scene["robot"]["name"], "package_mesh");
   EXPECT_TRUE(scene["placement"].is_null());
+}
+
+std::string file_bytes(const fs::path& file) {
+  std::ifstream in(file, std::ios::binary);
+  return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+}
+
+TEST(ColladaImages, ReferencesResolveToLocalFiles) {
+  const fs::path folder = "/robots/arm/meshes";
+  EXPECT_EQ(collada_image_file("../textures/a.png", folder), "/robots/arm/textures/a.png");
+  EXPECT_EQ(collada_image_file("  a.png\n", folder), "/robots/arm/meshes/a.png");
+  EXPECT_EQ(collada_image_file("/abs/b.jpg", folder), "/abs/b.jpg");
+  EXPECT_EQ(collada_image_file("file:///abs/b.jpg", folder), "/abs/b.jpg");
+  EXPECT_EQ(collada_image_file("FILE://localhost/abs/b.jpg", folder), "/abs/b.jpg");
+  EXPECT_EQ(collada_image_file("file:c.png", folder), "/robots/arm/meshes/c.png");
+  EXPECT_EQ(collada_image_file("my%20tex%2Fd.png", folder), "/robots/arm/meshes/my tex/d.png");
+  EXPECT_EQ(collada_image_file("50%.png", folder), "/robots/arm/meshes/50%.png");
+  EXPECT_EQ(collada_image_file("http://example.com/a.png", folder), "");
+  EXPECT_EQ(collada_image_file("data:image/png;base64,AAAA", folder), "");
+  EXPECT_EQ(collada_image_file("", folder), "");
+}
+
+TEST(ColladaImages, OnlyRegularPngAndJpegFilesMayBeServed) {
+  const fs::path dir = fresh_dir("images");
+  const fs::path png = fs::path(REULEAUX_VIEWER_TEST_DATA_DIR) / "textured/textures/checker.png";
+  EXPECT_EQ(image_file_problem(png, 1 << 20), std::nullopt);
+  write(dir / "photo.JPG", std::string("\xff\xd8\xff\xe0 rest", 9));
+  EXPECT_EQ(image_file_problem(dir / "photo.JPG", 1 << 20), std::nullopt);
+  write(dir / "fake.png", "not an image");
+  EXPECT_THAT(image_file_problem(dir / "fake.png", 1 << 20).value_or(""),
+              HasSubstr("no PNG signature"));
+  write(dir / "fake.jpg", "\x89PNG\r\n\x1a\n");
+  EXPECT_THAT(image_file_problem(dir / "fake.jpg", 1 << 20).value_or(""),
+              HasSubstr("no JPEG signature"));
+  write(dir / "secret.txt", "password");
+  EXPECT_THAT(image_file_problem(dir / "secret.txt", 1 << 20).value_or(""),
+              HasSubstr("'.txt' is not .png"));
+  fs::create_symlink(png, dir / "link.png");
+  EXPECT_THAT(image_file_problem(dir / "link.png", 1 << 20).value_or(""),
+              HasSubstr("symbolic link"));
+  fs::create_directories(dir / "folder.png");
+  EXPECT_THAT(image_file_problem(dir / "folder.png", 1 << 20).value_or(""),
+              HasSubstr("not a regular file"));
+  EXPECT_THAT(image_file_problem(dir / "missing.png", 1 << 20).value_or(""),
+              HasSubstr("no such file"));
+  EXPECT_THAT(image_file_problem(png, 16).value_or(""), HasSubstr("more than the 16"));
+}
+
+TEST(ColladaImages, RewritesBothFormsAndDropsWhatCannotBeServed) {
+  const std::string dae = R"(<?xml version="1.0"?>
+<COLLADA version="1.5.0"><!-- made on /home/someone -->
+  <library_images>
+    <image id="a"><init_from>../tex/a.png</init_from></image>
+    <image id="b"><init_from><ref>b%20c.png</ref></init_from></image>
+    <image id="c"><init_from>/etc/passwd</init_from></image>
+    <image id="d"><init_from>http://example.com/d.png</init_from></image>
+    <image id="e"/>
+  </library_images>
+  <library_effects><effect id="x"><profile_COMMON><image id="f"><init_from>a.png</init_from></image></profile_COMMON></effect></library_effects>
+</COLLADA>)";
+  std::vector<fs::path> asked;
+  const ImagePublisher publish = [&](const fs::path& file, std::string& why) {
+    asked.push_back(file);
+    if (file.filename() == "passwd") {
+      why = "not an image";
+      return std::optional<std::string>();
+    }
+    return std::optional<std::string>("/t/" + std::to_string(asked.size()) + ".png");
+  };
+  std::vector<std::string> warnings;
+  const std::string out =
+      rewrite_collada_images(dae, "/r/meshes/m.dae", "link 'x' mesh 'm.dae'", publish, warnings);
+  EXPECT_THAT(asked, ::testing::ElementsAre("/r/tex/a.png", "/r/meshes/b c.png", "/etc/passwd",
+                                            "/r/meshes/a.png"));
+  tinyxml2::XMLDocument doc;
+  ASSERT_EQ(doc.Parse(out.c_str()), tinyxml2::XML_SUCCESS);
+  std::vector<std::string> ids;
+  std::vector<std::string> refs;
+  for (const char* path : {"library_images", "library_effects"}) {
+    tinyxml2::XMLElement* parent = doc.RootElement()->FirstChildElement(path);
+    if (std::string_view(path) == "library_effects") {
+      parent = parent->FirstChildElement("effect")->FirstChildElement("profile_COMMON");
+    }
+    for (auto* image = parent->FirstChildElement("image"); image != nullptr;
+         image = image->NextSiblingElement("image")) {
+      ids.emplace_back(image->Attribute("id"));
+      auto* init = image->FirstChildElement("init_from");
+      auto* ref = init->FirstChildElement("ref");
+      refs.emplace_back((ref != nullptr ? ref : init)->GetText());
+    }
+  }
+  EXPECT_THAT(ids, ::testing::ElementsAre("a", "b", "f"));
+  EXPECT_THAT(refs, ::testing::ElementsAre("/t/1.png", "/t/2.png", "/t/4.png"));
+  EXPECT_THAT(out, ::testing::Not(HasSubstr("someone")));
+  ASSERT_EQ(warnings.size(), 3U);
+  EXPECT_THAT(warnings[0], HasSubstr("link 'x' mesh 'm.dae': image 'c' is drawn without its "
+                                     "texture: '/etc/passwd' (/etc/passwd): not an image"));
+  EXPECT_THAT(warnings[1], HasSubstr("image 'd'"));
+  EXPECT_THAT(warnings[1], HasSubstr("'http://example.com/d.png' is not a local file"));
+  EXPECT_THAT(warnings[2], HasSubstr("image 'e' is drawn without its texture: it names no file"));
+  EXPECT_THAT(
+      [&] {
+        (void)rewrite_collada_images("<COLLADA>", "m.dae", "mesh 'm.dae'", publish, warnings);
+      },
+      ThrowsMessage<Error>(HasSubstr("mesh 'm.dae': not valid XML")));
+}
+
+TEST(ViewContent, ServesTheTexturesOfColladaMeshesUnderItsOwnUrls) {
+  const fs::path data = fs::path(REULEAUX_VIEWER_TEST_DATA_DIR) / "textured";
+  ViewInputs inputs;
+  inputs.robot = load_view_robot(data / "textured.urdf", {}, "base_link", "tool_link");
+  const ResourceTable table = build_view_content(inputs);
+  // Both meshes name the same image (COLLADA 1.4 and 1.5 forms): it is served once.
+  EXPECT_EQ(table.at("/robot/mesh/texture/0.png").body, file_bytes(data / "textures/checker.png"));
+  EXPECT_EQ(table.at("/robot/mesh/texture/0.png").content_type, "image/png");
+  EXPECT_EQ(table.count("/robot/mesh/texture/1.png"), 0U);
+  for (const char* mesh : {"/robot/mesh/0.dae", "/robot/mesh/1.dae"}) {
+    const std::string& dae = table.at(mesh).body;
+    EXPECT_THAT(dae, HasSubstr("/robot/mesh/texture/0.png")) << mesh;
+    EXPECT_THAT(dae, ::testing::Not(HasSubstr("textures"))) << mesh;
+    EXPECT_THAT(dae, ::testing::Not(HasSubstr("checker.png"))) << mesh;
+  }
+  const auto scene = nlohmann::json::parse(table.at("/api/scene").body);
+  EXPECT_TRUE(scene["robot"]["warnings"].empty());
+
+  // A copy whose mesh names a file that is no image, and one that is missing: the meshes are
+  // served without them, the warnings say so, and nothing else is published.
+  const fs::path dir = fresh_dir("textures");
+  fs::create_directories(dir / "meshes");
+  fs::copy_file(data / "textured.urdf", dir / "textured.urdf");
+  std::string dae = file_bytes(data / "meshes/cube.dae");
+  dae.replace(dae.find("../textures/checker.png"), 23, "../textured.urdf");
+  write(dir / "meshes/cube.dae", dae);
+  dae = file_bytes(data / "meshes/cube_1_5.dae");
+  dae.replace(dae.find("..%2Ftextures%2Fchecker.png"), 27, "gone.png");
+  write(dir / "meshes/cube_1_5.dae", dae);
+  inputs.robot = load_view_robot(dir / "textured.urdf", {}, "base_link", "tool_link");
+  ViewLoaded loaded;
+  const ResourceTable bad = build_view_content(inputs, &loaded);
+  for (const auto& [url, resource] : bad) {
+    EXPECT_EQ(url.find("/robot/mesh/texture/"), std::string::npos) << url;
+  }
+  ASSERT_EQ(loaded.warnings.size(), 2U);
+  EXPECT_THAT(loaded.warnings[0], HasSubstr("link 'base_link' mesh 'cube.dae': image "
+                                            "'checker-image' is drawn without its texture: "
+                                            "'../textured.urdf'"));
+  EXPECT_THAT(loaded.warnings[0], HasSubstr("is not .png, .jpg or .jpeg"));
+  EXPECT_THAT(loaded.warnings[1], HasSubstr("'cube_1_5.dae'"));
+  EXPECT_THAT(loaded.warnings[1], HasSubstr("'gone.png'"));
+  EXPECT_THAT(loaded.warnings[1], HasSubstr("no such file"));
+  EXPECT_EQ(nlohmann::json::parse(bad.at("/api/scene").body)["robot"]["warnings"].size(), 2U);
+  EXPECT_THAT(bad.at("/robot/mesh/0.dae").body, ::testing::Not(HasSubstr("textured.urdf")));
 }
 
 TEST(ViewContent, PlacedArmBaseGivesTheRootPoseThroughTheMount) {

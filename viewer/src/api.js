@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: BSD-3-Clause
 // The client of the viewer's server: GET /api/scene (JSON), /api/map/N (binary), the robot's
-// URDF and meshes. An exported page carries the same resources in <script id="reuleaux-data">
+// URDF, meshes and their texture images. An exported page carries the same resources in <script id="reuleaux-data">
 // and reads them from there instead.
 
 function decodeBase64(text) {
@@ -21,6 +21,12 @@ export function createApi() {
     };
     return {
       embedded: true,
+      // A URL the browser can load by itself (texture images): the resource as a data: URL.
+      // (COLLADA 1.5 image references reach the loader with the whitespace around their <ref>.)
+      url: (path) => {
+        const entry = data[path.trim()];
+        return entry ? `data:${entry.type};base64,${entry.base64}` : path;
+      },
       binary: async (path) => get(path),
       text: async (path) => new TextDecoder().decode(get(path)),
       json: async (path) => JSON.parse(new TextDecoder().decode(get(path))),
@@ -33,6 +39,7 @@ export function createApi() {
   };
   return {
     embedded: false,
+    url: (path) => path,
     binary: async (path) => (await fetchOk(path)).arrayBuffer(),
     text: async (path) => (await fetchOk(path)).text(),
     json: async (path) => (await fetchOk(path)).json(),

@@ -146,6 +146,8 @@ async function main() {
     union.state.size = 0.25;  // small, so that the robot and the tasks show through
     union.update();
   }
+  // While the camera moves, each map draws an even sample of its items (map_layer.js).
+  view.onMoving((moving) => { for (const m of maps) m.setMoving(moving); });
   mark('maps');
   // Placement: the selected base carries the robot, the others get ghosts.
   const placement = info.placement;
@@ -273,6 +275,7 @@ async function main() {
   if (robot) {
     const body = section(panel, `Robot: ${info.robot.name}`);
     body.append(el('div', { class: 'note' }, `chain ${info.robot.base_link} → ${info.robot.tip_link}`));
+    for (const line of info.robot.warnings || []) body.append(el('div', { class: 'note warning' }, line));
     jointInputs = [];
     for (const j of movableJoints(robot)) {
       const input = slider(body, j.name, { min: j.lower, max: j.upper, step: (j.upper - j.lower) / 1000 || 0.001,

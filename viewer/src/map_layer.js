@@ -3,14 +3,33 @@
 // by D, with a D-range filter, a clipping box (slices along x, y, z) and a size factor. Filtering
 // packs the visible items at the front of the instance buffers, so the GPU draws only those.
 // Maps of more than LARGE_MAP spheres are drawn as shaded sphere impostors (one point sprite per
-// sphere, lit as a sphere in the fragment shader): the same picture at a fraction of the cost, so
-// the 100,000-sphere maps of real robots stay fluid even with software rendering.
+// sphere, lit as a sphere in the fragment shader): the same picture at a fraction of the cost.
+// While the camera moves, a layer draws at most its moving budget of items (MOVING_BUDGET), an
+// even sample of the visible ones (they are packed in a fixed shuffled order), and the whole map
+// again as soon as the camera stops: the 100,000-sphere maps of real robots stay fluid even with
+// software rendering.
 
 import * as THREE from 'three';
 import { colorOf } from './colors.js';
 
 const AXES = ['x', 'y', 'z'];
 export const LARGE_MAP = 20000;
+/// Items drawn while the camera moves (sphere sprites, instanced spheres or cones).
+export const MOVING_BUDGET = { sprites: 25000, instances: 4000 };
+
+/// A fixed pseudo-random order of 0..n-1 (so that any prefix of the packed items is an even
+/// sample of them).
+function shuffledOrder(n) {
+  const order = new Uint32Array(n);
+  for (let i = 0; i < n; ++i) order[i] = i;
+  let state = 0x9e3779b9;
+  for (let i = n - 1; i > 0; --i) {
+    state = (Math.imul(state, 1664525) + 1013904223) >>> 0;
+    const j = state % (i + 1);
+    const t = order[i]; order[i] = order[j]; order[j] = t;
+  }
+  return order;
+}
 
 const IMPOSTOR_VERTEX = `
 uniform float radius;
@@ -59,6 +78,7 @@ function impostorSpheres(capacity) {
       colors[3 * i] = color.r; colors[3 * i + 1] = color.g; colors[3 * i + 2] = color.b;
       material.uniforms.radius.value = r;
     },
+    draw(n) { geometry.setDrawRange(0, n); },
     finish(n) {
       geometry.setDrawRange(0, n);
       geometry.attributes.position.needsUpdate = true;
@@ -124,13 +144,31 @@ export function createMapLayer(info, parsed) {
   const color = new THREE.Color();
   let visible = 0;
   let round = 0;
+  let drawn = 0;
+  let budget = Infinity;
+  const order = shuffledOrder(count);
+
+  /// Draws at most `budget` of the packed items (round spheres of a capability map first in
+  /// proportion).
+  const applyBudget = () => {
+    const n = Math.min(visible, budget);
+    drawn = n;
+    if (impostors) {
+      impostors.draw(n);
+      return;
+    }
+    const share = visible > 0 ? n / visible : 0;
+    const rounds = Math.round(round * share);
+    if (mesh) mesh.count = Math.min(visible - round, n - rounds);
+    if (roundMesh) roundMesh.count = rounds;
+  };
 
   const update = () => {
     const r = info.resolution_m * 0.5 * state.size;
     visible = 0;
     round = 0;
-    for (let i = 0; i < count; ++i) {
-      const o = i * stride;
+    for (let k = 0; k < count; ++k) {
+      const o = order[k] * stride;
       const d = data[o + 3];
       if (d < state.dMin || d > state.dMax) continue;
       let inside = true;
@@ -173,16 +211,24 @@ export function createMapLayer(info, parsed) {
     }
     if (impostors) {
       impostors.finish(visible);
+      applyBudget();
       return;
     }
-    for (const [m, n] of [[mesh, visible - round], [roundMesh, round]]) {
+    for (const m of [mesh, roundMesh]) {
       if (!m) continue;
-      m.count = n;
       m.instanceMatrix.needsUpdate = true;
       if (m.instanceColor) m.instanceColor.needsUpdate = true;
     }
+    applyBudget();
   };
   update();
+
+  let movingBudget = impostors ? MOVING_BUDGET.sprites : MOVING_BUDGET.instances;
+  /// While `moving`, draw at most the moving budget of items; else all.
+  const setMoving = (moving) => {
+    budget = moving ? movingBudget : Infinity;
+    applyBudget();
+  };
 
   return {
     info,
@@ -193,7 +239,11 @@ export function createMapLayer(info, parsed) {
     bounds,
     state,
     get visible() { return visible; },
+    get drawn() { return drawn; },
+    get movingBudget() { return movingBudget; },
+    set movingBudget(n) { movingBudget = n; },
     update,
+    setMoving,
     axes: AXES,
   };
 }

@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: BSD-3-Clause
-// The robot from its URDF (urdf-loader) with its visual meshes (STL, COLLADA, OBJ) fetched from
-// the server under the URLs it chose; joint positions; ghost copies at other bases.
+// The robot from its URDF (urdf-loader) with its visual meshes (STL, COLLADA with its textures,
+// OBJ) fetched from the server under the URLs it chose; joint positions; ghost copies at other
+// bases.
 
 import * as THREE from 'three';
 import URDFLoader from 'urdf-loader';
@@ -9,7 +10,7 @@ import { ColladaLoader } from 'three/examples/jsm/loaders/ColladaLoader.js';
 import { OBJLoader } from 'three/examples/jsm/loaders/OBJLoader.js';
 import { applyPose, poseMatrix } from './scene.js';
 
-function parseMesh(path, buffer, material) {
+function parseMesh(path, buffer, material, manager) {
   const ext = path.slice(path.lastIndexOf('.')).toLowerCase();
   if (ext === '.stl') {
     const geometry = new STLLoader().parse(buffer);
@@ -18,7 +19,9 @@ function parseMesh(path, buffer, material) {
   }
   const text = new TextDecoder().decode(buffer);
   if (ext === '.dae') {
-    const collada = new ColladaLoader().parse(text, '');
+    // The server wrote its own URLs for the images into the document; they load through
+    // `manager`, which also tells when they are in.
+    const collada = new ColladaLoader(manager).parse(text, '');
     return collada.scene;
   }
   if (ext === '.obj') {
@@ -29,18 +32,40 @@ function parseMesh(path, buffer, material) {
   throw new Error(`no loader for mesh ${path}`);
 }
 
-/// Loads the robot; resolves when every mesh is in.
+/// Texture images load through this manager: from the server, or from the page's own data
+/// when it was exported. `idle()` resolves once every image started so far has loaded (or
+/// failed, with a console warning).
+function textureManager(api) {
+  const manager = new THREE.LoadingManager();
+  manager.setURLModifier((url) => api.url(url));
+  let loading = false;
+  let waiting = [];
+  manager.onStart = () => { loading = true; };
+  manager.onLoad = () => {
+    loading = false;
+    for (const resolve of waiting) resolve();
+    waiting = [];
+  };
+  manager.onError = (url) => console.warn(`texture ${url.slice(0, 80)} did not load`);
+  manager.idle = () => (loading ? new Promise((resolve) => waiting.push(resolve)) : Promise.resolve());
+  return manager;
+}
+
+/// Loads the robot; resolves when every mesh and texture is in.
 export async function loadRobot(api, info) {
   const urdf = await api.text(info.urdf);
   const pending = [];
+  const textures = textureManager(api);
   const loader = new URDFLoader();
   loader.parseCollision = false;
   loader.loadMeshCb = (path, manager, material, done) => {
-    pending.push(api.binary(path).then((buffer) => done(parseMesh(path, buffer, material)))
+    pending.push(api.binary(path).then((buffer) => done(parseMesh(path, buffer, material, textures)))
       .catch((err) => { console.error(`mesh ${path}: ${err.message}`); done(null, err); }));
   };
   const robot = loader.parse(urdf);
   await Promise.all(pending);
+  await textures.idle();
+  for (const line of info.warnings || []) console.warn(line);
   robot.name = info.name;
   for (const [name, q] of Object.entries(info.initial_joints || {})) {
     robot.setJointValue(name, q);

@@ -1,11 +1,14 @@
 // SPDX-License-Identifier: BSD-3-Clause
 // The 3D view: renderer, z-up camera with orbit controls (as RViz), lights, floor grid and world
-// axes. Renders on demand: call requestRender() after a change.
+// axes. Renders on demand: call requestRender() after a change. Tells its listeners when the
+// camera starts moving and, MOVING_SETTLE_MS after its last move, when it has stopped.
 
 import * as THREE from 'three';
 import { OrbitControls } from 'three/examples/jsm/controls/OrbitControls.js';
 
 export const BACKGROUND = new THREE.Color(0x303030);
+/// The camera counts as moving until this long after its last change (a drag, a wheel step).
+export const MOVING_SETTLE_MS = 250;
 
 /// `antialias`: multisampling, which multiplies the fill cost of software rendering.
 export function createView(container, { antialias = true } = {}) {
@@ -51,7 +54,26 @@ export function createView(container, { antialias = true } = {}) {
       requestAnimationFrame(renderNow);
     }
   };
-  controls.addEventListener('change', requestRender);
+  const movingListeners = [];
+  let moving = false;
+  let settle = null;
+  const setMoving = (value) => {
+    if (value === moving) return;
+    moving = value;
+    for (const f of movingListeners) f(moving);
+    requestRender();
+  };
+  let framing = false;
+  controls.addEventListener('change', () => {
+    if (framing) {
+      requestRender();
+      return;
+    }
+    setMoving(true);
+    clearTimeout(settle);
+    settle = setTimeout(() => setMoving(false), MOVING_SETTLE_MS);
+    requestRender();
+  });
 
   const resize = () => {
     const w = container.clientWidth || 800;
@@ -78,12 +100,15 @@ export function createView(container, { antialias = true } = {}) {
     camera.near = Math.max(distance / 1000, 0.001);
     camera.far = distance * 20;
     camera.updateProjectionMatrix();
+    framing = true;
     controls.update();
+    framing = false;
     requestRender();
   };
 
   return { renderer, scene, camera, controls, grid, axes, requestRender, renderNow, frame,
-    onRender: (f) => listeners.push(f) };
+    onRender: (f) => listeners.push(f), onMoving: (f) => movingListeners.push(f),
+    get moving() { return moving; } };
 }
 
 /// A THREE.Matrix4 from a scene JSON pose {position, orientation_xyzw}.
