@@ -23,6 +23,27 @@ constexpr double kPi = std::numbers::pi;
 // Below this |sin t5| the wrist is singular (axes 4 and 6 coincide).
 constexpr double kWristSingular = 1e-12;
 
+/// A unit complex number: the cosine and sine of an angle.
+struct Unit {
+  double c = 1.0;
+  double s = 0.0;
+};
+
+/// e^{i atan2(y, x)} from y and x; from the angle itself when (x, y) is too short to normalise.
+Unit unit_of(double y, double x, double angle) noexcept {
+  const double r = std::sqrt(x * x + y * y);
+  if (r < 1e-150) {
+    return {std::cos(angle), std::sin(angle)};
+  }
+  return {x / r, y / r};
+}
+
+Unit times(const Unit& a, const Unit& b) noexcept {
+  return {a.c * b.c - a.s * b.s, a.s * b.c + a.c * b.s};
+}
+
+Unit conj_if(const Unit& a, bool conjugate) noexcept { return {a.c, conjugate ? -a.s : a.s}; }
+
 class OpwSolver final : public detail::AnalyticIkSolver {
  public:
   OpwSolver(const KinematicChain& chain, const OpwModel& model)
@@ -84,9 +105,15 @@ void opw_inverse(const OpwParameters& p, const Pose& T_model_flange, AnalyticSol
   const double k2 = p.a2 * p.a2 + p.c3 * p.c3;
   const double k = std::sqrt(k2);
   const double psi3 = std::atan2(p.a2, p.c3);
+  // The rotations below are composed from the cosines and sines of the atan2 arguments (unit
+  // complex numbers) rather than by cos/sin of the angles: e^{i t} of t = a - b is
+  // e^{i a} conj(e^{i b}).
+  const Unit e_psi3 = unit_of(p.a2, p.c3, psi3);
 
   for (const double X : {h, -h}) {
     const double t1 = psi - std::atan2(p.b, X);
+    const double c1 = std::cos(t1);
+    const double s1 = std::sin(t1);
     // Joints 2, 3: the planar two-link problem from axis 2 to the wrist centre, angles measured
     // from the turned z axis towards x: (px, pz) = c2 (sin t2, cos t2) + k (sin u, cos u), with
     // u = t2 + t3 + psi3.
@@ -100,31 +127,56 @@ void opw_inverse(const OpwParameters& p, const Pose& T_model_flange, AnalyticSol
     const double d = std::clamp(d_raw, -1.0, 1.0);
     const bool elbow_clamped = d != d_raw;
     const double s_abs = std::sqrt(std::max(0.0, 1.0 - d * d));
-    const double c1 = std::cos(t1);
-    const double s1 = std::sin(t1);
+    // The two elbow branches differ in the sign of sin(beta); atan2 is odd in its first
+    // argument, so the second branch's angles are the first's negated.
+    const double alpha = std::atan2(px, pz);
+    const double beta = std::atan2(s_abs, d);
+    const double gamma = std::atan2(k * s_abs, p.c2 + k * d);
+    const Unit e_alpha = unit_of(px, pz, alpha);
+    const Unit e_beta{d, s_abs};
+    const Unit e_gamma = unit_of(k * s_abs, p.c2 + k * d, gamma);
     for (int branch3 = 0; branch3 < 2; ++branch3) {
-      const double sb = branch3 == 0 ? s_abs : -s_abs;
-      const double beta = std::atan2(sb, d);
-      const double t2 = std::atan2(px, pz) - std::atan2(k * sb, p.c2 + k * d);
-      const double t3 = beta - psi3;
-      // Wrist: R_c^T R = Rz(t4) Ry(t5) Rz(t6) with R_c = Rz(t1) Ry(t2 + t3).
-      const double c23 = std::cos(t2 + t3);
-      const double s23 = std::sin(t2 + t3);
-      Eigen::Matrix3d Rc;
-      Rc << c1 * c23, -s1, c1 * s23, s1 * c23, c1, s1 * s23, -s23, 0.0, c23;
-      const Eigen::Matrix3d m = Rc.transpose() * R;
-      const double s5_abs = std::hypot(m(0, 2), m(1, 2));
+      const double sign = branch3 == 0 ? 1.0 : -1.0;
+      const double t2 = alpha - sign * gamma;
+      const double t3 = sign * beta - psi3;
+      // e^{i (t2 + t3)} = e^{i alpha} e^{-i sign gamma} e^{i sign beta} e^{-i psi3}.
+      const Unit e23 =
+          times(times(times(e_alpha, conj_if(e_gamma, sign > 0.0)), conj_if(e_beta, sign < 0.0)),
+                conj_if(e_psi3, true));
+      const double c23 = e23.c;
+      const double s23 = e23.s;
+      // Wrist: m = R_c^T R = Rz(t4) Ry(t5) Rz(t6) with R_c = Rz(t1) Ry(t2 + t3), whose columns
+      // are (c1 c23, s1 c23, -s23), (-s1, c1, 0), (c1 s23, s1 s23, c23).
+      const Vector3 rc0(c1 * c23, s1 * c23, -s23);
+      const Vector3 rc1(-s1, c1, 0.0);
+      const Vector3 rc2(c1 * s23, s1 * s23, c23);
+      const double m02 = rc0.dot(R.col(2));
+      const double m12 = rc1.dot(R.col(2));
+      const double m22 = rc2.dot(R.col(2));
+      const double s5_abs = std::sqrt(m02 * m02 + m12 * m12);
       const bool wrist_singular = s5_abs < kWristSingular;
       // At the singularity only t4 + t6 (or t4 - t6) matters: keep q4 = 0.
-      const double t4 = wrist_singular ? -p.offsets[3] : std::atan2(m(1, 2), m(0, 2));
-      const double t5 = std::atan2(s5_abs, m(2, 2));
-      const double c4 = wrist_singular ? std::cos(t4) : m(0, 2) / s5_abs;
-      const double s4 = wrist_singular ? std::sin(t4) : m(1, 2) / s5_abs;
-      const double r5 = std::hypot(s5_abs, m(2, 2));
-      // t6 from the residual Ry(-t5) Rz(-t4) m = Rz(t6), consistent with t4 and t5.
-      const Eigen::Matrix3d N =
-          detail::rot_y(m(2, 2) / r5, -s5_abs / r5) * detail::rot_z(c4, -s4) * m;
-      const double t6 = std::atan2(N(1, 0) - N(0, 1), N(0, 0) + N(1, 1));
+      const double t4 = wrist_singular ? -p.offsets[3] : std::atan2(m12, m02);
+      const double t5 = std::atan2(s5_abs, m22);
+      double t6 = 0.0;
+      if (s5_abs >= kNearSingular) {
+        // Row 3 of Rz(t4) Ry(t5) Rz(t6) is (-s5 c6, s5 s6, c5).
+        t6 = std::atan2(rc2.dot(R.col(1)), -rc2.dot(R.col(0)));
+      } else {
+        // Near the singularity t6 from the residual Ry(-t5) Rz(-t4) m = Rz(t6), consistent
+        // with t4 and t5.
+        Eigen::Matrix3d Rc;
+        Rc.col(0) = rc0;
+        Rc.col(1) = rc1;
+        Rc.col(2) = rc2;
+        const Eigen::Matrix3d m = Rc.transpose() * R;
+        const double c4 = wrist_singular ? std::cos(t4) : m02 / s5_abs;
+        const double s4 = wrist_singular ? std::sin(t4) : m12 / s5_abs;
+        const double r5 = std::hypot(s5_abs, m22);
+        const Eigen::Matrix3d N =
+            detail::rot_y(m22 / r5, -s5_abs / r5) * detail::rot_z(c4, -s4) * m;
+        t6 = std::atan2(N(1, 0) - N(0, 1), N(0, 0) + N(1, 1));
+      }
       const bool degenerate =
           shoulder_degenerate || elbow_clamped || s_abs < kNearSingular || s5_abs < kNearSingular;
       store_solution(p, {t1, t2, t3, t4, t5, t6}, degenerate, out);
