@@ -115,7 +115,8 @@ std::shared_ptr<const pipeline::Arm> build_arm(const PyChain& c, const py::objec
   if (same_collision && c.arm->collision_model() != nullptr) {
     return c.arm;
   }
-  options.collision_model = true;
+  options.collision_model = true;  // the robot-body voxel filter needs it...
+  options.convex_pieces = false;   // ...but not the checkers' convex pieces
   py::gil_scoped_release release;
   return std::make_shared<const pipeline::Arm>(c.arm->robot_ptr(), options);
 }

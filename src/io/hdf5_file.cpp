@@ -158,7 +158,7 @@ void File::write(const std::string& dataset, Element element, std::size_t rows, 
     }
     ok = ok && H5Pset_chunk(dcpl.get(), rank, chunk.data()) >= 0;
     if (storage == Storage::Compressed) {
-      ok = ok && H5Pset_shuffle(dcpl.get()) >= 0 && H5Pset_deflate(dcpl.get(), 4) >= 0;
+      ok = ok && H5Pset_shuffle(dcpl.get()) >= 0 && H5Pset_deflate(dcpl.get(), 1) >= 0;
     }
   }
   const Handle space(H5Screate_simple(rank, dims.data(), max_dims.data()), H5Sclose);

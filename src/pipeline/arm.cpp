@@ -18,7 +18,10 @@ Arm::Arm(std::shared_ptr<const Robot> robot, const ArmOptions& options)
     return;
   }
   const RobotModel& model = robot_->model;
-  collision_model_ = std::make_unique<CollisionModel>(model, io::load_collision_meshes(model));
+  CollisionModelOptions model_options;
+  model_options.convex_hulls = options.convex_pieces || options.self_collision;
+  collision_model_ =
+      std::make_unique<CollisionModel>(model, io::load_collision_meshes(model), model_options);
   if (!robot_->acm_file.empty()) {
     acm_ = io::load_acm(robot_->acm_file, model);
     collision_description_ = "self (matrix " + robot_->acm_file.string() + ")";

@@ -32,6 +32,10 @@ struct ArmOptions {
   /// Build the collision model even without the self-collision check (for scene checks and the
   /// robot-body voxel filter). Implied by self_collision.
   bool collision_model = false;
+  /// Cover the collision model's meshes by convex pieces too (the checkers' fast path, see
+  /// CollisionModelOptions::convex_hulls). Needed for fast self- and scene checks, not by the
+  /// robot-body voxel filter, which tests the meshes themselves.
+  bool convex_pieces = true;
   /// Without an SRDF or a matrix file: skip the pairs the robot's self-collision analysis finds
   /// adjacent, in collision by default, always or never in collision (automatic_acm, kept in
   /// acm_cache_dir when it is not empty), instead of checking every pair but adjacent links.
