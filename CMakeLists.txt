@@ -43,6 +43,7 @@ find_package(yaml-cpp REQUIRED)
 find_package(Qhull REQUIRED)
 enable_language(C)  # FindHDF5 probes the C compiler
 find_package(HDF5 REQUIRED COMPONENTS C)
+find_package(ZLIB REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
 
 if(REULEAUX_ENABLE_CLANG_TIDY)
@@ -95,6 +96,9 @@ target_link_libraries(reuleaux_io PUBLIC reuleaux_robot
 target_include_directories(reuleaux_io SYSTEM PRIVATE ${HDF5_C_INCLUDE_DIRS})
 target_compile_definitions(reuleaux_io PRIVATE ${HDF5_C_DEFINITIONS})
 target_link_libraries(reuleaux_io PRIVATE ${HDF5_C_LIBRARIES})
+# zlib: compressed datasets are deflated chunk by chunk on every core, then written as they are.
+target_include_directories(reuleaux_io SYSTEM PRIVATE ${ZLIB_INCLUDE_DIRS})
+target_link_libraries(reuleaux_io PRIVATE ${ZLIB_LIBRARIES})
 
 reuleaux_add_layer(analysis)
 target_link_libraries(reuleaux_analysis PUBLIC reuleaux_robot PRIVATE Threads::Threads)

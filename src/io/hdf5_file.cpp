@@ -2,10 +2,12 @@
 #include "hdf5_file.hpp"
 
 #include "reuleaux/core/error.hpp"
+#include "reuleaux/core/parallel.hpp"
 
 #include "atomic_file_detail.hpp"
 #include <fcntl.h>
 #include <unistd.h>
+#include <zlib.h>
 
 #include <algorithm>
 #include <array>
@@ -143,6 +145,7 @@ void File::write(const std::string& dataset, Element element, std::size_t rows, 
   const int rank = cols == 1 ? 1 : 2;
   const std::array<hsize_t, 2> dims{rows, cols};
   std::array<hsize_t, 2> max_dims = dims;
+  std::size_t chunk_rows = 1;
   const Handle dcpl(H5Pcreate(H5P_DATASET_CREATE), H5Pclose);
   bool ok = dcpl.valid();
   if (storage != Storage::Contiguous) {
@@ -156,9 +159,11 @@ void File::write(const std::string& dataset, Element element, std::size_t rows, 
       const std::size_t row_bytes = std::max<std::size_t>(1, cols * element_size(element));
       chunk[0] = std::clamp<hsize_t>(rows, 1, std::max<std::size_t>(1, (1U << 20U) / row_bytes));
     }
+    chunk_rows = chunk[0];
     ok = ok && H5Pset_chunk(dcpl.get(), rank, chunk.data()) >= 0;
     if (storage == Storage::Compressed) {
-      ok = ok && H5Pset_shuffle(dcpl.get()) >= 0 && H5Pset_deflate(dcpl.get(), 1) >= 0;
+      ok = ok && H5Pset_shuffle(dcpl.get()) >= 0 &&
+           H5Pset_deflate(dcpl.get(), static_cast<unsigned>(kDeflateLevel)) >= 0;
     }
   }
   const Handle space(H5Screate_simple(rank, dims.data(), max_dims.data()), H5Sclose);
@@ -170,9 +175,57 @@ void File::write(const std::string& dataset, Element element, std::size_t rows, 
   if (!ds.valid()) {
     throw Error(name_ + ": cannot create dataset " + dataset);
   }
-  if (rows * cols > 0 &&
-      H5Dwrite(ds.get(), native(element), H5S_ALL, H5S_ALL, H5P_DEFAULT, data) < 0) {
+  if (rows * cols == 0) {
+    return;
+  }
+  if (storage == Storage::Compressed) {
+    write_filtered_chunks(ds.get(), dataset, element, rows, cols, chunk_rows, data);
+    return;
+  }
+  if (H5Dwrite(ds.get(), native(element), H5S_ALL, H5S_ALL, H5P_DEFAULT, data) < 0) {
     throw Error(name_ + ": cannot write dataset " + dataset + " (disk full?)");
+  }
+}
+
+void File::write_filtered_chunks(hid_t ds, const std::string& dataset, Element element,
+                                 std::size_t rows, std::size_t cols, std::size_t chunk_rows,
+                                 const void* data) const {
+  // What HDF5's shuffle and deflate filters make of each chunk, computed here on several
+  // threads: a chunk is always whole (rows past the dataset's end are zero); shuffling puts
+  // byte b of every element together (byte b of element i at b * elements + i); deflate is
+  // zlib's compress2 at the level the dataset declares.
+  const std::size_t element_bytes = element_size(element);
+  const std::size_t chunk_bytes = chunk_rows * cols * element_bytes;
+  const std::size_t chunk_elements = chunk_rows * cols;
+  const std::size_t chunks = (rows + chunk_rows - 1) / chunk_rows;
+  const auto* bytes = static_cast<const unsigned char*>(data);
+  std::vector<std::vector<unsigned char>> packed(chunks);
+  ParallelOptions options;
+  options.threads = threads_;
+  parallel_for(chunks, options, [&](std::size_t /*worker*/, std::size_t k) {
+    const std::size_t first = k * chunk_rows;
+    const std::size_t present = std::min(chunk_rows, rows - first) * cols;
+    const unsigned char* in = bytes + first * cols * element_bytes;
+    std::vector<unsigned char> shuffled(chunk_bytes, 0);
+    for (std::size_t i = 0; i < present; ++i) {
+      for (std::size_t b = 0; b < element_bytes; ++b) {
+        shuffled[b * chunk_elements + i] = in[i * element_bytes + b];
+      }
+    }
+    uLongf size = compressBound(static_cast<uLong>(chunk_bytes));
+    std::vector<unsigned char>& out = packed[k];
+    out.resize(size);
+    if (compress2(out.data(), &size, shuffled.data(), static_cast<uLong>(chunk_bytes),
+                  kDeflateLevel) != Z_OK) {
+      throw Error(name_ + ": cannot compress dataset " + dataset + " (out of memory?)");
+    }
+    out.resize(size);
+  });
+  for (std::size_t k = 0; k < chunks; ++k) {
+    const std::array<hsize_t, 2> offset{k * chunk_rows, 0};
+    if (H5Dwrite_chunk(ds, H5P_DEFAULT, 0, offset.data(), packed[k].size(), packed[k].data()) < 0) {
+      throw Error(name_ + ": cannot write dataset " + dataset + " (disk full?)");
+    }
   }
 }
 

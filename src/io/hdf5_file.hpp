@@ -59,6 +59,10 @@ class ErrorSilencer {
 /// 1032:1), so that any real file passes while a few bytes cannot declare millions of rows.
 inline constexpr double kMaxCompressionRatio = 1100.0;
 
+/// The deflate level of compressed datasets: fast, and nearly as small as higher levels on
+/// the maps' shuffled numbers.
+inline constexpr int kDeflateLevel = 1;
+
 /// Element types of the datasets we read and write.
 enum class Element { Float32, Float64, UInt16, UInt32, UInt64 };
 
@@ -66,7 +70,10 @@ enum class Element { Float32, Float64, UInt16, UInt32, UInt64 };
 enum class Storage {
   Contiguous,   ///< as the original tool's sphere dataset
   ChunkedHalf,  ///< chunked (ceil(rows/2) rows), max rows unlimited: the original pose dataset
-  Compressed,   ///< chunked, shuffle + deflate: our own data
+  /// Chunked, shuffle + deflate (level 1): our own data. The chunks are filtered by this
+  /// project, on File::set_threads threads, and written as they are: the file holds what HDF5's
+  /// own filters write, and any reader decodes it with them.
+  Compressed,
 };
 
 enum class Mode { Create, Read };
@@ -87,6 +94,9 @@ class File {
   ~File() = default;
 
   [[nodiscard]] const std::string& name() const noexcept { return name_; }
+  /// Threads that compress the chunks of Storage::Compressed datasets (0: all cores; 1 by
+  /// default).
+  void set_threads(std::size_t threads) noexcept { threads_ = threads; }
   [[nodiscard]] bool exists(const std::string& object) const;
 
   void create_group(const std::string& group);
@@ -128,6 +138,11 @@ class File {
   Handle file_;
   std::string name_;
   std::filesystem::path created_;  // where close() writes a created file; empty when read
+  std::size_t threads_ = 1;
+
+  void write_filtered_chunks(hid_t ds, const std::string& dataset, Element element,
+                             std::size_t rows, std::size_t cols, std::size_t chunk_rows,
+                             const void* data) const;
 };
 
 }  // namespace reuleaux::io::detail

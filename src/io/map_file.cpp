@@ -72,9 +72,10 @@ std::vector<std::string> split_lines(const std::string& text) {
 
 /// Writes an HDF5 file atomically (write_atomically): `write` fills the file.
 template <typename Write>
-void write_hdf5_atomically(const std::filesystem::path& path, Write&& write) {
+void write_hdf5_atomically(const std::filesystem::path& path, std::size_t threads, Write&& write) {
   write_atomically(path, [&](const std::filesystem::path& tmp) {
     File f(tmp, detail::Mode::Create, path.string());
+    f.set_threads(threads);
     write(f);
     f.close();
   });
@@ -574,9 +575,9 @@ ReachabilityMap read_original(const File& f, const std::filesystem::path& path, 
 
 }  // namespace
 
-void save_map(const ReachabilityMap& map, const std::filesystem::path& path) {
+void save_map(const ReachabilityMap& map, const std::filesystem::path& path, std::size_t threads) {
   check_consistent(map, path.string(), "cannot save the map");
-  write_hdf5_atomically(path, [&](File& f) { write_map(f, map); });
+  write_hdf5_atomically(path, threads, [&](File& f) { write_map(f, map); });
 }
 
 ReachabilityMap load_map(const std::filesystem::path& path) {
@@ -604,8 +605,9 @@ ReachabilityMap load_map(const std::filesystem::path& path) {
   return map;
 }
 
-void save_capability_map(const CapabilityMap& map, const std::filesystem::path& path) {
-  write_hdf5_atomically(path, [&](File& f) {
+void save_capability_map(const CapabilityMap& map, const std::filesystem::path& path,
+                         std::size_t threads) {
+  write_hdf5_atomically(path, threads, [&](File& f) {
     const std::size_t k = map.shapes.size();
     std::vector<double> rows(k * 10);
     std::vector<double> axis(k * 3);
@@ -776,9 +778,10 @@ void check_map4d(const ReachabilityMap4d& map, const std::string& file, const st
 
 }  // namespace
 
-void save_map4d(const ReachabilityMap4d& map, const std::filesystem::path& path) {
+void save_map4d(const ReachabilityMap4d& map, const std::filesystem::path& path,
+                std::size_t threads) {
   check_map4d(map, path.string(), "cannot save the 4-D map");
-  write_hdf5_atomically(path, [&](File& f) {
+  write_hdf5_atomically(path, threads, [&](File& f) {
     f.create_group(kOurs);
     write_metadata(f, map.metadata, "reachability_4d", map.grid.position_step_m);
     const Map4dGrid& g = map.grid;

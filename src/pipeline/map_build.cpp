@@ -277,7 +277,7 @@ MapBuildResult build_reachability_map(const Arm& arm, const MapBuildRequest& req
         evaluation_records(*result.evaluation, request.evaluation_seed, exact_answer(arm));
   }
   if (!request.output.empty()) {
-    io::save_map(*result.map, request.output);
+    io::save_map(*result.map, request.output, request.threads);
   }
   if (!result.checkpoint.empty()) {
     std::filesystem::remove(result.checkpoint, ec);

@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 
 #include <array>
+#include <cmath>
 #include <cstdint>
 #include <filesystem>
 #include <fstream>
@@ -142,6 +143,102 @@ TEST(Hdf5File, DatasetsAndAttributesRoundTrip) {
   std::array<double, 3> numbers_in{};
   f.read_attribute("/g/table", "numbers", Element::Float64, numbers_in.data(), numbers_in.size());
   EXPECT_EQ(numbers_in, numbers);
+}
+
+/// The raw (filtered) bytes of every chunk of a dataset, and its filter list.
+struct StoredChunks {
+  std::vector<std::vector<unsigned char>> chunks;
+  std::vector<H5Z_filter_t> filters;
+};
+
+StoredChunks stored_chunks(const fs::path& path, const std::string& dataset) {
+  StoredChunks out;
+  const Handle file(H5Fopen(path.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT), H5Fclose);
+  const Handle ds(H5Dopen2(file.get(), dataset.c_str(), H5P_DEFAULT), H5Dclose);
+  const Handle dcpl(H5Dget_create_plist(ds.get()), H5Pclose);
+  for (int i = 0; i < H5Pget_nfilters(dcpl.get()); ++i) {
+    unsigned flags = 0;
+    std::size_t n = 0;
+    out.filters.push_back(H5Pget_filter2(dcpl.get(), static_cast<unsigned>(i), &flags, &n, nullptr,
+                                         0, nullptr, nullptr));
+  }
+  const Handle space(H5Dget_space(ds.get()), H5Sclose);
+  hsize_t count = 0;
+  H5Dget_num_chunks(ds.get(), space.get(), &count);
+  for (hsize_t k = 0; k < count; ++k) {
+    std::array<hsize_t, 2> offset{};
+    unsigned mask = 0;
+    haddr_t address = 0;
+    hsize_t size = 0;
+    H5Dget_chunk_info(ds.get(), space.get(), k, offset.data(), &mask, &address, &size);
+    std::vector<unsigned char> bytes(size);
+    std::uint32_t filter_mask = 0;
+    H5Dread_chunk(ds.get(), H5P_DEFAULT, offset.data(), &filter_mask, bytes.data());
+    out.chunks.push_back(std::move(bytes));
+  }
+  return out;
+}
+
+TEST(Hdf5File, CompressedChunksAreWhatHdf5sOwnFiltersWrite) {
+  // Several chunks of 1 MiB, the last one partial, on 1 and 3 threads; as reference the same
+  // data through HDF5's own shuffle and deflate filters (H5Dwrite).
+  const std::size_t rows = 250'000;
+  std::vector<double> values(rows * 3);
+  std::vector<std::uint16_t> small(rows);
+  for (std::size_t i = 0; i < values.size(); ++i) {
+    values[i] = std::sin(0.001 * static_cast<double>(i)) * static_cast<double>(i % 97);
+  }
+  for (std::size_t i = 0; i < rows; ++i) {
+    small[i] = static_cast<std::uint16_t>((i * 7919) % 65536);
+  }
+  std::vector<StoredChunks> written;
+  for (const std::size_t threads : {1U, 3U}) {
+    const fs::path path = temp_file("hdf5_chunks_" + std::to_string(threads) + ".h5");
+    {
+      File f(path, Mode::Create, "chunks.h5");
+      f.set_threads(threads);
+      f.write("/values", Element::Float64, rows, 3, values.data(), Storage::Compressed);
+      f.write("/small", Element::UInt16, rows, 1, small.data(), Storage::Compressed);
+      f.close();
+    }
+    const File f(path, Mode::Read, "chunks.h5");
+    std::vector<double> values_in;
+    f.read("/values", Element::Float64, values_in);
+    EXPECT_EQ(values_in, values) << threads << " threads";
+    std::vector<std::uint16_t> small_in;
+    f.read("/small", Element::UInt16, small_in);
+    EXPECT_EQ(small_in, small) << threads << " threads";
+    written.push_back(stored_chunks(path, "/values"));
+    EXPECT_EQ(stored_chunks(path, "/small").chunks.size(), 1U);
+  }
+  const fs::path reference = temp_file("hdf5_chunks_reference.h5");
+  {
+    const Handle file(H5Fcreate(reference.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT),
+                      H5Fclose);
+    const std::array<hsize_t, 2> dims{rows, 3};
+    const std::array<hsize_t, 2> max_dims{H5S_UNLIMITED, 3};
+    const std::array<hsize_t, 2> chunk{(1U << 20U) / 24, 3};
+    const Handle dcpl(H5Pcreate(H5P_DATASET_CREATE), H5Pclose);
+    H5Pset_chunk(dcpl.get(), 2, chunk.data());
+    H5Pset_shuffle(dcpl.get());
+    H5Pset_deflate(dcpl.get(), static_cast<unsigned>(kDeflateLevel));
+    const Handle space(H5Screate_simple(2, dims.data(), max_dims.data()), H5Sclose);
+    const Handle ds(H5Dcreate2(file.get(), "/values", H5T_NATIVE_DOUBLE, space.get(), H5P_DEFAULT,
+                               dcpl.get(), H5P_DEFAULT),
+                    H5Dclose);
+    ASSERT_GE(H5Dwrite(ds.get(), H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, values.data()),
+              0);
+  }
+  const StoredChunks expected = stored_chunks(reference, "/values");
+  ASSERT_EQ(expected.chunks.size(), 6U);  // 250,000 rows of 24 bytes in chunks of 43,690 rows
+  EXPECT_THAT(expected.filters, ElementsAre(H5Z_FILTER_SHUFFLE, H5Z_FILTER_DEFLATE));
+  for (const StoredChunks& w : written) {
+    EXPECT_EQ(w.filters, expected.filters);
+    ASSERT_EQ(w.chunks.size(), expected.chunks.size());
+    for (std::size_t k = 0; k < w.chunks.size(); ++k) {
+      EXPECT_EQ(w.chunks[k], expected.chunks[k]) << "chunk " << k;
+    }
+  }
 }
 
 TEST(Hdf5File, OpeningBadPathsNamesTheFile) {

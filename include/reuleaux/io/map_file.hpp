@@ -22,10 +22,12 @@
 
 namespace reuleaux::io {
 
-/// Writes `map` to `path`. Throws reuleaux::Error naming the file when it cannot be written (the
-/// target is then left as it was) or when the map is inconsistent (spheres' poses not stored
-/// contiguously in sphere order, joint matrices of the wrong size).
-void save_map(const ReachabilityMap& map, const std::filesystem::path& path);
+/// Writes `map` to `path`, compressing its data on `threads` threads (0: all cores). Throws
+/// reuleaux::Error naming the file when it cannot be written (the target is then left as it was)
+/// or when the map is inconsistent (spheres' poses not stored contiguously in sphere order, joint
+/// matrices of the wrong size).
+void save_map(const ReachabilityMap& map, const std::filesystem::path& path,
+              std::size_t threads = 0);
 
 /// Reads a map written by save_map or by the original tool. For original files the sphere of
 /// each pose is found by exact match of its float centre with a sphere row, N = round(100 R / RI),
@@ -35,8 +37,9 @@ void save_map(const ReachabilityMap& map, const std::filesystem::path& path);
 /// corrupt, truncated or not a map.
 [[nodiscard]] ReachabilityMap load_map(const std::filesystem::path& path);
 
-/// Writes a capability map (atomically, as save_map).
-void save_capability_map(const CapabilityMap& map, const std::filesystem::path& path);
+/// Writes a capability map (atomically and on `threads` threads, as save_map).
+void save_capability_map(const CapabilityMap& map, const std::filesystem::path& path,
+                         std::size_t threads = 0);
 
 /// Reads a capability map written by save_capability_map or by the original tool (there, the
 /// half-angle comes from the cone parameter alpha and the axis from the row's quaternion applied
@@ -49,7 +52,8 @@ void save_capability_map(const CapabilityMap& map, const std::filesystem::path& 
 
 /// Writes a 4-D map (core/map4d.hpp; layout in docs/file-format.md) atomically. Throws
 /// reuleaux::Error naming the file when the map is inconsistent or cannot be written.
-void save_map4d(const ReachabilityMap4d& map, const std::filesystem::path& path);
+void save_map4d(const ReachabilityMap4d& map, const std::filesystem::path& path,
+                std::size_t threads = 0);
 
 /// Reads a 4-D map written by save_map4d, checking the grid, the symmetry and every cell's mask.
 /// Throws reuleaux::Error naming the file when it is not a 4-D map or is inconsistent.
