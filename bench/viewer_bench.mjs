@@ -50,6 +50,30 @@ try {
         map.update();
         return { stats: r.stats, frames, moving, drawnMoving, filter, withoutMap };
       });
+      // A drag: the camera turns a little before each of 30 frames, as the orbit controls turn
+      // it. Each frame is waited for (a pixel read back), as a browser paces its frames by how
+      // fast they are drawn; the view finds itself slow from the frame intervals.
+      result.drag = await page.evaluate(() => {
+        const { view, maps } = window.reuleaux;
+        const gl = view.renderer.getContext();
+        const one = new Uint8Array(4);
+        const target = view.controls.target;
+        const stamps = [];
+        const drawn = [];
+        for (let i = 0; i < 30; ++i) {
+          const p = view.camera.position;
+          const x = p.x - target.x, y = p.y - target.y, a = 0.02;
+          p.x = target.x + x * Math.cos(a) - y * Math.sin(a);
+          p.y = target.y + x * Math.sin(a) + y * Math.cos(a);
+          view.controls.update();
+          view.renderNow();
+          gl.readPixels(0, 0, 1, 1, gl.RGBA, gl.UNSIGNED_BYTE, one);
+          stamps.push(performance.now());
+          drawn.push(maps[0].drawn);
+        }
+        const intervals = stamps.slice(1).map((t, i) => t - stamps[i]);
+        return { intervals, drawn, slow: view.slow };
+      });
       if (process.env.REULEAUX_BENCH_SCREENSHOT) {
         const png = await page.evaluate(() => window.reuleaux.screenshot());
         fs.writeFileSync(process.env.REULEAUX_BENCH_SCREENSHOT, Buffer.from(png.slice(png.indexOf(',') + 1), 'base64'));
@@ -63,6 +87,11 @@ try {
   console.log(`phases of the last load (ms since navigation start): ${JSON.stringify(stats.timings)}`);
   console.log(`frame time: median ${median(frames).toFixed(1)} ms, min ${Math.min(...frames).toFixed(1)} ms, max ${Math.max(...frames).toFixed(1)} ms (20 frames)`);
   console.log(`frame time while the camera moves (${drawnMoving} spheres drawn): median ${median(moving).toFixed(1)} ms, max ${Math.max(...moving).toFixed(1)} ms (20 frames)`);
+  const { intervals, drawn, slow } = result.drag;
+  const reduced = intervals.filter((_, i) => drawn[i + 1] < stats.spheres);
+  console.log(`drag of 30 frames: the view ${slow ? 'found itself slow' : 'stayed at full detail'}; frames with all spheres: ` +
+    `${drawn.filter((d) => d === stats.spheres).length}, then ${reduced.length} frames of ${drawn[drawn.length - 1]} spheres, ` +
+    `median interval ${reduced.length ? median(reduced).toFixed(1) : '-'} ms (first interval ${intervals[0].toFixed(0)} ms)`);
   console.log(`frame time without the map: median ${median(withoutMap).toFixed(1)} ms (10 frames)`);
   console.log(`D filter re-pack of all spheres: ${filter.toFixed(1)} ms`);
 } finally {

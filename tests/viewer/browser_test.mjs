@@ -98,24 +98,35 @@ async function checkPage(browser, url, label) {
     else map.state.clip.min[1] = 0;
     map.update();
   });
-  // While the camera moves, the map draws an even sample of its spheres (here a quarter), and
-  // all of them again once the camera has stopped.
+  // While the camera moves on a slow view, the map draws an even sample of its spheres (here a
+  // quarter), and all of them again once the camera has stopped; on a fast view, all of them
+  // all the time.
   const moving = await page.evaluate(async () => {
     const { maps, view } = window.reuleaux;
     const map = maps[0];
+    const move = async (slow) => {
+      view.slow = slow;
+      view.camera.position.z += 0.05;
+      view.controls.update();
+      const during = { moving: view.moving, drawn: map.drawn, pixels: window.reuleaux.layerPixels('maps') };
+      await new Promise((resolve) => setTimeout(resolve, 600));
+      return { during, after: { moving: view.moving, drawn: map.drawn } };
+    };
     const all = map.drawn;
     map.movingBudget = Math.floor(map.visible / 4);
-    view.camera.position.z += 0.05;
-    view.controls.update();
-    const during = { moving: view.moving, drawn: map.drawn, pixels: window.reuleaux.layerPixels('maps') };
-    await new Promise((resolve) => setTimeout(resolve, 600));
-    return { all, visible: map.visible, budget: map.movingBudget, during, after: { moving: view.moving, drawn: map.drawn } };
+    const fast = await move(false);
+    const slow = await move(true);
+    return { all, visible: map.visible, budget: map.movingBudget, fast, slow };
   });
   check(failures, moving.all === moving.visible && moving.visible > 100, `${label}: before a move ${moving.all} of ${moving.visible} spheres drawn`);
-  check(failures, moving.during.moving && moving.during.drawn === moving.budget && moving.during.pixels > 500,
-    `${label}: while moving ${JSON.stringify(moving.during)}, budget ${moving.budget}`);
-  check(failures, !moving.after.moving && moving.after.drawn === moving.visible,
-    `${label}: after the move ${JSON.stringify(moving.after)} of ${moving.visible}`);
+  check(failures, moving.fast.during.moving && moving.fast.during.drawn === moving.visible,
+    `${label}: while moving on a fast view ${JSON.stringify(moving.fast.during)} of ${moving.visible}`);
+  check(failures, moving.slow.during.moving && moving.slow.during.drawn === moving.budget && moving.slow.during.pixels > 500,
+    `${label}: while moving on a slow view ${JSON.stringify(moving.slow.during)}, budget ${moving.budget}`);
+  for (const run of ['fast', 'slow']) {
+    check(failures, !moving[run].after.moving && moving[run].after.drawn === moving.visible,
+      `${label}: after the move (${run} view) ${JSON.stringify(moving[run].after)} of ${moving.visible}`);
+  }
   const robotPixels = await page.evaluate(() => window.reuleaux.layerPixels('robot'));
   const mapPixels = await page.evaluate(() => window.reuleaux.layerPixels('maps'));
   check(failures, robotPixels > 2000, `${label}: the robot alone covers ${robotPixels} pixels`);

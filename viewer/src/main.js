@@ -146,8 +146,9 @@ async function main() {
     union.state.size = 0.25;  // small, so that the robot and the tasks show through
     union.update();
   }
-  // While the camera moves, each map draws an even sample of its items (map_layer.js).
-  view.onMoving((moving) => { for (const m of maps) m.setMoving(moving); });
+  // While the camera moves on a slow view, each map draws an even sample of its items
+  // (map_layer.js).
+  view.onReduce((reduce) => { for (const m of maps) m.setMoving(reduce); });
   mark('maps');
   // Placement: the selected base carries the robot, the others get ghosts.
   const placement = info.placement;

@@ -4,10 +4,10 @@
 // packs the visible items at the front of the instance buffers, so the GPU draws only those.
 // Maps of more than LARGE_MAP spheres are drawn as shaded sphere impostors (one point sprite per
 // sphere, lit as a sphere in the fragment shader): the same picture at a fraction of the cost.
-// While the camera moves, a layer draws at most its moving budget of items (MOVING_BUDGET), an
-// even sample of the visible ones (they are packed in a fixed shuffled order), and the whole map
-// again as soon as the camera stops: the 100,000-sphere maps of real robots stay fluid even with
-// software rendering.
+// While the camera moves on a machine that draws slowly (scene.js), a layer draws at most its
+// moving budget of items (MOVING_BUDGET), an even sample of the visible ones (they are packed in
+// a fixed shuffled order), and the whole map again as soon as the camera stops: the
+// 100,000-sphere maps of real robots stay fluid even with software rendering.
 
 import * as THREE from 'three';
 import { colorOf } from './colors.js';
@@ -15,7 +15,7 @@ import { colorOf } from './colors.js';
 const AXES = ['x', 'y', 'z'];
 export const LARGE_MAP = 20000;
 /// Items drawn while the camera moves (sphere sprites, instanced spheres or cones).
-export const MOVING_BUDGET = { sprites: 25000, instances: 4000 };
+export const MOVING_BUDGET = { sprites: 15000, instances: 4000 };
 
 /// A fixed pseudo-random order of 0..n-1 (so that any prefix of the packed items is an even
 /// sample of them).

@@ -1,7 +1,9 @@
 // SPDX-License-Identifier: BSD-3-Clause
 // The 3D view: renderer, z-up camera with orbit controls (as RViz), lights, floor grid and world
-// axes. Renders on demand: call requestRender() after a change. Tells its listeners when the
-// camera starts moving and, MOVING_SETTLE_MS after its last move, when it has stopped.
+// axes. Renders on demand: call requestRender() after a change. While the camera moves on a
+// machine that draws slowly (frames further apart than SLOW_FRAME_MS, e.g. software rendering),
+// it asks its listeners to draw less, and for everything again MOVING_SETTLE_MS after the last
+// move.
 
 import * as THREE from 'three';
 import { OrbitControls } from 'three/examples/jsm/controls/OrbitControls.js';
@@ -9,6 +11,9 @@ import { OrbitControls } from 'three/examples/jsm/controls/OrbitControls.js';
 export const BACKGROUND = new THREE.Color(0x303030);
 /// The camera counts as moving until this long after its last change (a drag, a wheel step).
 export const MOVING_SETTLE_MS = 250;
+/// Frames drawn further apart than this while the camera moves (under 25 per second) make the
+/// view slow: from then on it asks for less to be drawn while the camera moves.
+export const SLOW_FRAME_MS = 40;
 
 /// `antialias`: multisampling, which multiplies the fill cost of software rendering.
 export function createView(container, { antialias = true } = {}) {
@@ -43,8 +48,27 @@ export function createView(container, { antialias = true } = {}) {
 
   let pending = false;
   const listeners = [];
+  const reduceListeners = [];
+  let moving = false;
+  let slow = false;
+  let reduced = false;
+  let lastFrameAt = null;
+  let settle = null;
+  // Listeners draw less while the camera moves on a slow view.
+  const updateReduced = () => {
+    const value = moving && slow;
+    if (value === reduced) return;
+    reduced = value;
+    for (const f of reduceListeners) f(reduced);
+  };
   const renderNow = () => {
     pending = false;
+    const now = performance.now();
+    if (moving && !slow && lastFrameAt !== null && now - lastFrameAt > SLOW_FRAME_MS) {
+      slow = true;
+      updateReduced();
+    }
+    lastFrameAt = moving ? now : null;
     renderer.render(scene, camera);
     for (const f of listeners) f();
   };
@@ -54,13 +78,11 @@ export function createView(container, { antialias = true } = {}) {
       requestAnimationFrame(renderNow);
     }
   };
-  const movingListeners = [];
-  let moving = false;
-  let settle = null;
   const setMoving = (value) => {
     if (value === moving) return;
     moving = value;
-    for (const f of movingListeners) f(moving);
+    if (!moving) lastFrameAt = null;
+    updateReduced();
     requestRender();
   };
   let framing = false;
@@ -107,8 +129,12 @@ export function createView(container, { antialias = true } = {}) {
   };
 
   return { renderer, scene, camera, controls, grid, axes, requestRender, renderNow, frame,
-    onRender: (f) => listeners.push(f), onMoving: (f) => movingListeners.push(f),
-    get moving() { return moving; } };
+    onRender: (f) => listeners.push(f), onReduce: (f) => reduceListeners.push(f),
+    get moving() { return moving; },
+    get reduced() { return reduced; },
+    /// Whether frames came too slowly while the camera moved (settable, e.g. by tests).
+    get slow() { return slow; },
+    set slow(value) { slow = value; updateReduced(); } };
 }
 
 /// A THREE.Matrix4 from a scene JSON pose {position, orientation_xyzw}.
