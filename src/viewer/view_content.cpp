@@ -39,14 +39,17 @@ std::string lower_extension(const fs::path& p) {
 }
 
 /// Adds a mesh file under `prefix` + index + extension, each distinct file once. With
-/// `textures`, the images a COLLADA mesh names are served too (under `prefix` + "texture/");
-/// without, they are removed from it (the viewer draws such meshes in one colour).
+/// `textures` (the robot's visual meshes), the images a COLLADA mesh names are served too (under
+/// `prefix` + "texture/"), and a COLLADA file that is not valid XML is left out with a warning
+/// (nothing else on the server reads these meshes); without (the scene's meshes, already read by
+/// the scene loader), the images are removed (the viewer draws such meshes in one colour).
 class MeshServer {
  public:
   MeshServer(ResourceTable& table, std::string prefix, bool textures)
       : table_(table), prefix_(std::move(prefix)), textures_(textures) {}
 
-  std::string add(const std::string& path, const std::string& what) {
+  /// The mesh's URL, or nothing when it is left out.
+  std::optional<std::string> add(const std::string& path, const std::string& what) {
     const auto known = url_of_path_.find(path);
     if (known != url_of_path_.end()) {
       return known->second;
@@ -56,10 +59,19 @@ class MeshServer {
     Resource r{content_type_for(ext), read_file_bytes(path, what, kMaxMeshBytes)};
     if (ext == ".dae") {
       std::vector<std::string> ignored;
-      r.body = rewrite_collada_images(
-          r.body, path, what + " '" + fs::path(path).filename().string() + "'",
-          [this](const fs::path& file, std::string& why) { return add_image(file, why); },
-          textures_ ? warnings_ : ignored);
+      const std::string mesh = what + " '" + fs::path(path).filename().string() + "'";
+      try {
+        r.body = rewrite_collada_images(
+            r.body, path, mesh,
+            [this](const fs::path& file, std::string& why) { return add_image(file, why); },
+            textures_ ? warnings_ : ignored);
+      } catch (const Error& e) {
+        if (!textures_) {
+          throw;
+        }
+        warnings_.push_back(std::string(e.what()) + "; the mesh is not drawn");
+        return std::nullopt;
+      }
     }
     table_[url] = std::move(r);
     url_of_path_.emplace(path, url);
@@ -107,8 +119,11 @@ json robot_json(const ViewRobot& robot, ResourceTable& table) {
     for (const auto* parts : {&link.visual, &link.collision}) {
       for (const Geometry& g : *parts) {
         if (g.type == ShapeType::Mesh && !g.mesh_path.empty()) {
-          url_of_uri[g.mesh_uri] =
-              meshes.add(g.mesh_path, model.source() + ": link '" + link.name + "' mesh");
+          // A mesh left out has no URL: the URDF the browser receives drops its <visual>.
+          if (auto url =
+                  meshes.add(g.mesh_path, model.source() + ": link '" + link.name + "' mesh")) {
+            url_of_uri[g.mesh_uri] = *url;
+          }
         }
       }
     }
@@ -246,7 +261,7 @@ json scene_json(const fs::path& file, const RobotModel* model, ResourceTable& ta
              {"frame", o.frame},
              {"pose", pose_json(g.T_link_geometry)}};
     if (g.type == ShapeType::Mesh) {
-      obj["mesh"] = meshes.add(g.mesh_path, scene.source + ": object '" + o.name + "' mesh");
+      obj["mesh"] = *meshes.add(g.mesh_path, scene.source + ": object '" + o.name + "' mesh");
       obj["scale"] = vector_json(g.mesh_scale);
     }
     objects.push_back(std::move(obj));

@@ -356,6 +356,30 @@ TEST(ViewContent, ServesTheTexturesOfColladaMeshesUnderItsOwnUrls) {
   EXPECT_THAT(bad.at("/robot/mesh/0.dae").body, ::testing::Not(HasSubstr("textured.urdf")));
 }
 
+TEST(ViewContent, AColladaMeshThatIsNotXmlIsLeftOutWithAWarning) {
+  const fs::path data = fs::path(REULEAUX_VIEWER_TEST_DATA_DIR) / "textured";
+  const fs::path dir = fresh_dir("broken_dae");
+  fs::create_directories(dir / "meshes");
+  fs::create_directories(dir / "textures");
+  fs::copy_file(data / "textured.urdf", dir / "textured.urdf");
+  fs::copy_file(data / "meshes/cube.dae", dir / "meshes/cube.dae");
+  fs::copy_file(data / "textures/checker.png", dir / "textures/checker.png");
+  write(dir / "meshes/cube_1_5.dae", "<COLLADA><library_images>");
+  ViewInputs inputs;
+  inputs.robot = load_view_robot(dir / "textured.urdf", {}, "base_link", "tool_link");
+  ViewLoaded loaded;
+  const ResourceTable table = build_view_content(inputs, &loaded);
+  ASSERT_EQ(loaded.warnings.size(), 1U);
+  EXPECT_THAT(loaded.warnings[0], HasSubstr("link 'arm_link' mesh 'cube_1_5.dae': not valid XML"));
+  EXPECT_THAT(loaded.warnings[0], HasSubstr("the mesh is not drawn"));
+  EXPECT_EQ(table.count("/robot/mesh/0.dae"), 1U);
+  EXPECT_EQ(table.count("/robot/mesh/1.dae"), 0U);
+  // The served URDF keeps the base's visual and drops the arm's.
+  const std::string& urdf = table.at("/robot/robot.urdf").body;
+  EXPECT_THAT(urdf, HasSubstr("/robot/mesh/0.dae"));
+  EXPECT_THAT(urdf, ::testing::Not(HasSubstr("cube_1_5")));
+}
+
 TEST(ViewContent, PlacedArmBaseGivesTheRootPoseThroughTheMount) {
   const fs::path urdf =
       fs::path(REULEAUX_DATA_DIR) / "robots/mobile_manipulator/mobile_manipulator.urdf";
