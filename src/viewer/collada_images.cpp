@@ -3,6 +3,7 @@
 
 #include "reuleaux/core/error.hpp"
 
+#include "viewer/resource_table.hpp"
 #include "viewer/urdf_rewrite.hpp"
 #include <tinyxml2.h>
 
@@ -56,13 +57,6 @@ std::string percent_decoded(std::string_view s) {
   return out;
 }
 
-std::string lower(std::string s) {
-  for (char& c : s) {
-    c = c >= 'A' && c <= 'Z' ? static_cast<char>(c - 'A' + 'a') : c;
-  }
-  return s;
-}
-
 /// The element holding the reference text of an <image>: its <init_from> (1.4) or the <ref>
 /// inside it (1.5).
 tinyxml2::XMLElement* reference_element(tinyxml2::XMLElement& image) {
@@ -92,7 +86,7 @@ fs::path collada_image_file(std::string_view reference, const fs::path& dae_fold
   if (ref.empty()) {
     return {};
   }
-  const std::string scheme_lower = lower(std::string(ref.substr(0, 17)));
+  const std::string scheme_lower = ascii_lower(ref.substr(0, 17));
   if (scheme_lower.rfind("file://localhost/", 0) == 0) {
     ref.remove_prefix(16);
   } else if (scheme_lower.rfind("file://", 0) == 0) {
@@ -128,7 +122,7 @@ std::optional<std::string> image_file_problem(const fs::path& file, std::size_t 
   if (!fs::is_regular_file(status)) {
     return std::string("not a regular file");
   }
-  const std::string ext = lower(file.extension().string());
+  const std::string ext = lower_extension(file);
   const bool png = ext == ".png";
   if (!png && ext != ".jpg" && ext != ".jpeg") {
     return "its extension '" + ext + "' is not .png, .jpg or .jpeg";

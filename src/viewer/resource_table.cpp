@@ -35,19 +35,25 @@ std::string content_type_for(std::string_view extension) {
       {".bin", "application/octet-stream"},
       {".txt", "text/plain; charset=utf-8"},
   }};
+  const std::string lower = ascii_lower(extension);
   for (const auto& [ext, type] : kTypes) {
-    if (extension.size() == ext.size()) {
-      bool same = true;
-      for (std::size_t i = 0; i < ext.size() && same; ++i) {
-        const char c = extension[i];
-        same = (c >= 'A' && c <= 'Z' ? static_cast<char>(c - 'A' + 'a') : c) == ext[i];
-      }
-      if (same) {
-        return std::string(type);
-      }
+    if (lower == ext) {
+      return std::string(type);
     }
   }
   return "application/octet-stream";
+}
+
+std::string ascii_lower(std::string_view text) {
+  std::string out(text);
+  for (char& c : out) {
+    c = c >= 'A' && c <= 'Z' ? static_cast<char>(c - 'A' + 'a') : c;
+  }
+  return out;
+}
+
+std::string lower_extension(const std::filesystem::path& file) {
+  return ascii_lower(file.extension().string());
 }
 
 std::string read_file_bytes(const std::filesystem::path& file, const std::string& what,

@@ -27,6 +27,12 @@ using ResourceTable = std::map<std::string, Resource, std::less<>>;
 /// "application/octet-stream" for unknown extensions.
 [[nodiscard]] std::string content_type_for(std::string_view extension);
 
+/// `text` with ASCII capitals made small (file extensions, URI schemes).
+[[nodiscard]] std::string ascii_lower(std::string_view text);
+
+/// The extension of `file` in small letters, with its dot (".dae"); empty when it has none.
+[[nodiscard]] std::string lower_extension(const std::filesystem::path& file);
+
 /// Reads a whole file. Throws reuleaux::Error naming `what` and the file when it cannot be read
 /// or is larger than `max_bytes`.
 [[nodiscard]] std::string read_file_bytes(const std::filesystem::path& file,

@@ -30,14 +30,6 @@ constexpr std::size_t kMaxMeshBytes = std::size_t{256} << 20;
 constexpr std::size_t kMaxTextBytes = std::size_t{256} << 20;
 constexpr std::size_t kMaxImageBytes = std::size_t{64} << 20;
 
-std::string lower_extension(const fs::path& p) {
-  std::string ext = p.extension().string();
-  std::transform(ext.begin(), ext.end(), ext.begin(), [](char c) {
-    return c >= 'A' && c <= 'Z' ? static_cast<char>(c - 'A' + 'a') : c;
-  });
-  return ext;
-}
-
 /// Adds a mesh file under `prefix` + index + extension, each distinct file once. With
 /// `textures` (the robot's visual meshes), the images a COLLADA mesh names are served too (under
 /// `prefix` + "texture/"), and a COLLADA file that is not valid XML is left out with a warning
