@@ -19,13 +19,15 @@ constexpr std::size_t kMaxAssetBytes = std::size_t{64} << 20;
 }  // namespace
 
 std::string content_type_for(std::string_view extension) {
-  static constexpr std::array<std::pair<std::string_view, std::string_view>, 14> kTypes{{
+  static constexpr std::array<std::pair<std::string_view, std::string_view>, 16> kTypes{{
       {".html", "text/html; charset=utf-8"},
       {".js", "text/javascript; charset=utf-8"},
       {".css", "text/css; charset=utf-8"},
       {".json", "application/json"},
       {".map", "application/json"},
       {".png", "image/png"},
+      {".jpg", "image/jpeg"},
+      {".jpeg", "image/jpeg"},
       {".svg", "image/svg+xml"},
       {".urdf", "application/xml"},
       {".xml", "application/xml"},

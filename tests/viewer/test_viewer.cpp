@@ -224,6 +224,14 @@ TEST(ColladaImages, ReferencesResolveToLocalFiles) {
   EXPECT_EQ(collada_image_file("", folder), "");
 }
 
+TEST(ResourceTable, ContentTypesByExtensionInAnyCase) {
+  EXPECT_EQ(content_type_for(".PNG"), "image/png");
+  EXPECT_EQ(content_type_for(".jpg"), "image/jpeg");
+  EXPECT_EQ(content_type_for(".Jpeg"), "image/jpeg");
+  EXPECT_EQ(content_type_for(".dae"), "model/vnd.collada+xml");
+  EXPECT_EQ(content_type_for(".xyz"), "application/octet-stream");
+}
+
 TEST(ColladaImages, OnlyRegularPngAndJpegFilesMayBeServed) {
   const fs::path dir = fresh_dir("images");
   const fs::path png = fs::path(REULEAUX_VIEWER_TEST_DATA_DIR) / "textured/textures/checker.png";
