@@ -650,7 +650,7 @@ PlacementEstimate estimate_placement(const PlacementProblem& problem, const Reac
         break;
       }
     }
-    const double P = static_cast<double>(source.position.size());
+    const double P = static_cast<double>(source.size());
     e.candidates = P * U;
     const double res = options.resolution_m > 0.0 ? options.resolution_m : irm.resolution_m;
     Vector3 lo = problem.T_world_tasks.front().translation();
@@ -673,8 +673,12 @@ PlacementEstimate estimate_placement(const PlacementProblem& problem, const Reac
         static_cast<std::size_t>(static_cast<double>(options.keep_voxels) * per_voxel) + n;
     // Count arrays per block, merged counts, slots; the keys kept between the passes; every
     // candidate kept (an upper bound: only the searched voxels' are); the prepared map.
+    const double key_bytes =
+        e.candidates *
+        static_cast<double>(union_key_bytes(static_cast<std::size_t>(e.grid_voxels)));
+    const bool checked = options.region.bounded() || !options.region.full_yaw();
     const double keys =
-        e.candidates * 4.0 <= static_cast<double>(umo.key_memory_bytes) ? e.candidates * 4.0 : 0.0;
+        checked && key_bytes <= static_cast<double>(umo.key_memory_bytes) ? key_bytes : 0.0;
     e.memory_bytes = e.grid_voxels * (12.0 * blocks + 16.0) + keys +
                      e.candidates * static_cast<double>(sizeof(UnionCandidate)) +
                      P * static_cast<double>(3 * sizeof(Vector3) + sizeof(Eigen::Quaterniond));

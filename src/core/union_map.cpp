@@ -7,6 +7,8 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <limits>
+#include <memory>
 #include <numeric>
 #include <string>
 
@@ -67,8 +69,63 @@ struct KeyContext {
   bool check_yaw = false;
 };
 
-// Voxel key of every candidate of task t, written to keys[0, P).
-void task_keys(const KeyContext& c, std::size_t t, std::uint32_t* keys) noexcept {
+// task_keys without a base region or yaw range: the same arithmetic, branch-free, so that the
+// compiler computes several poses at a time.
+template <typename Key>
+void plain_task_keys(const KeyContext& c, const Eigen::Matrix3d& R, const Vector3& p0,
+                     Key* keys) noexcept {
+  constexpr Key kNone = std::numeric_limits<Key>::max();
+  const UnionMapSource& inv = *c.irm;
+  const Grid& g = c.grid;
+  const std::size_t n = inv.size();
+  const double* px = inv.position[0].data();
+  const double* py = inv.position[1].data();
+  const double* pz = inv.position[2].data();
+  const double r00 = R(0, 0), r01 = R(0, 1), r02 = R(0, 2);
+  const double r10 = R(1, 0), r11 = R(1, 1), r12 = R(1, 2);
+  const double r20 = R(2, 0), r21 = R(2, 1), r22 = R(2, 2);
+  const double inv_res = 1.0 / g.resolution;
+  const double dx = g.dims.x();
+  const double dy = g.dims.y();
+  const double dz = g.dims.z();
+  const auto nx = static_cast<std::uint32_t>(g.dims.x());
+  const auto nxy = nx * static_cast<std::uint32_t>(g.dims.y());
+  if (!g.floor) {
+    for (std::size_t j = 0; j < n; ++j) {
+      const double fx = (r00 * px[j] + r01 * py[j] + r02 * pz[j] + p0.x() - g.origin.x()) * inv_res;
+      const double fy = (r10 * px[j] + r11 * py[j] + r12 * pz[j] + p0.y() - g.origin.y()) * inv_res;
+      const double fz = (r20 * px[j] + r21 * py[j] + r22 * pz[j] + p0.z() - g.origin.z()) * inv_res;
+      const bool inside =
+          (fx >= 0.0) & (fy >= 0.0) & (fz >= 0.0) & (fx < dx) & (fy < dy) & (fz < dz);
+      const auto ix = static_cast<std::uint32_t>(inside ? fx : 0.0);
+      const auto iy = static_cast<std::uint32_t>(inside ? fy : 0.0);
+      const auto iz = static_cast<std::uint32_t>(inside ? fz : 0.0);
+      keys[j] = inside ? static_cast<Key>(ix + nx * iy + nxy * iz) : kNone;
+    }
+    return;
+  }
+  const double* zx = inv.z_axis[0].data();
+  const double* zy = inv.z_axis[1].data();
+  const double* zz = inv.z_axis[2].data();
+  const double floor_z = c.options->floor.z_m;
+  for (std::size_t j = 0; j < n; ++j) {
+    const double wz = r20 * px[j] + r21 * py[j] + r22 * pz[j] + p0.z();
+    const double up = r20 * zx[j] + r21 * zy[j] + r22 * zz[j];
+    const double fx = (r00 * px[j] + r01 * py[j] + r02 * pz[j] + p0.x() - g.origin.x()) * inv_res;
+    const double fy = (r10 * px[j] + r11 * py[j] + r12 * pz[j] + p0.y() - g.origin.y()) * inv_res;
+    const bool inside = (std::abs(wz - floor_z) <= c.floor_tolerance) & (up >= c.min_up) &
+                        (fx >= 0.0) & (fy >= 0.0) & (fx < dx) & (fy < dy);
+    const auto ix = static_cast<std::uint32_t>(inside ? fx : 0.0);
+    const auto iy = static_cast<std::uint32_t>(inside ? fy : 0.0);
+    keys[j] = inside ? static_cast<Key>(ix + nx * iy) : kNone;
+  }
+}
+
+// Voxel key of every candidate of task t, written to keys[0, P); the largest Key where the
+// candidate falls outside the grid or is not allowed.
+template <typename Key>
+void task_keys(const KeyContext& c, std::size_t t, Key* keys) noexcept {
+  constexpr Key kNone = std::numeric_limits<Key>::max();
   const Pose& T = (*c.tasks)[t];
   const Eigen::Matrix3d R = T.linear();
   const Vector3 p0 = T.translation();
@@ -76,16 +133,20 @@ void task_keys(const KeyContext& c, std::size_t t, std::uint32_t* keys) noexcept
   const BaseRegion& region = c.options->region;
   const Grid& g = c.grid;
   const double inv_res = 1.0 / g.resolution;
-  const std::size_t n = inv.position.size();
+  const std::size_t n = inv.size();
+  if (!c.check_region && !c.check_yaw) {
+    plain_task_keys(c, R, p0, keys);
+    return;
+  }
   for (std::size_t j = 0; j < n; ++j) {
-    const Vector3 p = R * inv.position[j] + p0;
-    keys[j] = kNoVoxel;
+    const Vector3 p = R * inv.position_of(j) + p0;
+    keys[j] = kNone;
     if (c.check_region && !region.contains(p)) {
       continue;
     }
     if (g.floor) {
       if (std::abs(p.z() - c.options->floor.z_m) > c.floor_tolerance ||
-          (R * inv.z_axis[j]).z() < c.min_up) {
+          R.row(2).dot(Vector3(inv.z_axis[0][j], inv.z_axis[1][j], inv.z_axis[2][j])) < c.min_up) {
         continue;
       }
     }
@@ -95,23 +156,27 @@ void task_keys(const KeyContext& c, std::size_t t, std::uint32_t* keys) noexcept
         continue;
       }
     }
+    // The cell: floor(f) within [0, dims) is f within [0, dims), and truncation is floor there
+    // (NaN fails the tests).
     const Vector3 f = (p - g.origin) * inv_res;
-    const double fx = std::floor(f.x());
-    const double fy = std::floor(f.y());
-    const double fz = g.floor ? 0.0 : std::floor(f.z());
-    if (fx < 0.0 || fy < 0.0 || fz < 0.0 || fx >= g.dims.x() || fy >= g.dims.y() ||
-        fz >= g.dims.z()) {
+    const double fz = g.floor ? 0.0 : f.z();
+    if (!(f.x() >= 0.0 && f.y() >= 0.0 && fz >= 0.0 && f.x() < g.dims.x() && f.y() < g.dims.y() &&
+          fz < g.dims.z())) {
       continue;
     }
-    const auto ix = static_cast<std::uint32_t>(fx);
-    const auto iy = static_cast<std::uint32_t>(fy);
+    const auto ix = static_cast<std::uint32_t>(f.x());
+    const auto iy = static_cast<std::uint32_t>(f.y());
     const auto iz = static_cast<std::uint32_t>(fz);
-    keys[j] = ix + static_cast<std::uint32_t>(g.dims.x()) *
-                       (iy + static_cast<std::uint32_t>(g.dims.y()) * iz);
+    keys[j] = static_cast<Key>(ix + static_cast<std::uint32_t>(g.dims.x()) *
+                                        (iy + static_cast<std::uint32_t>(g.dims.y()) * iz));
   }
 }
 
 }  // namespace
+
+std::size_t union_key_bytes(std::size_t grid_voxels) noexcept {
+  return grid_voxels < std::numeric_limits<std::uint16_t>::max() ? 2 : 4;
+}
 
 UnionMapSource prepare_union_source(const ReachabilityMap& irm, const Pose& T_armbase_base) {
   if (irm.kind != MapKind::InverseReachability) {
@@ -130,9 +195,11 @@ UnionMapSource prepare_union_source(const ReachabilityMap& irm, const Pose& T_ar
   out.T_armbase_base = T_armbase_base;
   out.resolution_m = irm.resolution_m;
   const std::size_t n = irm.poses.size();
-  out.position.resize(n);
+  for (std::size_t a = 0; a < 3; ++a) {
+    out.position[a].resize(n);
+    out.z_axis[a].resize(n);
+  }
   out.x_axis.resize(n);
-  out.z_axis.resize(n);
   out.orientation.resize(n);
   // Composed as quaternions (no matrix-to-quaternion step).
   const Eigen::Quaterniond q_armbase_base(T_armbase_base.linear());
@@ -141,11 +208,15 @@ UnionMapSource prepare_union_source(const ReachabilityMap& irm, const Pose& T_ar
     const MapPose& m = irm.poses[j];
     const Eigen::Quaterniond q = (m.orientation * q_armbase_base).normalized();
     const Eigen::Matrix3d R = q.toRotationMatrix();
-    out.position[j] = m.orientation * p_armbase_base + m.position;
+    const Vector3 p = m.orientation * p_armbase_base + m.position;
+    for (std::size_t a = 0; a < 3; ++a) {
+      const auto i = static_cast<Eigen::Index>(a);
+      out.position[a][j] = p[i];
+      out.z_axis[a][j] = R(i, 2);
+    }
     out.x_axis[j] = R.col(0);
-    out.z_axis[j] = R.col(2);
     out.orientation[j] = q;
-    out.extent = std::max(out.extent, out.position[j].norm());
+    out.extent = std::max(out.extent, p.norm());
   }
   return out;
 }
@@ -157,7 +228,7 @@ UnionMap build_union_map(const std::vector<Pose>& T_world_tasks, const Reachabil
 
 UnionMap build_union_map(const std::vector<Pose>& T_world_tasks, const UnionMapSource& inv,
                          const UnionMapOptions& options) {
-  if (inv.position.empty()) {
+  if (inv.size() == 0) {
     throw Error("union map: the inverse reachability map has no poses");
   }
   if (!inv.T_armbase_base.isApprox(options.T_armbase_base, 1e-12)) {
@@ -212,8 +283,7 @@ UnionMap build_union_map(const std::vector<Pose>& T_world_tasks, const UnionMapS
   ctx.tasks = &T_world_tasks;
   ctx.irm = &inv;
   ctx.options = &options;
-  ctx.check_region = (options.region.lower.array() > -std::numeric_limits<double>::max()).any() ||
-                     (options.region.upper.array() < std::numeric_limits<double>::max()).any();
+  ctx.check_region = options.region.bounded();
   ctx.check_yaw = !options.region.full_yaw();
   Grid& g = ctx.grid;
   g.resolution = res;
@@ -249,7 +319,7 @@ UnionMap build_union_map(const std::vector<Pose>& T_world_tasks, const UnionMapS
                 "separately");
   }
 
-  const std::size_t P = inv.position.size();
+  const std::size_t P = inv.size();
   const std::size_t T = T_world_tasks.size();
   const double candidates = static_cast<double>(P) * static_cast<double>(T);
   if (!(candidates <= options.max_candidates)) {
@@ -281,18 +351,30 @@ UnionMap build_union_map(const std::vector<Pose>& T_world_tasks, const UnionMapS
     starts[b] = at;
   }
   auto block_begin = [&](std::size_t b) { return starts[b]; };
+  // Keys are 16 bits wide when the grid has fewer voxels than that allows, 32 otherwise. Without
+  // a region or yaw range they cost less to compute again than to keep (a few arithmetic
+  // operations per candidate, several at a time, against a write and a read of memory). The
+  // kept keys are not initialised: pass 1 writes every one.
+  const std::size_t key_bytes = union_key_bytes(cells);
   const bool keep_keys =
-      options.collect_candidates &&
-      candidates * sizeof(std::uint32_t) <= static_cast<double>(options.key_memory_bytes);
-  std::vector<std::uint32_t> stored_keys(keep_keys ? P * T : 0);
-  // The keys of task t: stored ones, or computed into `row`.
-  auto keys_of = [&](std::size_t t, std::vector<std::uint32_t>& row) -> const std::uint32_t* {
-    if (keep_keys) {
-      return stored_keys.data() + t * P;
+      options.collect_candidates && (ctx.check_region || ctx.check_yaw) &&
+      candidates * static_cast<double>(key_bytes) <= static_cast<double>(options.key_memory_bytes);
+  std::unique_ptr<std::uint16_t[]> stored16;
+  std::unique_ptr<std::uint32_t[]> stored32;
+  if (keep_keys) {
+    if (key_bytes == 2) {
+      stored16 = std::make_unique_for_overwrite<std::uint16_t[]>(P * T);
+    } else {
+      stored32 = std::make_unique_for_overwrite<std::uint32_t[]>(P * T);
     }
-    row.resize(P);
-    task_keys(ctx, t, row.data());
-    return row.data();
+  }
+  // Calls f with a value of the key type, and the kept keys of that type (null if none).
+  const auto with_keys = [&](auto&& f) {
+    if (key_bytes == 2) {
+      f(std::uint16_t{}, stored16.get());
+    } else {
+      f(std::uint32_t{}, stored32.get());
+    }
   };
 
   struct BlockCounts {
@@ -300,32 +382,36 @@ UnionMap build_union_map(const std::vector<Pose>& T_world_tasks, const UnionMapS
     std::vector<std::uint32_t> tasks;
   };
   std::vector<BlockCounts> per_block(blocks);
-  parallel_for(blocks, ParallelOptions{.threads = blocks},
-               [&](std::size_t /*worker*/, std::size_t b) {
-                 BlockCounts& bc = per_block[b];
-                 bc.count.assign(cells, 0);
-                 bc.tasks.assign(cells, 0);
-                 std::vector<std::uint32_t> stamp(cells, kNoVoxel);
-                 std::vector<std::uint32_t> row(keep_keys ? 0 : P);
-                 for (std::size_t t = block_begin(b); t < block_begin(b + 1); ++t) {
-                   std::uint32_t* keys = keep_keys ? stored_keys.data() + t * P : row.data();
-                   task_keys(ctx, t, keys);
-                   const std::uint32_t tt = task_at(t);
-                   for (std::size_t j = 0; j < P; ++j) {
-                     const std::uint32_t v = keys[j];
-                     if (v == kNoVoxel) {
-                       continue;
-                     }
-                     ++bc.count[v];
-                     // Tasks are visited in order, so a per-cell stamp of the last task counts each
-                     // once.
-                     if (stamp[v] != tt) {
-                       stamp[v] = tt;
-                       ++bc.tasks[v];
+  with_keys([&](auto key_type, auto* stored) {
+    using Key = decltype(key_type);
+    constexpr Key kNone = std::numeric_limits<Key>::max();
+    parallel_for(blocks, ParallelOptions{.threads = blocks},
+                 [&](std::size_t /*worker*/, std::size_t b) {
+                   BlockCounts& bc = per_block[b];
+                   bc.count.assign(cells, 0);
+                   bc.tasks.assign(cells, 0);
+                   std::vector<std::uint32_t> stamp(cells, kNoVoxel);
+                   std::vector<Key> row(stored != nullptr ? 0 : P);
+                   for (std::size_t t = block_begin(b); t < block_begin(b + 1); ++t) {
+                     Key* keys = stored != nullptr ? stored + t * P : row.data();
+                     task_keys(ctx, t, keys);
+                     const std::uint32_t tt = task_at(t);
+                     for (std::size_t j = 0; j < P; ++j) {
+                       const Key v = keys[j];
+                       if (v == kNone) {
+                         continue;
+                       }
+                       ++bc.count[v];
+                       // Tasks are visited in order, so a per-cell stamp of the last task counts
+                       // each once.
+                       if (stamp[v] != tt) {
+                         stamp[v] = tt;
+                         ++bc.tasks[v];
+                       }
                      }
                    }
-                 }
-               });
+                 });
+  });
   // The per-block counts stay for the second pass: they give each block's place in a voxel's
   // candidate list.
   std::vector<std::uint32_t> count = per_block[0].count;
@@ -405,6 +491,7 @@ UnionMap build_union_map(const std::vector<Pose>& T_world_tasks, const UnionMapS
   // Pass 2: each block writes the candidates of the kept cells straight into their places (the
   // blocks' tasks ascend, so each voxel's list is ordered by task, then inverse-map pose).
   std::vector<std::vector<std::uint32_t>> cursor(blocks, std::vector<std::uint32_t>(keep, 0));
+  std::vector<std::uint32_t> sizes(keep, 0);
   for (std::size_t k = 0; k < keep; ++k) {
     const std::uint32_t v = occupied[k];
     std::uint32_t at = 0;
@@ -412,31 +499,43 @@ UnionMap build_union_map(const std::vector<Pose>& T_world_tasks, const UnionMapS
       cursor[b][k] = at;
       at += per_block[b].count[v];
     }
-    out.voxels[k].candidates.resize(at);
+    sizes[k] = at;
   }
+  // The lists are made (and their memory first touched) on the workers: tens of MB for many
+  // tasks.
+  parallel_for(
+      keep, ParallelOptions{.threads = options.threads},
+      [&](std::size_t /*worker*/, std::size_t k) { out.voxels[k].candidates.resize(sizes[k]); });
   per_block.clear();
-  parallel_for(blocks, ParallelOptions{.threads = blocks},
-               [&](std::size_t /*worker*/, std::size_t b) {
-                 std::vector<std::uint32_t> row;
-                 std::vector<std::uint32_t>& next = cursor[b];
-                 for (std::size_t t = block_begin(b); t < block_begin(b + 1); ++t) {
-                   const std::uint32_t* keys = keys_of(t, row);
-                   const Pose& Tt = T_world_tasks[t];
-                   const Eigen::Quaterniond q_task(Tt.linear());
-                   for (std::size_t j = 0; j < P; ++j) {
-                     const std::uint32_t v = keys[j];
-                     if (v == kNoVoxel || slot[v] == kNoVoxel) {
-                       continue;
+  with_keys([&](auto key_type, const auto* stored) {
+    using Key = decltype(key_type);
+    constexpr Key kNone = std::numeric_limits<Key>::max();
+    parallel_for(blocks, ParallelOptions{.threads = blocks},
+                 [&](std::size_t /*worker*/, std::size_t b) {
+                   std::vector<Key> row(stored != nullptr ? 0 : P);
+                   std::vector<std::uint32_t>& next = cursor[b];
+                   for (std::size_t t = block_begin(b); t < block_begin(b + 1); ++t) {
+                     const Key* keys = stored != nullptr ? stored + t * P : row.data();
+                     if (stored == nullptr) {
+                       task_keys(ctx, t, row.data());
                      }
-                     const std::uint32_t k = slot[v];
-                     UnionCandidate& c = out.voxels[k].candidates[next[k]++];
-                     c.task = task_at(t);
-                     c.irm_pose = static_cast<std::uint32_t>(j);
-                     c.position = Tt.linear() * inv.position[j] + Tt.translation();
-                     c.orientation = (q_task * inv.orientation[j]).normalized();
+                     const Pose& Tt = T_world_tasks[t];
+                     const Eigen::Quaterniond q_task(Tt.linear());
+                     for (std::size_t j = 0; j < P; ++j) {
+                       const Key v = keys[j];
+                       if (v == kNone || slot[v] == kNoVoxel) {
+                         continue;
+                       }
+                       const std::uint32_t k = slot[v];
+                       UnionCandidate& c = out.voxels[k].candidates[next[k]++];
+                       c.task = task_at(t);
+                       c.irm_pose = static_cast<std::uint32_t>(j);
+                       c.position = Tt.linear() * inv.position_of(j) + Tt.translation();
+                       c.orientation = (q_task * inv.orientation[j]).normalized();
+                     }
                    }
-                 }
-               });
+                 });
+  });
   for (std::size_t k = 0; k < keep; ++k) {
     UnionVoxel& vox = out.voxels[k];
     vox.tasks.reserve(task_count[occupied[k]]);

@@ -302,35 +302,60 @@ TEST(UnionMap, FloorSliceKeepsUprightCandidatesNearTheFloor) {
   EXPECT_EQ(build_union_map({task}, irm, opt).candidate_count, 1U);
 }
 
-TEST(UnionMap, ThreadCountDoesNotChangeTheResult) {
+void expect_same_union_map(const UnionMap& a, const UnionMap& b) {
+  EXPECT_EQ(a.candidate_count, b.candidate_count);
+  EXPECT_EQ(a.occupied_voxels, b.occupied_voxels);
+  ASSERT_EQ(a.voxels.size(), b.voxels.size());
+  for (std::size_t k = 0; k < a.voxels.size(); ++k) {
+    const UnionVoxel& x = a.voxels[k];
+    const UnionVoxel& y = b.voxels[k];
+    EXPECT_EQ(x.index, y.index);
+    EXPECT_EQ(x.candidate_count, y.candidate_count);
+    EXPECT_EQ(x.tasks, y.tasks);
+    ASSERT_EQ(x.candidates.size(), y.candidates.size());
+    for (std::size_t i = 0; i < x.candidates.size(); ++i) {
+      EXPECT_EQ(x.candidates[i].task, y.candidates[i].task);
+      EXPECT_EQ(x.candidates[i].irm_pose, y.candidates[i].irm_pose);
+      EXPECT_EQ(x.candidates[i].position, y.candidates[i].position);
+      EXPECT_EQ(x.candidates[i].orientation.coeffs(), y.candidates[i].orientation.coeffs());
+    }
+  }
+}
+
+// The map is computed in several ways: per thread count, with 16- or 32-bit keys (by the grid's
+// size), with the keys kept between the passes or computed again, and on a fast path when no
+// base region or yaw range is checked. Each must give the same map.
+TEST(UnionMap, ThreadsKeysAndTheFastPathDoNotChangeTheResult) {
   const ReachabilityMap irm = random_irm(2000, 0.08, 3);
   std::mt19937_64 rng(4);
   std::vector<Pose> tasks;
   for (int i = 0; i < 9; ++i) {
     tasks.push_back(random_pose(rng, 1.0));
   }
-  UnionMapOptions opt;
-  opt.threads = 1;
-  const UnionMap a = build_union_map(tasks, irm, opt);
-  opt.threads = 2;
-  const UnionMap b = build_union_map(tasks, irm, opt);
-  opt.key_memory_bytes = 0;  // the second pass computes the keys again
-  const UnionMap c = build_union_map(tasks, irm, opt);
-  for (const UnionMap* other : {&b, &c}) {
-    ASSERT_EQ(a.voxels.size(), other->voxels.size());
-    for (std::size_t k = 0; k < a.voxels.size(); ++k) {
-      const UnionVoxel& x = a.voxels[k];
-      const UnionVoxel& y = other->voxels[k];
-      EXPECT_EQ(x.index, y.index);
-      EXPECT_EQ(x.candidate_count, y.candidate_count);
-      EXPECT_EQ(x.tasks, y.tasks);
-      ASSERT_EQ(x.candidates.size(), y.candidates.size());
-      for (std::size_t i = 0; i < x.candidates.size(); ++i) {
-        EXPECT_EQ(x.candidates[i].task, y.candidates[i].task);
-        EXPECT_EQ(x.candidates[i].irm_pose, y.candidates[i].irm_pose);
-        EXPECT_EQ(x.candidates[i].position, y.candidates[i].position);
-        EXPECT_EQ(x.candidates[i].orientation.coeffs(), y.candidates[i].orientation.coeffs());
-      }
+  for (const bool fine : {false, true}) {  // 16-bit keys, then 32-bit (over 65,535 voxels)
+    for (const bool floor : {false, true}) {
+      const double res = !fine ? 0.2 : floor ? 0.01 : 0.025;
+      SCOPED_TRACE(::testing::Message() << "resolution " << res << ", floor " << floor);
+      UnionMapOptions opt;
+      opt.resolution_m = res;
+      opt.floor.enabled = floor;
+      opt.floor.z_m = 0.1;
+      opt.floor.tolerance_m = 0.2;
+      opt.floor.tilt_tolerance_rad = 1.2;
+      opt.threads = 1;
+      const UnionMap a = build_union_map(tasks, irm, opt);
+      ASSERT_GT(a.candidate_count, 100U);
+      const std::size_t voxels = static_cast<std::size_t>(a.dims.prod());
+      EXPECT_EQ(union_key_bytes(voxels), fine ? 4U : 2U) << voxels << " voxels";
+      opt.threads = 2;
+      expect_same_union_map(a, build_union_map(tasks, irm, opt));
+      // A region that leaves nothing out takes the checked path, keys kept between the passes.
+      opt.region.lower = Vector3::Constant(-1e3);
+      opt.region.upper = Vector3::Constant(1e3);
+      ASSERT_TRUE(opt.region.bounded());
+      expect_same_union_map(a, build_union_map(tasks, irm, opt));
+      opt.key_memory_bytes = 0;  // the second pass computes the keys again
+      expect_same_union_map(a, build_union_map(tasks, irm, opt));
     }
   }
 }

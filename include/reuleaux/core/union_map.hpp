@@ -19,6 +19,7 @@
 #include "reuleaux/core/reachability_map.hpp"
 #include "reuleaux/core/types.hpp"
 
+#include <array>
 #include <cstddef>
 #include <cstdint>
 #include <limits>
@@ -41,6 +42,11 @@ struct BaseRegion {
   /// True when the yaw range is the whole circle.
   [[nodiscard]] bool full_yaw() const noexcept {
     return yaw_max_rad - yaw_min_rad >= 2.0 * std::numbers::pi - 1e-12;
+  }
+  /// True when the position bounds leave out some position (a finite corner coordinate).
+  [[nodiscard]] bool bounded() const noexcept {
+    return (lower.array() > -std::numeric_limits<double>::max()).any() ||
+           (upper.array() < std::numeric_limits<double>::max()).any();
   }
   /// True when `yaw_rad` (any value; wrapped to (-pi, pi]) lies in the yaw range.
   [[nodiscard]] bool contains_yaw(double yaw_rad) const noexcept;
@@ -84,8 +90,9 @@ struct UnionMapOptions {
   /// Also collect each kept voxel's candidates and tasks (what a placement searches); false
   /// gives the voxels' cells, centres, counts and place-base indices only, in one pass.
   bool collect_candidates = true;
-  /// Memory (bytes) for keeping every candidate's voxel between the two passes; when the keys
-  /// need more, the second pass computes them again (same result).
+  /// Memory (bytes) for keeping every candidate's voxel between the two passes when a base
+  /// region or yaw range makes the keys costly to compute; otherwise, or when the keys need
+  /// more, the second pass computes them again (same result).
   std::size_t key_memory_bytes = std::size_t{1} << 27;
   /// Also list every occupied voxel in UnionMap::cells (what a picture of the union map draws),
   /// from the same pass.
@@ -157,12 +164,21 @@ struct UnionMap {
 struct UnionMapSource {
   const ReachabilityMap* irm = nullptr;  ///< the map it was made from (identity check only)
   Pose T_armbase_base = Pose::Identity();
-  double resolution_m = 0.0;                    ///< the inverse map's
-  std::vector<Vector3> position;                ///< the placed frame in the tool frame, m
+  double resolution_m = 0.0;  ///< the inverse map's
+  /// The placed frame's position in the tool frame (m) and its z axis, one array per coordinate
+  /// (x, y, z): the union map reads them several poses at a time.
+  std::array<std::vector<double>, 3> position;
+  std::array<std::vector<double>, 3> z_axis;
   std::vector<Vector3> x_axis;                  ///< its x axis in the tool frame
-  std::vector<Vector3> z_axis;                  ///< its z axis in the tool frame
   std::vector<Eigen::Quaterniond> orientation;  ///< its orientation in the tool frame
   double extent = 0.0;                          ///< max |position|, m
+
+  /// The number of poses.
+  [[nodiscard]] std::size_t size() const noexcept { return orientation.size(); }
+  /// Pose j's position.
+  [[nodiscard]] Vector3 position_of(std::size_t j) const noexcept {
+    return {position[0][j], position[1][j], position[2][j]};
+  }
 };
 
 /// Prepares `irm` (an inverse reachability map with poses; see build_union_map for the errors)
@@ -170,6 +186,10 @@ struct UnionMapSource {
 /// source refers to `irm` only to recognise it.
 [[nodiscard]] UnionMapSource prepare_union_source(const ReachabilityMap& irm,
                                                   const Pose& T_armbase_base);
+
+/// Bytes per candidate key the union map keeps between its passes for a grid of `grid_voxels`:
+/// 2 below 65,535 voxels, 4 otherwise.
+[[nodiscard]] std::size_t union_key_bytes(std::size_t grid_voxels) noexcept;
 
 /// The union map from a prepared source: the same as build_union_map(tasks, irm, options) for
 /// the map and mount it was prepared from. Throws reuleaux::Error when options.T_armbase_base
