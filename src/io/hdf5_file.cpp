@@ -12,6 +12,7 @@
 #include <algorithm>
 #include <array>
 #include <cerrno>
+#include <memory>
 #include <string_view>
 #include <vector>
 
@@ -202,24 +203,37 @@ void File::write_filtered_chunks(hid_t ds, const std::string& dataset, Element e
   std::vector<std::vector<unsigned char>> packed(chunks);
   ParallelOptions options;
   options.threads = threads_;
-  parallel_for(chunks, options, [&](std::size_t /*worker*/, std::size_t k) {
+  // Per worker: the shuffled chunk and zlib's output, reused from chunk to chunk (not zeroed:
+  // every byte zlib reads is written first).
+  const auto bound = static_cast<std::size_t>(compressBound(static_cast<uLong>(chunk_bytes)));
+  struct Buffers {
+    std::unique_ptr<unsigned char[]> shuffled;
+    std::unique_ptr<unsigned char[]> compressed;
+  };
+  std::vector<Buffers> buffers(parallel_worker_count(chunks, options));
+  parallel_for(chunks, options, [&](std::size_t worker, std::size_t k) {
+    Buffers& buf = buffers[worker];
+    if (!buf.shuffled) {
+      buf.shuffled = std::make_unique_for_overwrite<unsigned char[]>(chunk_bytes);
+      buf.compressed = std::make_unique_for_overwrite<unsigned char[]>(bound);
+    }
     const std::size_t first = k * chunk_rows;
     const std::size_t present = std::min(chunk_rows, rows - first) * cols;
     const unsigned char* in = bytes + first * cols * element_bytes;
-    std::vector<unsigned char> shuffled(chunk_bytes, 0);
-    for (std::size_t i = 0; i < present; ++i) {
-      for (std::size_t b = 0; b < element_bytes; ++b) {
-        shuffled[b * chunk_elements + i] = in[i * element_bytes + b];
+    unsigned char* shuffled = buf.shuffled.get();
+    for (std::size_t b = 0; b < element_bytes; ++b) {
+      unsigned char* lane = shuffled + b * chunk_elements;
+      for (std::size_t i = 0; i < present; ++i) {
+        lane[i] = in[i * element_bytes + b];
       }
+      std::fill(lane + present, lane + chunk_elements, static_cast<unsigned char>(0));
     }
-    uLongf size = compressBound(static_cast<uLong>(chunk_bytes));
-    std::vector<unsigned char>& out = packed[k];
-    out.resize(size);
-    if (compress2(out.data(), &size, shuffled.data(), static_cast<uLong>(chunk_bytes),
+    uLongf size = static_cast<uLongf>(bound);
+    if (compress2(buf.compressed.get(), &size, shuffled, static_cast<uLong>(chunk_bytes),
                   kDeflateLevel) != Z_OK) {
       throw Error(name_ + ": cannot compress dataset " + dataset + " (out of memory?)");
     }
-    out.resize(size);
+    packed[k].assign(buf.compressed.get(), buf.compressed.get() + size);
   });
   for (std::size_t k = 0; k < chunks; ++k) {
     const std::array<hsize_t, 2> offset{k * chunk_rows, 0};
@@ -357,7 +371,8 @@ void File::close() {
   if (!file_.valid()) {
     return;
   }
-  std::vector<char> image;
+  std::unique_ptr<char[]> image;
+  std::size_t image_size = 0;
   if (!created_.empty()) {
     const ssize_t size = H5Fflush(file_.get(), H5F_SCOPE_LOCAL) < 0
                              ? -1
@@ -365,8 +380,9 @@ void File::close() {
     if (size < 0) {
       throw Error(name_ + ": cannot finish the HDF5 file in memory (out of memory?)");
     }
-    image.resize(static_cast<std::size_t>(size));
-    if (H5Fget_file_image(file_.get(), image.data(), image.size()) != size) {
+    image_size = static_cast<std::size_t>(size);
+    image = std::make_unique_for_overwrite<char[]>(image_size);  // every byte is copied in
+    if (H5Fget_file_image(file_.get(), image.get(), image_size) != size) {
       throw Error(name_ + ": cannot copy the HDF5 file out of memory");
     }
   }
@@ -382,7 +398,7 @@ void File::close() {
     throw Error(name_ + ": cannot create the file: " + errno_reason(errno));
   }
   try {
-    write_all(fd, std::string_view(image.data(), image.size()), name_);
+    write_all(fd, std::string_view(image.get(), image_size), name_);
   } catch (...) {
     (void)::close(fd);
     throw;
