@@ -15,6 +15,7 @@
 
 #include <cstddef>
 #include <memory>
+#include <span>
 #include <string>
 #include <utility>
 #include <vector>
@@ -133,6 +134,13 @@ struct NarrowPhase {
     const CollisionBody& a, const Pose& T_a, const CollisionBody& b, const Pose& T_b,
     const PairTest& test, NarrowPhase& np,
     std::vector<std::pair<std::size_t, std::size_t>>* unsure = nullptr);
+
+/// The exact test of the part pairs `parts` (indices into a.parts and b.parts, as screen_bodies
+/// lists the Unsure ones), owners' frames: true when one of them collides.
+[[nodiscard]] bool part_pairs_collide(const CollisionBody& a, const Pose& T_a,
+                                      const CollisionBody& b, const Pose& T_b,
+                                      std::span<const std::pair<std::size_t, std::size_t>> parts,
+                                      NarrowPhase& np);
 
 /// True when the bodies collide, with T_a and T_b the owners' frames in a common frame.
 [[nodiscard]] bool bodies_collide(const CollisionBody& a, const Pose& T_a, const CollisionBody& b,

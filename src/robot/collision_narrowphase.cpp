@@ -175,7 +175,13 @@ bool bodies_collide(const CollisionBody& a, const Pose& T_a, const CollisionBody
     return c == Contact::Certain;
   }
   // Only the part pairs the cheap tests left open get the exact test.
-  return std::any_of(np.unsure_parts.begin(), np.unsure_parts.end(), [&](const auto& ij) {
+  return part_pairs_collide(a, T_a, b, T_b, np.unsure_parts, np);
+}
+
+bool part_pairs_collide(const CollisionBody& a, const Pose& T_a, const CollisionBody& b,
+                        const Pose& T_b, std::span<const std::pair<std::size_t, std::size_t>> parts,
+                        NarrowPhase& np) {
+  return std::any_of(parts.begin(), parts.end(), [&](const auto& ij) {
     const CollisionPart& pa = a.parts[ij.first];
     const CollisionPart& pb = b.parts[ij.second];
     return exact_collide(pa, T_a * pa.T_owner_part, pb, T_b * pb.T_owner_part, np);

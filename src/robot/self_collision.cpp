@@ -16,7 +16,14 @@ struct SelfCollisionWorkspace final : ValidityWorkspace {
       : kinematics(chain), T_base_link(chain.link_anchors().size(), Pose::Identity()) {}
   KinematicsWorkspace kinematics;
   std::vector<Pose> T_base_link;
-  std::vector<std::size_t> unsure;  ///< pairs left to the exact test
+  /// Pairs left to the exact test, with the range of their Unsure part pairs in `parts`.
+  struct Unsure {
+    std::size_t pair = 0;
+    std::size_t begin = 0;
+    std::size_t end = 0;
+  };
+  std::vector<Unsure> unsure;
+  std::vector<std::pair<std::size_t, std::size_t>> parts;
   detail::NarrowPhase narrow_phase;
 };
 
@@ -76,24 +83,29 @@ bool SelfCollisionChecker::in_collision(const Eigen::Ref<const JointVector>& q,
       detail::pair_test(options_.mesh_test, options_.use_bounding_volumes);
   // Cheap tests on every pair first, so that a certain contact anywhere spares the exact
   // (triangle-level) tests of the pairs that only might touch.
+  // The screen lists the part pairs it left open; only those get the exact test.
   w.unsure.clear();
+  w.parts.clear();
   for (std::size_t k = 0; k < pairs_.size(); ++k) {
     const auto& [a, b] = pairs_[k];
+    const std::size_t begin = w.parts.size();
     switch (detail::screen_bodies(d.links[a], w.T_base_link[a], d.links[b], w.T_base_link[b], test,
-                                  w.narrow_phase)) {
+                                  w.narrow_phase, &w.parts)) {
       case detail::Contact::Certain:
         return true;
       case detail::Contact::Unsure:
-        w.unsure.push_back(k);
+        w.unsure.push_back({k, begin, w.parts.size()});
         break;
       case detail::Contact::Apart:
+        w.parts.resize(begin);
         break;
     }
   }
-  for (const std::size_t k : w.unsure) {
-    const auto& [a, b] = pairs_[k];
-    if (detail::bodies_collide(d.links[a], w.T_base_link[a], d.links[b], w.T_base_link[b], test,
-                               w.narrow_phase)) {
+  const std::span<const std::pair<std::size_t, std::size_t>> parts(w.parts);
+  for (const SelfCollisionWorkspace::Unsure& u : w.unsure) {
+    const auto& [a, b] = pairs_[u.pair];
+    if (detail::part_pairs_collide(d.links[a], w.T_base_link[a], d.links[b], w.T_base_link[b],
+                                   parts.subspan(u.begin, u.end - u.begin), w.narrow_phase)) {
       return true;
     }
   }
