@@ -41,6 +41,10 @@ void add_map_build_options(CLI::App& app, MapBuildArgs& args) {
       ->check(finite_in(0.001, 1e9));
   app.add_option("--chunk", args.chunk_voxels, "Voxels per unit of work")
       ->check(count_in(1, 1'000'000));
+  app.add_option("--ik-budget", args.ik_budget,
+                 "Numeric IK: iterations per pose (a pose that needs more counts as unreachable; "
+                 "'reuleaux ik' and evaluations use 2000)")
+      ->check(count_in(1, 1'000'000));
 }
 
 namespace {
@@ -108,6 +112,7 @@ std::optional<ReachabilityMap> build_map(const MapBuildArgs& args, const std::st
   request.resume = args.resume;
   request.checkpoint_interval_s = args.checkpoint_interval_s;
   request.evaluate_poses = args.evaluate;
+  request.numeric_ik_budget = args.ik_budget;
 
   pipeline::ArmOptions arm_opts = arm_options(args.solver);
   arm_opts.collision_model = true;  // the robot-body voxel filter needs it...

@@ -30,6 +30,7 @@ struct MapBuildArgs {
   double max_memory_gib = 8.0;
   double checkpoint_interval_s = 30.0;
   std::size_t chunk_voxels = 32;
+  int ik_budget = pipeline::MapBuildRequest{}.numeric_ik_budget;  ///< numeric IK, per pose
   /// Evaluate the new map on this many uniform and fk poses before it is written (map create
   /// --evaluate; 0: no evaluation).
   std::size_t evaluate = 0;

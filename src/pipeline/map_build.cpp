@@ -8,6 +8,7 @@
 #include "reuleaux/io/map_file.hpp"
 #include "reuleaux/pipeline/map_analysis.hpp"
 #include "reuleaux/robot/body_filter.hpp"
+#include "reuleaux/robot/ik_numeric.hpp"
 #include "reuleaux/robot/reach.hpp"
 
 #include <chrono>
@@ -43,6 +44,9 @@ std::string fingerprint(const Arm& arm, const MapBuildRequest& request, const Bu
   }
   s << ";solver=" << arm.solver().name() << '(' << arm.solver_spec()
     << ");collision=" << arm.collision();
+  if (arm.solver().name() == "numeric") {
+    s << ";ik_budget=" << request.numeric_ik_budget;
+  }
   if (arm.self_collision() != nullptr) {
     s << ";skipped_pairs=";
     for (const AcmEntry& e : arm.allowed_collisions().disabled) {
@@ -54,6 +58,20 @@ std::string fingerprint(const Arm& arm, const MapBuildRequest& request, const Bu
     << ";sampling=" << to_string(plan.sampling) << ";chunk=" << plan.chunk_voxels
     << ";all_solutions=" << (request.store_all_solutions ? 1 : 0) << ";version=" << kToolVersion;
   return s.str();
+}
+
+/// The solver the build runs: the arm's, or for a numeric one a copy with the request's
+/// iteration budget (kept in `own`).
+const IkSolver& build_solver(const Arm& arm, const MapBuildRequest& request,
+                             std::unique_ptr<IkSolver>& own) {
+  const NumericIkOptions& numeric = arm.options().ik_options.numeric;
+  if (arm.solver().name() != "numeric" || request.numeric_ik_budget == numeric.iteration_budget) {
+    return arm.solver();
+  }
+  NumericIkOptions options = numeric;
+  options.iteration_budget = request.numeric_ik_budget;
+  own = make_numeric_solver(arm.chain(), options);
+  return *own;
 }
 
 std::vector<std::size_t> done_chunks(const BuildState& state) {
@@ -94,6 +112,10 @@ PlanOptions plan_options(const Arm& arm, const MapBuildRequest& request,
 /// bounds the voxels that can hold reachable poses in the memory estimate.
 BuildPlan plan_of(const Arm& arm, const MapBuildRequest& request,
                   std::shared_ptr<const RobotBodyFilter>& filter, double& reach_m) {
+  if (request.numeric_ik_budget < 1) {
+    throw Error("map build: the numeric IK budget must be >= 1 iteration, not " +
+                std::to_string(request.numeric_ik_budget));
+  }
   PlanOptions options = plan_options(arm, request, filter);
   reach_m = workspace_reach(arm.chain());
   return make_build_plan(options, reach_m, arm.chain().dof());
@@ -132,9 +154,10 @@ MapBuildPlanSummary summarise(const Arm& arm, const MapBuildRequest& request, co
     }
   }
   if (request.estimate_poses > 0) {
+    std::unique_ptr<IkSolver> own;
     const BuildTimeSample sample =
-        time_build_sample(arm.chain(), arm.solver(), plan, state, build_options(arm, request),
-                          request.estimate_poses);
+        time_build_sample(arm.chain(), build_solver(arm, request, own), plan, state,
+                          build_options(arm, request), request.estimate_poses);
     std::size_t threads = 0;
     for (const std::size_t t : processes.threads) {
       threads += t;
@@ -242,7 +265,8 @@ MapBuildResult build_reachability_map(const Arm& arm, const MapBuildRequest& req
     };
   }
   const auto t0 = std::chrono::steady_clock::now();
-  result.status = run_build(chain, arm.solver(), plan, state, options);
+  std::unique_ptr<IkSolver> own_solver;
+  result.status = run_build(chain, build_solver(arm, request, own_solver), plan, state, options);
   result.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   result.poses_sampled =
       static_cast<std::uint64_t>(plan.centres.size()) * plan.offsets.rotation.size();

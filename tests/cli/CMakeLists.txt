@@ -192,6 +192,9 @@ reuleaux_cli_test(map_create_unwritable
 reuleaux_cli_test(map_create_bad_samples
                   ARGS map create ${CLI_TEST_DATA}/planar_2r.urdf --samples fib:3 -o ${MAP_DIR}/x.h5
                   FAIL "unknown sampling 'fib:3'")
+reuleaux_cli_test(map_create_zero_ik_budget
+                  ARGS map create ${CLI_TEST_DATA}/planar_2r.urdf --ik-budget 0 -o ${MAP_DIR}/x.h5
+                  FAIL "--ik-budget: must be a whole number in \\[1, 1000000\\], got 0")
 
 reuleaux_cli_test(map_create_ur5_like
                   ARGS map create ${PROJECT_SOURCE_DIR}/data/robots/ur5_like/ur5_like.urdf

@@ -212,6 +212,16 @@ TEST(PipelineArm, NoCollisionBuildsNoCollisionModel) {
 }
 
 // The map pipeline equals the builder's steps called by hand (plan, run_build, assemble_map).
+// The plan of `request` made with the core library (no body filter).
+BuildPlan plan_by_hand(const pipeline::Arm& arm, const pipeline::MapBuildRequest& request) {
+  PlanOptions plan_options;
+  plan_options.resolution_m = request.resolution_m;
+  plan_options.radius_m = request.radius_m;
+  plan_options.sampling = parse_sampling(request.sampling);
+  plan_options.chunk_voxels = request.chunk_voxels;
+  return make_build_plan(plan_options, arm.chain().reach_radius(), arm.chain().dof());
+}
+
 TEST(PipelineMapBuild, EqualsTheBuilderCalledByHand) {
   pipeline::ArmOptions o;
   o.self_collision = false;
@@ -222,13 +232,7 @@ TEST(PipelineMapBuild, EqualsTheBuilderCalledByHand) {
   ASSERT_EQ(built.status, BuildStatus::Complete);
   ASSERT_TRUE(built.map.has_value());
 
-  PlanOptions plan_options;
-  plan_options.resolution_m = request.resolution_m;
-  plan_options.radius_m = request.radius_m;
-  plan_options.sampling = parse_sampling(request.sampling);
-  plan_options.chunk_voxels = request.chunk_voxels;
-  const BuildPlan plan =
-      make_build_plan(plan_options, arm.chain().reach_radius(), arm.chain().dof());
+  const BuildPlan plan = plan_by_hand(arm, request);
   BuildState state = make_build_state(plan);
   const auto solver = make_ik_solver(arm.chain(), "auto");
   BuildOptions options;
@@ -239,6 +243,41 @@ TEST(PipelineMapBuild, EqualsTheBuilderCalledByHand) {
   EXPECT_EQ(built.map->metadata.tip_link, "tool0");
   EXPECT_EQ(built.map->metadata.collision, "none");
   EXPECT_EQ(built.map->metadata.urdf_sha256, arm.robot().urdf_sha256);
+}
+
+// A numeric solver builds the map with the request's iteration budget (the arm's solver keeps its
+// own): the same map as the builder given a solver of that budget, and fewer reachable poses with
+// a budget too small to converge from the first seeds.
+TEST(PipelineMapBuild, NumericIkSpendsTheRequestedBudgetPerPose) {
+  pipeline::ArmOptions o;
+  o.self_collision = false;
+  o.ik = "numeric";
+  const pipeline::Arm arm(pipeline::load_robot(ur5_like()), o);
+  ASSERT_EQ(arm.solver().name(), "numeric");
+  pipeline::MapBuildRequest request = small_build();
+  request.body_filter = false;
+  const BuildPlan plan = plan_by_hand(arm, request);
+  std::vector<std::size_t> reachable;
+  for (const int budget : {500, 3}) {
+    SCOPED_TRACE(budget);
+    request.numeric_ik_budget = budget;
+    const pipeline::MapBuildResult built = pipeline::build_reachability_map(arm, request);
+    ASSERT_TRUE(built.map.has_value());
+    BuildState state = make_build_state(plan);
+    IkSolverOptions ik;
+    ik.numeric.iteration_budget = budget;
+    const auto solver = make_ik_solver(arm.chain(), "numeric", ik);
+    BuildOptions options;
+    options.threads = 1;
+    ASSERT_EQ(run_build(arm.chain(), *solver, plan, state, options), BuildStatus::Complete);
+    expect_same_maps(*built.map, assemble_map(plan, state, arm.chain().dof(), {}));
+    reachable.push_back(built.map->poses.size());
+  }
+  EXPECT_GT(reachable[0], 20U);
+  EXPECT_LT(reachable[1], reachable[0] / 2);
+  request.numeric_ik_budget = 0;
+  EXPECT_THAT([&] { (void)pipeline::build_reachability_map(arm, request); },
+              ThrowsMessage<Error>(HasSubstr("numeric IK budget must be >= 1 iteration, not 0")));
 }
 
 TEST(PipelineMapBuild, CancelledBuildKeepsACheckpointAndResumesToTheSameMap) {

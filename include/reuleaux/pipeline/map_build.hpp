@@ -57,6 +57,13 @@ struct MapBuildRequest {
   /// the file); 0: no evaluation. In a shared build the root evaluates alone.
   std::size_t evaluate_poses = 0;
   std::uint64_t evaluation_seed = 1;  ///< the evaluation's random seed
+  /// Iterations a numeric IK solver spends on one pose of the build (its iteration_budget;
+  /// closed-form solvers ignore it). Below the solver's default of 2000: most sampled poses
+  /// are unreachable and spend the whole budget, while reachable ones converge within a few
+  /// hundred. On the Panda's 0.08 m map 500 iterations find 99.95 % of the reachable poses
+  /// 2000 find, in a quarter of the time (BENCHMARKS.md). The exact answers of the evaluation
+  /// keep the arm's solver.
+  int numeric_ik_budget = 500;
 };
 
 /// What a build is about to do, announced before it starts.
