@@ -130,9 +130,9 @@ BuildOptions build_options(const Arm& arm, const MapBuildRequest& request) {
   return options;
 }
 
-MapBuildPlanSummary summarise(const Arm& arm, const MapBuildRequest& request, const BuildPlan& plan,
-                              double reach_m, const BuildState& state,
-                              const ProcessLayout& processes) {
+MapBuildPlanSummary summarise(const Arm& arm, const IkSolver& solver,
+                              const MapBuildRequest& request, const BuildPlan& plan, double reach_m,
+                              const BuildState& state, const ProcessLayout& processes) {
   MapBuildPlanSummary s;
   s.voxels = plan.centres.size();
   s.excluded_voxels = plan.excluded;
@@ -154,10 +154,8 @@ MapBuildPlanSummary summarise(const Arm& arm, const MapBuildRequest& request, co
     }
   }
   if (request.estimate_poses > 0) {
-    std::unique_ptr<IkSolver> own;
-    const BuildTimeSample sample =
-        time_build_sample(arm.chain(), build_solver(arm, request, own), plan, state,
-                          build_options(arm, request), request.estimate_poses);
+    const BuildTimeSample sample = time_build_sample(
+        arm.chain(), solver, plan, state, build_options(arm, request), request.estimate_poses);
     std::size_t threads = 0;
     for (const std::size_t t : processes.threads) {
       threads += t;
@@ -192,8 +190,9 @@ MapBuildPlanSummary estimate_map_build(const Arm& arm, const MapBuildRequest& re
   const BuildPlan plan = plan_of(arm, request, filter, reach_m);
   const ParallelOptions loop{.threads = request.threads};
   const std::size_t threads = parallel_worker_count(std::numeric_limits<std::size_t>::max(), loop);
-  return summarise(arm, request, plan, reach_m, make_build_state(plan),
-                   ProcessLayout{1, {threads}});
+  std::unique_ptr<IkSolver> own_solver;
+  return summarise(arm, build_solver(arm, request, own_solver), request, plan, reach_m,
+                   make_build_state(plan), ProcessLayout{1, {threads}});
 }
 
 std::filesystem::path checkpoint_path(const std::filesystem::path& output) {
@@ -247,13 +246,15 @@ MapBuildResult build_reachability_map(const Arm& arm, const MapBuildRequest& req
   }
 
   result.chunks_total = plan.chunk_count();
+  std::unique_ptr<IkSolver> own_solver;
+  const IkSolver& solver = build_solver(arm, request, own_solver);
   if (hooks.on_start) {
     // Only the root says what the build will do; the others start on their share meanwhile.
     MapBuildRequest said = request;
     if (!root) {
       said.estimate_poses = 0;
     }
-    hooks.on_start(summarise(arm, said, plan, reach_m, state, result.processes));
+    hooks.on_start(summarise(arm, solver, said, plan, reach_m, state, result.processes));
   }
   BuildOptions options = build_options(arm, request);
   options.cancel = hooks.cancel;
@@ -265,8 +266,7 @@ MapBuildResult build_reachability_map(const Arm& arm, const MapBuildRequest& req
     };
   }
   const auto t0 = std::chrono::steady_clock::now();
-  std::unique_ptr<IkSolver> own_solver;
-  result.status = run_build(chain, build_solver(arm, request, own_solver), plan, state, options);
+  result.status = run_build(chain, solver, plan, state, options);
   result.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   result.poses_sampled =
       static_cast<std::uint64_t>(plan.centres.size()) * plan.offsets.rotation.size();
