@@ -25,8 +25,9 @@ if(REULEAUX_MPI)
   reuleaux_mpi_command_test(commands_error_on_one_rank errors ${UR5_LIKE})
   reuleaux_mpi_test(map_identical identical ${UR5_LIKE}
                     --resolution 0.15 --radius 0.9 --chunk 8)
+  # Large enough (a few seconds) that the signal lands while the ranks are still working.
   reuleaux_mpi_test(map_resume_after_kill resume ${UR5_LIKE}
-                    --resolution 0.1 --radius 0.9 --chunk 16)
+                    --resolution 0.07 --radius 0.9 --chunk 16)
   reuleaux_mpi_test(map_error_on_one_rank errors ${UR5_LIKE}
                     --resolution 0.2 --radius 0.8)
   # The real Panda (7 joints, numeric IK, self-collision), when the shared robots are present.

@@ -71,6 +71,22 @@ resume)
   done
   [ -e "$dir/killed.h5.checkpoint" ] || fail "no checkpoint appeared: $(cat "$dir/killed.err")"
   kill -TERM "$job"
+  # The ranks stop within seconds of the signal. Should the launcher then fail to exit (it has
+  # been seen to keep its exited ranks as zombies), it is killed after a minute; ranks still
+  # running by then fail the test.
+  for _ in $(seq 1 600); do
+    kill -0 "$job" 2>/dev/null || break
+    sleep 0.1
+  done
+  if kill -0 "$job" 2>/dev/null; then
+    live=$(ps -o pid=,stat= --ppid "$job" | awk '$2 !~ /^Z/ {print $1}')
+    if [ -n "$live" ]; then
+      kill -KILL "$job" $live
+      fail "ranks $live still running a minute after SIGTERM: $(cat "$dir/killed.err")"
+    fi
+    echo "note: the launcher had not exited a minute after its ranks; killed it"
+    kill -KILL "$job"
+  fi
   wait "$job" && fail "the job finished before it was killed; enlarge it"
   [ -e "$dir/killed.h5" ] && fail "an output file exists after the kill"
   shared rerun killed 2 1 && fail "a rerun without --resume succeeded"
