@@ -119,14 +119,21 @@ struct CellSolver {
   }
   std::uint32_t mask(const Map4dGrid& g, const Map4dSymmetry& s, const IkSolver& solver,
                      const StateValidator* validator, std::uint64_t cell) {
-    const Pose centre = map4d_cell_pose(g, s, cell);
+    return mask(g, s, solver, validator, map4d_cell_pose(g, s, cell));
+  }
+  /// The bins of the valid solutions at the canonical pose `centre`; `solved` tells whether IK
+  /// found any solution at all, valid or not.
+  std::uint32_t mask(const Map4dGrid& g, const Map4dSymmetry& s, const IkSolver& solver,
+                     const StateValidator* validator, const Pose& centre) {
     const bool limited = g.joint1_bins > 1;
     std::uint32_t bits = 0;
+    solved = false;
     for (const double turn : {0.0, 2.0 * std::numbers::pi / 3.0, -2.0 * std::numbers::pi / 3.0}) {
       const Pose T = Eigen::Translation3d(s.axis_point) *
                      Eigen::AngleAxisd(turn, Vector3::UnitZ()) *
                      Eigen::Translation3d(-s.axis_point) * centre;
       solver.solve(T, *ik, result);
+      solved = solved || result.count > 0;
       for (std::size_t k = 0; k < result.count; ++k) {
         const auto q = result.solution(k);
         if (validator != nullptr && !validator->is_valid(q, *validity)) {
@@ -146,7 +153,82 @@ struct CellSolver {
   std::unique_ptr<IkWorkspace> ik;
   std::unique_ptr<ValidityWorkspace> validity;
   IkResult result;
+  bool solved = false;
 };
+
+/// Splits the cells on the edge of `map` into sub-cells (see map4d_builder.hpp): `drawn` holds
+/// the draws' masks, `entered` the sub-cells the draws entered.
+void split_edge_cells(ReachabilityMap4d& map, const std::vector<std::uint32_t>& drawn,
+                      const std::vector<std::uint32_t>& entered, const Map4dBuildOptions& options,
+                      std::vector<std::optional<CellSolver>>& solvers, Map4dBuildResult& result) {
+  const auto t0 = std::chrono::steady_clock::now();
+  std::vector<std::uint64_t> edge;
+  for (std::uint64_t c = 0; c < map.cells.size(); ++c) {
+    if (on_edge(map.grid, map.cells, c)) {
+      edge.push_back(c);
+    }
+  }
+  const std::uint32_t subcells = map4d_subcells_per_cell(map.grid);
+  const std::uint32_t all =
+      subcells >= 32 ? ~std::uint32_t{0} : (std::uint32_t{1} << subcells) - 1U;
+  std::vector<std::uint32_t> bits(edge.size(), 0);
+  std::vector<std::uint32_t> masks(edge.size(), 0);
+  std::atomic<std::uint64_t> done{0};
+  ParallelOptions loop;
+  loop.threads = options.threads;
+  loop.chunk = 16;
+  loop.cancel = options.cancel;
+  if (options.on_split_progress) {
+    loop.poll = [&] {
+      options.on_split_progress(
+          done.load(std::memory_order_relaxed), edge.size(),
+          std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
+    };
+    loop.poll_interval_s = 0.2;
+  }
+  solvers.resize(std::max(solvers.size(), parallel_worker_count(edge.size(), loop)));
+  const ParallelStatus status = parallel_for(edge.size(), loop, [&](std::size_t w, std::size_t i) {
+    if (!solvers[w]) {
+      solvers[w].emplace(*options.solver, options.validator);
+    }
+    CellSolver& solver = *solvers[w];
+    const std::uint64_t c = edge[i];
+    // A draw's entry proves a sub-cell reachable when draws need no check, or when some draw
+    // of the cell passed it.
+    const bool entries_count = options.validator == nullptr || drawn[c] != 0;
+    std::uint32_t mask = drawn[c];
+    std::uint32_t b = 0;
+    for (std::uint32_t sub = 0; sub < subcells; ++sub) {
+      const std::uint32_t m =
+          solver.mask(map.grid, map.symmetry, *options.solver, options.validator,
+                      map4d_subcell_pose(map.grid, map.symmetry, c, sub));
+      mask |= m;
+      const bool entered_here = entries_count && ((entered[c] >> sub) & 1U) != 0;
+      if (m != 0 || (entered_here && !solver.solved)) {
+        b |= std::uint32_t{1} << sub;
+      }
+    }
+    bits[i] = b;
+    masks[i] = b != 0 ? mask : 0U;
+    done.fetch_add(1, std::memory_order_relaxed);
+  });
+  result.complete = status == ParallelStatus::Completed;
+  if (!result.complete) {
+    return;
+  }
+  result.subcells_solved += edge.size() * subcells;
+  map.split_cells.clear();
+  map.split_bits.clear();
+  for (std::size_t i = 0; i < edge.size(); ++i) {
+    const std::uint64_t c = edge[i];
+    map.cells[c] = masks[i];
+    if (bits[i] != 0 && bits[i] != all) {
+      map.split_cells.push_back(c);
+      map.split_bits.push_back(bits[i]);
+    }
+  }
+  result.split = map.split_cells.size();
+}
 
 }  // namespace
 
@@ -226,6 +308,9 @@ Map4dBuildResult build_map4d(const KinematicChain& chain, const Map4dSymmetry& s
   const std::uint64_t blocks = (total + kDrawsPerBlock - 1) / kDrawsPerBlock;
   // Draws per cell, valid or not: the refinement's measure of how much of a cell is reached.
   std::vector<std::uint32_t> hits(options.solver != nullptr ? map.cells.size() : 0, 0U);
+  // For the split of the edge cells: the sub-cells each cell's draws entered, valid or not.
+  const bool split = options.solver != nullptr && options.split_edges;
+  std::vector<std::uint32_t> entered(split ? map.cells.size() : 0, 0U);
 
   struct Worker {
     explicit Worker(const KinematicChain& chain, const StateValidator* validator)
@@ -279,6 +364,13 @@ Map4dBuildResult build_map4d(const KinematicChain& chain, const Map4dSymmetry& s
       if (!hits.empty()) {
         std::atomic_ref<std::uint32_t>(hits[*cell]).fetch_add(1, std::memory_order_relaxed);
       }
+      if (split) {
+        const std::uint32_t sub = std::uint32_t{1} << map4d_subcell(map.grid, c);
+        std::atomic_ref<std::uint32_t> seen(entered[*cell]);
+        if ((seen.load(std::memory_order_relaxed) & sub) == 0) {
+          seen.fetch_or(sub, std::memory_order_relaxed);
+        }
+      }
       if ((mask.load(std::memory_order_relaxed) & bit) != 0) {
         continue;
       }
@@ -297,10 +389,15 @@ Map4dBuildResult build_map4d(const KinematicChain& chain, const Map4dSymmetry& s
   });
   result.complete = status == ParallelStatus::Completed;
   map.configurations_sampled = done.load();
+  // The draws' masks, for the split: the refinement below may clear a cell the draws marked.
+  std::vector<std::uint32_t> drawn;
+  if (result.complete && split) {
+    drawn = map.cells;
+  }
+  std::vector<std::optional<CellSolver>> solvers(std::max<std::size_t>(workers.size(), 1));
   if (result.complete && options.solver != nullptr) {
     // Refinement: the edge cells of the current map, decided by IK; cells decided once stay.
     std::vector<std::uint8_t> decided(map.cells.size(), 0);
-    std::vector<std::optional<CellSolver>> solvers(std::max<std::size_t>(workers.size(), 1));
     for (std::size_t pass = 0; pass < options.refine_passes && result.complete; ++pass) {
       std::vector<std::uint64_t> edge;
       for (std::uint64_t c = 0; c < map.cells.size(); ++c) {
@@ -341,6 +438,9 @@ Map4dBuildResult build_map4d(const KinematicChain& chain, const Map4dSymmetry& s
       }
       result.refined += edge.size();
     }
+  }
+  if (result.complete && split) {
+    split_edge_cells(map, drawn, entered, options, solvers, result);
   }
   result.outside = outside.load();
   result.checks = checks.load();

@@ -43,6 +43,10 @@ void add_map4d_options(CLI::App& app, Map4dArgs& args) {
                  "4d: decide the cells on the edge of the reachable set by IK at their centres "
                  "(auto: with closed-form solvers)")
       ->check(CLI::IsMember({"auto", "on", "off"}));
+  app.add_option("--split-edges", args.split_edges,
+                 "4d, with --refine: split the cells left on that edge in two along each axis "
+                 "and decide each sub-cell by IK at its centre and by the draws that entered it")
+      ->check(CLI::IsMember({"on", "off"}));
 }
 
 int create_map4d(const MapBuildArgs& build, const Map4dArgs& args, const std::string& output,
@@ -59,23 +63,35 @@ int create_map4d(const MapBuildArgs& build, const Map4dArgs& args, const std::st
   options.configurations = args.configurations;
   options.configurations_per_cell = args.per_cell;
   options.seed = args.seed;
+  options.split_edges = args.split_edges == "on";
   options.threads = build.threads;
   options.max_memory_bytes = static_cast<std::uint64_t>(
       build.max_memory_gib * static_cast<double>(std::uint64_t{1} << 30U));
   InterruptGuard interrupt;
   options.cancel = &interrupt.flag();
   const bool terminal = isatty(STDERR_FILENO) == 1;
-  bool drawn = false;
-  options.on_progress = [&](std::uint64_t done, std::uint64_t total, double elapsed) {
+  // One progress line per phase (the draws, then the split of the edge cells), on a terminal.
+  const char* phase = nullptr;
+  const auto progress = [&](const char* what, std::uint64_t done, std::uint64_t total,
+                            double elapsed) {
     if (!terminal || done == 0) {
       return;
     }
+    if (phase != nullptr && phase != what) {
+      std::fputc('\n', stderr);
+    }
+    phase = what;
     const double rate = static_cast<double>(done) / std::max(elapsed, 1e-9);
-    std::fprintf(stderr, "\r  %5.1f%%  configurations %llu/%llu  %.0f/s  ETA %.0f s   ",
-                 100.0 * static_cast<double>(done) / static_cast<double>(total),
+    std::fprintf(stderr, "\r  %5.1f%%  %s %llu/%llu  %.0f/s  ETA %.0f s   ",
+                 100.0 * static_cast<double>(done) / static_cast<double>(total), what,
                  static_cast<unsigned long long>(done), static_cast<unsigned long long>(total),
                  rate, static_cast<double>(total - done) / rate);
-    drawn = true;
+  };
+  options.on_progress = [&](std::uint64_t done, std::uint64_t total, double elapsed) {
+    progress("configurations", done, total, elapsed);
+  };
+  options.on_split_progress = [&](std::uint64_t done, std::uint64_t total, double elapsed) {
+    progress("edge cells split", done, total, elapsed);
   };
   const Map4dGrid grid = plan_map4d_grid(arm->chain(), symmetry, options);
   std::cerr << "map: 4-D, " << grid.z_cells << " z x " << grid.tilt_cells << " tilt x "
@@ -97,7 +113,7 @@ int create_map4d(const MapBuildArgs& build, const Map4dArgs& args, const std::st
   // With an evaluation, the map is written once evaluated (the evaluation is recorded in it).
   Map4dBuildResult result =
       pipeline::build_map4d(*arm, options, build.evaluate > 0 ? std::string() : output, refine);
-  if (drawn) {
+  if (phase != nullptr) {
     std::fputc('\n', stderr);
   }
   if (!result.complete) {
@@ -115,6 +131,10 @@ int create_map4d(const MapBuildArgs& build, const Map4dArgs& args, const std::st
   if (result.refined > 0) {
     std::cerr << "; " << result.refined << " edge cells decided by IK (" << result.added
               << " added, " << result.removed << " removed)";
+  }
+  if (result.subcells_solved > 0) {
+    std::cerr << "; " << result.split << " edge cells split into " << map4d_subcells_per_cell(grid)
+              << " sub-cells each (" << result.subcells_solved << " sub-cell centres solved)";
   }
   std::cerr << '\n';
   if (result.outside > 0) {

@@ -157,6 +157,8 @@ int map4d_info(const std::string& file, bool json) {
     j["roll_step_deg"] = g.roll_cells > 1 ? Json(roll_deg) : Json(nullptr);
     j["cell_count"] = g.cell_count();
     j["reachable_cells"] = reachable;
+    j["split_cells"] = map.split_cells.size();
+    j["subcells_per_split_cell"] = map4d_subcells_per_cell(g);
     j["configurations_sampled"] = map.configurations_sampled;
     j["seed"] = map.seed;
     j["symmetry"] = symmetry_json(map.symmetry);
@@ -192,7 +194,8 @@ int map4d_info(const std::string& file, bool json) {
                                 static_cast<double>(std::max<std::uint64_t>(g.cell_count(), 1)),
                             1)
             << "%), from " << map.configurations_sampled << " configurations (seed " << map.seed
-            << ")\nmetadata:\n";
+            << ")\nsplit edge:   " << map.split_cells.size() << " cells, "
+            << map4d_subcells_per_cell(g) << " sub-cells each\nmetadata:\n";
   print_metadata(map.metadata);
   return kExitOk;
 }

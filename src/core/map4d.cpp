@@ -2,6 +2,7 @@
 #include "reuleaux/core/map4d.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <numbers>
 
@@ -101,12 +102,17 @@ std::uint64_t map4d_index(const Map4dGrid& grid, const Map4dCellPlace& p) noexce
   return index * grid.roll_cells + p.roll;
 }
 
-Pose map4d_cell_pose(const Map4dGrid& grid, const Map4dSymmetry& symmetry,
-                     std::uint64_t cell) noexcept {
+namespace {
+
+/// The canonical tool pose at the point of `cell` whose fractions along each axis (0: the
+/// cell's lower end, 1: its upper end) are z, tilt, x*, y*, roll of `at`.
+Pose cell_point_pose(const Map4dGrid& grid, const Map4dSymmetry& symmetry, std::uint64_t cell,
+                     const std::array<double, 5>& at) noexcept {
   const Map4dCellPlace p = map4d_place(grid, cell);
   const double step = grid.position_step_m;
-  const double tilt = (p.tilt + 0.5) * kPi / grid.tilt_cells;
-  const double roll = grid.roll_cells > 1 ? -kPi + (p.roll + 0.5) * kTwoPi / grid.roll_cells : 0.0;
+  const double tilt = (p.tilt + at[1]) * kPi / grid.tilt_cells;
+  const double roll =
+      grid.roll_cells > 1 ? -kPi + (p.roll + at[4]) * kTwoPi / grid.roll_cells : 0.0;
   // The canonical tool axis and the roll reference at `roll` from +y about it.
   const Vector3 axis(std::sin(tilt), 0.0, std::cos(tilt));
   const Vector3 e1 = Vector3::UnitY();
@@ -119,10 +125,49 @@ Pose map4d_cell_pose(const Map4dGrid& grid, const Map4dSymmetry& symmetry,
       symmetry.tool_axis.cross(symmetry.roll_reference);
   Pose T = Pose::Identity();
   T.linear() = world * tool.transpose();
-  T.translation() = Vector3(symmetry.axis_point.x() - grid.planar_radius_m + (p.x + 0.5) * step,
-                            symmetry.axis_point.y() - grid.planar_radius_m + (p.y + 0.5) * step,
-                            grid.z_min_m + (p.z + 0.5) * step);
+  T.translation() = Vector3(symmetry.axis_point.x() - grid.planar_radius_m + (p.x + at[2]) * step,
+                            symmetry.axis_point.y() - grid.planar_radius_m + (p.y + at[3]) * step,
+                            grid.z_min_m + (p.z + at[0]) * step);
   return T;
+}
+
+}  // namespace
+
+Pose map4d_cell_pose(const Map4dGrid& grid, const Map4dSymmetry& symmetry,
+                     std::uint64_t cell) noexcept {
+  return cell_point_pose(grid, symmetry, cell, {0.5, 0.5, 0.5, 0.5, 0.5});
+}
+
+std::uint32_t map4d_subcells_per_cell(const Map4dGrid& grid) noexcept {
+  return grid.roll_cells > 1 ? 32U : 16U;
+}
+
+std::uint32_t map4d_subcell(const Map4dGrid& grid, const Map4dCoordinates& c) noexcept {
+  const double step = grid.position_step_m;
+  // Whether v lies in the upper half of its cell along an axis of cells of width w from lo,
+  // clamped to `cells` (the tilt of pi and the roll of pi belong to the last cell).
+  const auto upper = [](double v, double lo, double w, std::uint32_t cells) {
+    const double u = (v - lo) / w;
+    const double cell = std::clamp(std::floor(u), 0.0, static_cast<double>(cells) - 1.0);
+    return u - cell >= 0.5 ? 1U : 0U;
+  };
+  std::uint32_t s = upper(c.z, grid.z_min_m, step, grid.z_cells);
+  s |= upper(c.tilt, 0.0, kPi / grid.tilt_cells, grid.tilt_cells) << 1U;
+  s |= upper(c.x, -grid.planar_radius_m, step, grid.planar_cells) << 2U;
+  s |= upper(c.y, -grid.planar_radius_m, step, grid.planar_cells) << 3U;
+  if (grid.roll_cells > 1) {
+    s |= upper(wrap(c.roll), -kPi, kTwoPi / grid.roll_cells, grid.roll_cells) << 4U;
+  }
+  return s;
+}
+
+Pose map4d_subcell_pose(const Map4dGrid& grid, const Map4dSymmetry& symmetry, std::uint64_t cell,
+                        std::uint32_t subcell) noexcept {
+  std::array<double, 5> at{};
+  for (std::size_t axis = 0; axis < at.size(); ++axis) {
+    at[axis] = ((subcell >> axis) & 1U) != 0 ? 0.75 : 0.25;
+  }
+  return cell_point_pose(grid, symmetry, cell, at);
 }
 
 std::uint32_t joint1_bin(const Map4dGrid& grid, double q1) noexcept {
@@ -165,6 +210,16 @@ Map4dAnswer query_map4d(const ReachabilityMap4d& map, const Pose& T_base_tool) n
   answer.mask = map.cells[*answer.cell];
   const double turn = map.symmetry.axis_sign * answer.coordinates.azimuth;
   answer.reachable = (answer.mask & joint1_admissible_bins(map.grid, map.symmetry, turn)) != 0;
+  if (answer.reachable && !map.split_cells.empty()) {
+    const auto it = std::lower_bound(map.split_cells.begin(), map.split_cells.end(), *answer.cell);
+    if (it != map.split_cells.end() && *it == *answer.cell) {
+      answer.split = true;
+      answer.subcell = map4d_subcell(map.grid, answer.coordinates);
+      const auto i = static_cast<std::size_t>(it - map.split_cells.begin());
+      answer.reachable =
+          i < map.split_bits.size() && ((map.split_bits[i] >> answer.subcell) & 1U) != 0;
+    }
+  }
   return answer;
 }
 

@@ -31,6 +31,8 @@ constexpr const char* kCapability = "/Capability/capability_dataset";
 constexpr const char* kOurs = "/Reuleaux";
 constexpr const char* kBuild = "/Reuleaux/build";
 constexpr const char* kMap4dCells = "/Reuleaux/map4d_cells";
+constexpr const char* kMap4dSplitCells = "/Reuleaux/map4d_split_cells";
+constexpr const char* kMap4dSplitBits = "/Reuleaux/map4d_split_bits";
 constexpr std::uint32_t kFormatVersion = 1;
 
 /// The rotation stored as (w, x, y, z) at `where`: finite and of unit norm (to 1e-3, as files
@@ -765,6 +767,25 @@ void check_map4d(const ReachabilityMap4d& map, const std::string& file, const st
       !(std::abs(s.roll_reference.norm() - 1.0) < 1e-6)) {
     fail("its symmetry (axis point, sign, first-joint limits, tool axis) is not valid");
   }
+  if (map.split_cells.size() != map.split_bits.size()) {
+    fail("it lists " + std::to_string(map.split_cells.size()) + " split cells but " +
+         std::to_string(map.split_bits.size()) + " sub-cell masks");
+  }
+  const std::uint32_t subcells = map4d_subcells_per_cell(g);
+  const std::uint32_t all_subcells =
+      subcells >= 32 ? ~std::uint32_t{0} : (std::uint32_t{1} << subcells) - 1U;
+  for (std::size_t i = 0; i < map.split_cells.size(); ++i) {
+    const std::uint64_t c = map.split_cells[i];
+    if (c >= map.cells.size() || (i > 0 && c <= map.split_cells[i - 1])) {
+      fail("split cell " + std::to_string(i) + " is cell " + std::to_string(c) +
+           ", not ascending within the grid's " + std::to_string(map.cells.size()) + " cells");
+    }
+    if (map.split_bits[i] == 0 || (map.split_bits[i] & ~all_subcells) != 0 || map.cells[c] == 0) {
+      fail("split cell " + std::to_string(c) + " has sub-cell mask " +
+           std::to_string(map.split_bits[i]) + " and mask " + std::to_string(map.cells[c]) +
+           " (both must be non-zero, the sub-cells within " + std::to_string(subcells) + ")");
+    }
+  }
   if (g.joint1_bins < kMaxJoint1Bins) {
     const std::uint32_t allowed = (std::uint32_t{1} << g.joint1_bins) - 1U;
     for (std::size_t i = 0; i < map.cells.size(); ++i) {
@@ -803,6 +824,12 @@ void save_map4d(const ReachabilityMap4d& map, const std::filesystem::path& path,
                       sampled.size());
     f.write(kMap4dCells, Element::UInt32, map.cells.size(), 1, map.cells.data(),
             Storage::Compressed);
+    if (!map.split_cells.empty()) {
+      f.write(kMap4dSplitCells, Element::UInt64, map.split_cells.size(), 1, map.split_cells.data(),
+              Storage::Compressed);
+      f.write(kMap4dSplitBits, Element::UInt32, map.split_bits.size(), 1, map.split_bits.data(),
+              Storage::Compressed);
+    }
   });
 }
 
@@ -857,6 +884,22 @@ ReachabilityMap4d load_map4d(const std::filesystem::path& path) {
                 " cells");
   }
   f.read(kMap4dCells, Element::UInt32, map.cells);
+  if (f.exists(kMap4dSplitCells) != f.exists(kMap4dSplitBits)) {
+    throw Error(path.string() + ": " + kMap4dSplitCells + " and " + kMap4dSplitBits +
+                " come together; the file has only one of them");
+  }
+  if (f.exists(kMap4dSplitCells)) {
+    for (const char* name : {kMap4dSplitCells, kMap4dSplitBits}) {
+      const auto [n, width] = f.shape(name);
+      if (width != 1 || n > map.cells.size()) {
+        throw Error(path.string() + ": " + name + " has " + std::to_string(n) + " x " +
+                    std::to_string(width) + " values, more than the grid's " +
+                    std::to_string(map.cells.size()) + " cells or not one column");
+      }
+    }
+    f.read(kMap4dSplitCells, Element::UInt64, map.split_cells);
+    f.read(kMap4dSplitBits, Element::UInt32, map.split_bits);
+  }
   check_map4d(map, path.string(), "the 4-D map is inconsistent");
   return map;
 }

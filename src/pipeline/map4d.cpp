@@ -94,6 +94,9 @@ Map4dBuildResult build_map4d(const Arm& arm, Map4dBuildOptions options,
                ",seed=" + std::to_string(options.seed);
   if (options.solver != nullptr) {
     m.sampling += ",refined=" + std::to_string(result.refined);
+    if (options.split_edges) {
+      m.sampling += ",split=" + std::to_string(result.split);
+    }
   }
   m.solver = options.solver != nullptr
                  ? "forward kinematics, edges by IK " + std::string(arm.solver().name())

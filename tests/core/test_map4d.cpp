@@ -160,6 +160,48 @@ TEST(Map4d, CellCentrePosesLieInTheirCells) {
   }
 }
 
+// The pose at a sub-cell's centre lies in that cell and that sub-cell; each sub-cell is one
+// half of its cell along every axis (the roll too when it is sampled).
+TEST(Map4d, SubCellCentrePosesLieInTheirSubCells) {
+  for (const bool free_roll : {true, false}) {
+    const Map4dSymmetry s = tilted_symmetry(free_roll);
+    const Map4dGrid g = make_grid(0.07, -0.6, 17, 0.63, 18, 9, free_roll ? 1 : 6);
+    EXPECT_EQ(map4d_subcells_per_cell(g), free_roll ? 16U : 32U);
+    std::mt19937_64 rng(6);
+    std::uniform_int_distribution<std::uint64_t> pick(0, g.cell_count() - 1);
+    for (int i = 0; i < 500; ++i) {
+      const std::uint64_t cell = pick(rng);
+      const Map4dCoordinates centre = map4d_coordinates(s, map4d_cell_pose(g, s, cell));
+      for (std::uint32_t sub = 0; sub < map4d_subcells_per_cell(g); ++sub) {
+        const Map4dCoordinates c = map4d_coordinates(s, map4d_subcell_pose(g, s, cell, sub));
+        EXPECT_EQ(map4d_cell(g, c), cell);
+        EXPECT_EQ(map4d_subcell(g, c), sub);
+        // A quarter of a cell from the centre along each axis, up for set bits.
+        const double q = 0.25 * g.position_step_m;
+        EXPECT_NEAR(c.z - centre.z, (sub & 1U) != 0 ? q : -q, 1e-9);
+        EXPECT_NEAR(c.tilt - centre.tilt, ((sub & 2U) != 0 ? 0.25 : -0.25) * kPi / g.tilt_cells,
+                    1e-9);
+        EXPECT_NEAR(c.x - centre.x, (sub & 4U) != 0 ? q : -q, 1e-9);
+        EXPECT_NEAR(c.y - centre.y, (sub & 8U) != 0 ? q : -q, 1e-9);
+        if (!free_roll) {
+          EXPECT_NEAR(angle_difference(c.roll, centre.roll),
+                      ((sub & 16U) != 0 ? 0.25 : -0.25) * 2.0 * kPi / g.roll_cells, 1e-9);
+        }
+      }
+    }
+  }
+  // The tilt of pi belongs to the last cell's upper half; a roll of pi is one of -pi, the lower
+  // end of the first cell.
+  const Map4dGrid g = make_grid(0.5, -1.0, 4, 1.0, 4, 2, 4);
+  Map4dCoordinates c;
+  c.z = -1.0;  // the lower end of the first cell: its lower half
+  c.tilt = kPi;
+  c.roll = kPi;
+  EXPECT_EQ(map4d_subcell(g, c), 0b00010U);
+  c.roll = kPi - 0.1;
+  EXPECT_EQ(map4d_subcell(g, c), 0b10010U);
+}
+
 // Limits of [-90, 90] deg and four bins with centres -135, -45, 45, 135 deg.
 TEST(Map4d, FirstJointMaskAdmitsTheBinsTheTurnKeepsWithinTheLimits) {
   Map4dGrid g;
@@ -189,10 +231,10 @@ TEST(Map4d, QueryReadsTheCellAndTheMask) {
   map.symmetry.joint1_lower = -kPi / 2.0;
   map.symmetry.joint1_upper = kPi / 2.0;
   map.cells.assign(map.grid.cell_count(), 0U);
-  // A tool pointing along +x (tilt 90 deg, azimuth 0) at (0.25, 0.25, 0.25).
+  // A tool pointing along +x and down (tilt 108 deg, azimuth 0) at (0.4, 0.1, 0.1).
   Pose T = Pose::Identity();
-  T.linear() = Eigen::AngleAxisd(kPi / 2.0, Vector3::UnitY()).toRotationMatrix();
-  T.translation() = Vector3(0.25, 0.25, 0.25);
+  T.linear() = Eigen::AngleAxisd(0.6 * kPi, Vector3::UnitY()).toRotationMatrix();
+  T.translation() = Vector3(0.4, 0.1, 0.1);
   const Map4dAnswer empty = query_map4d(map, T);
   ASSERT_TRUE(empty.cell.has_value());
   EXPECT_FALSE(empty.reachable);
@@ -204,6 +246,21 @@ TEST(Map4d, QueryReadsTheCellAndTheMask) {
   map.cells[*empty.cell] = 0b0010U;  // -45 deg: reachable as it is
   EXPECT_TRUE(query_map4d(map, T).reachable);
   EXPECT_EQ(reachable_cells(map), 1U);
+  // Split, the cell answers by the sub-cell the pose lies in: with cells of 0.5 m from -1 m,
+  // x* = 0.4 lies in the upper half of its cell, y* = z = 0.1 in the lower; a tilt of 108 deg in
+  // the lower half of the second of two tilt cells: sub-cell 0b0100, answered by bit 4.
+  map.split_cells = {*empty.cell};
+  map.split_bits = {0xffffU & ~(1U << 4U)};
+  const Map4dAnswer split = query_map4d(map, T);
+  EXPECT_TRUE(split.split);
+  EXPECT_EQ(split.subcell, 0b0100U);
+  EXPECT_FALSE(split.reachable);
+  map.split_bits = {1U << 4U};
+  EXPECT_TRUE(query_map4d(map, T).reachable);
+  // The sub-cell answers only for first-joint angles the mask admits.
+  map.cells[*empty.cell] = 0b0001U;
+  EXPECT_FALSE(query_map4d(map, T).reachable);
+  EXPECT_TRUE(query_map4d(map, turned).reachable);
   Pose far = T;
   far.translation().z() = 5.0;
   EXPECT_FALSE(query_map4d(map, far).cell.has_value());

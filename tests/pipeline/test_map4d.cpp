@@ -124,6 +124,9 @@ TEST(Map4dBuild, SameCellsForAnyThreadCount) {
   ASSERT_TRUE(three.complete);
   EXPECT_EQ(one.map.grid, three.map.grid);
   EXPECT_EQ(one.map.cells, three.map.cells);
+  EXPECT_EQ(one.map.split_cells, three.map.split_cells);
+  EXPECT_EQ(one.map.split_bits, three.map.split_bits);
+  EXPECT_GT(one.split, 0U);
   EXPECT_GT(reachable_cells(one.map), 0U);
   EXPECT_EQ(one.outside, 0U);
   // Another seed draws other configurations.
@@ -141,15 +144,29 @@ TEST(Map4dBuild, AnswersAgreeWithExactIk) {
   e.fk_samples = e.samples;
   e.threads = 2;
   const Map4dBuildResult plain = pipeline::build_map4d(*arm, coarse(), {}, 0);
-  const Map4dBuildResult refined = pipeline::build_map4d(*arm, coarse());
+  Map4dBuildOptions unsplit = coarse();
+  unsplit.split_edges = false;
+  const Map4dBuildResult refined = pipeline::build_map4d(*arm, unsplit);
+  const Map4dBuildResult split = pipeline::build_map4d(*arm, coarse());
   ASSERT_TRUE(plain.complete);
   ASSERT_TRUE(refined.complete);
+  ASSERT_TRUE(split.complete);
   EXPECT_EQ(plain.refined, 0U);
+  EXPECT_EQ(plain.split, 0U);
   EXPECT_GT(refined.refined, 0U);
   EXPECT_GT(refined.added, 0U);
   EXPECT_GT(refined.removed, 0U);
+  EXPECT_EQ(refined.split, 0U);
+  EXPECT_TRUE(refined.map.split_cells.empty());
+  EXPECT_GT(split.split, 0U);
   const EvaluationResult a = pipeline::evaluate_accuracy(*arm, plain.map, e);
   const EvaluationResult r = pipeline::evaluate_accuracy(*arm, refined.map, e);
+  const EvaluationResult f = pipeline::evaluate_accuracy(*arm, split.map, e);
+  // Splitting the edge cells answers the uniform set better again, and keeps the fk recall.
+  EXPECT_GT(f.uniform.accuracy(), r.uniform.accuracy())
+      << "FP " << f.uniform.false_positive << " FN " << f.uniform.false_negative << " against "
+      << r.uniform.false_positive << " and " << r.uniform.false_negative;
+  EXPECT_GE(f.forward_kinematics.recall(), r.forward_kinematics.recall() - 0.01);
   EXPECT_GT(r.uniform.true_positive, 0U);
   EXPECT_GT(r.uniform.true_negative, 0U);
   EXPECT_GE(r.uniform.accuracy(), 0.93)
@@ -159,6 +176,45 @@ TEST(Map4dBuild, AnswersAgreeWithExactIk) {
   EXPECT_GE(r.forward_kinematics.precision(), 0.90);
   EXPECT_GT(r.uniform.accuracy(), a.uniform.accuracy());
   EXPECT_GT(r.uniform.precision(), a.uniform.precision());
+}
+
+// A split cell's sub-cells are decided at their centres: where exact IK (limits, self-collision)
+// reaches the centre, the map must say reachable there; where IK finds configurations that all
+// collide, it must say unreachable.
+TEST(Map4dBuild, SplitCellsFollowExactIkAtTheirSubCellCentres) {
+  const auto arm = ur5_like(true);
+  const Map4dBuildResult built = pipeline::build_map4d(*arm, coarse());
+  ASSERT_TRUE(built.complete);
+  const ReachabilityMap4d& map = built.map;
+  ASSERT_GT(map.split_cells.size(), 50U);
+  const auto solver = arm->solver().make_workspace();
+  IkResult all;
+  all.expand_equivalents = false;
+  std::size_t reached = 0;
+  std::size_t colliding = 0;
+  const std::size_t stride = std::max<std::size_t>(map.split_cells.size() / 300, 1);
+  for (std::size_t i = 0; i < map.split_cells.size(); i += stride) {
+    const std::uint64_t cell = map.split_cells[i];
+    EXPECT_NE(map.cells[cell], 0U);
+    for (std::uint32_t sub = 0; sub < map4d_subcells_per_cell(map.grid); ++sub) {
+      const Pose T = map4d_subcell_pose(map.grid, map.symmetry, cell, sub);
+      const Map4dAnswer answer = query_map4d(map, T);
+      ASSERT_TRUE(answer.split);
+      ASSERT_EQ(answer.subcell, sub);
+      EXPECT_EQ(answer.reachable, ((map.split_bits[i] >> sub) & 1U) != 0);
+      const bool exact = pipeline::solve_exact(*arm, T).solutions > 0;
+      arm->solver().solve(T, *solver, all);
+      if (exact) {
+        ++reached;
+        EXPECT_TRUE(answer.reachable) << "cell " << cell << " sub-cell " << sub;
+      } else if (all.count > 0) {
+        ++colliding;
+        EXPECT_FALSE(answer.reachable) << "cell " << cell << " sub-cell " << sub;
+      }
+    }
+  }
+  EXPECT_GT(reached, 100U);
+  EXPECT_GT(colliding, 0U);
 }
 
 // The MH5's first joint stops at +-170 deg. Poses of in-limit configurations turned about the
@@ -259,6 +315,9 @@ TEST(Map4dFile, RoundTripAndChecks) {
   EXPECT_EQ(read.grid, built.map.grid);
   EXPECT_EQ(read.symmetry, built.map.symmetry);
   EXPECT_EQ(read.cells, built.map.cells);
+  ASSERT_FALSE(built.map.split_cells.empty());
+  EXPECT_EQ(read.split_cells, built.map.split_cells);
+  EXPECT_EQ(read.split_bits, built.map.split_bits);
   EXPECT_EQ(read.configurations_sampled, built.map.configurations_sampled);
   EXPECT_EQ(read.metadata.sampling, built.map.metadata.sampling);
   EXPECT_THAT(read.metadata.solver, HasSubstr("forward kinematics"));
@@ -270,6 +329,23 @@ TEST(Map4dFile, RoundTripAndChecks) {
   bad.cells[0] = 2U;  // a full-turn first joint has one bin
   EXPECT_THAT([&] { io::save_map4d(bad, dir / "bad.h5"); },
               ::testing::ThrowsMessage<Error>(HasSubstr("beyond its 1 joint-1 bins")));
+  // Split cells out of order, with no sub-cell reachable, or without a sub-cell mask.
+  bad = built.map;
+  std::swap(bad.split_cells.front(), bad.split_cells.back());
+  EXPECT_THAT([&] { io::save_map4d(bad, dir / "bad.h5"); },
+              ::testing::ThrowsMessage<Error>(HasSubstr("not ascending")));
+  bad = built.map;
+  bad.split_bits.front() = 0U;
+  EXPECT_THAT([&] { io::save_map4d(bad, dir / "bad.h5"); },
+              ::testing::ThrowsMessage<Error>(HasSubstr("has sub-cell mask 0")));
+  bad = built.map;
+  bad.split_bits.front() = 1U << 16U;  // 16 sub-cells with a free roll
+  EXPECT_THAT([&] { io::save_map4d(bad, dir / "bad.h5"); },
+              ::testing::ThrowsMessage<Error>(HasSubstr("within 16")));
+  bad = built.map;
+  bad.split_bits.pop_back();
+  EXPECT_THAT([&] { io::save_map4d(bad, dir / "bad.h5"); },
+              ::testing::ThrowsMessage<Error>(HasSubstr("sub-cell masks")));
   bad = built.map;
   bad.cells.pop_back();
   EXPECT_THAT([&] { io::save_map4d(bad, dir / "bad.h5"); },

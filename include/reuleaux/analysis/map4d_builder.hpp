@@ -18,6 +18,12 @@
 /// refinement passes then decide every cell on that edge (a marked cell next to an unmarked one,
 /// or the reverse) by the exact answer at its centre: IK with the limits and the validity check,
 /// the first joint's angles taken from the solutions.
+///
+/// The cells still on that edge after the refinement are then split in two along each axis, and
+/// each sub-cell is decided on its own: reachable when IK reaches its centre with a valid
+/// configuration, or when a draw entered it and IK at its centre found no configuration at all
+/// (the reachable set's boundary passes through it; where IK finds configurations that are all
+/// invalid, that answer stands). The map's answers on its edge are then as fine as half a cell.
 
 #include "reuleaux/core/map4d.hpp"
 #include "reuleaux/robot/ik.hpp"
@@ -46,9 +52,14 @@ struct Map4dBuildOptions {
   /// the file comment). Must be built for the chain.
   const IkSolver* solver = nullptr;
   std::size_t refine_passes = 2;  ///< passes of that refinement (each may move the edge)
+  /// With a solver: split the cells left on the edge into sub-cells (see the file comment).
+  bool split_edges = true;
   const std::atomic<bool>* cancel = nullptr;
   /// Called about every 0.2 s with the configurations drawn so far and the total.
   std::function<void(std::uint64_t done, std::uint64_t total, double elapsed_s)> on_progress;
+  /// Called about every 0.2 s while the edge cells are split, with the cells split so far and
+  /// the total; elapsed_s counts from the start of the split.
+  std::function<void(std::uint64_t done, std::uint64_t total, double elapsed_s)> on_split_progress;
 };
 
 /// The grid a build with `options` uses for `chain`: z and the planar radius span the tool
@@ -60,11 +71,13 @@ struct Map4dBuildOptions {
 struct Map4dBuildResult {
   bool complete = false;  ///< false when cancelled (the map is then partial)
   ReachabilityMap4d map;
-  std::uint64_t outside = 0;  ///< draws whose tool fell outside the grid (should be 0)
-  std::uint64_t checks = 0;   ///< validity checks run
-  std::uint64_t refined = 0;  ///< cells decided by IK at their centres
-  std::uint64_t added = 0;    ///< of them, cells no draw had marked that IK found reachable
-  std::uint64_t removed = 0;  ///< of them, marked cells whose centre IK found unreachable
+  std::uint64_t outside = 0;          ///< draws whose tool fell outside the grid (should be 0)
+  std::uint64_t checks = 0;           ///< validity checks run
+  std::uint64_t refined = 0;          ///< cells decided by IK at their centres
+  std::uint64_t added = 0;            ///< of them, cells no draw had marked that IK found reachable
+  std::uint64_t removed = 0;          ///< of them, marked cells whose centre IK found unreachable
+  std::uint64_t split = 0;            ///< edge cells split into sub-cells (map.split_cells)
+  std::uint64_t subcells_solved = 0;  ///< sub-cell centres solved by IK
   double seconds = 0.0;
 };
 

@@ -116,6 +116,19 @@ struct Map4dCellPlace {
 [[nodiscard]] Pose map4d_cell_pose(const Map4dGrid& grid, const Map4dSymmetry& symmetry,
                                    std::uint64_t cell) noexcept;
 
+/// Sub-cells per cell when a cell is split in two along each of its axes: 16, or 32 when the
+/// roll is a dimension.
+[[nodiscard]] std::uint32_t map4d_subcells_per_cell(const Map4dGrid& grid) noexcept;
+
+/// The sub-cell of its cell that `c` (inside the grid) lies in: bit 0 set in the upper half of
+/// the cell along z, bit 1 along the tilt, 2 along x*, 3 along y*, 4 along the roll.
+[[nodiscard]] std::uint32_t map4d_subcell(const Map4dGrid& grid,
+                                          const Map4dCoordinates& c) noexcept;
+
+/// The canonical tool pose at the centre of sub-cell `subcell` of `cell` (as map4d_cell_pose).
+[[nodiscard]] Pose map4d_subcell_pose(const Map4dGrid& grid, const Map4dSymmetry& symmetry,
+                                      std::uint64_t cell, std::uint32_t subcell) noexcept;
+
 /// The bin of a first-joint angle (rad, any value: wrapped into [-pi, pi)).
 [[nodiscard]] std::uint32_t joint1_bin(const Map4dGrid& grid, double q1) noexcept;
 
@@ -131,6 +144,11 @@ struct ReachabilityMap4d {
   /// One mask per cell (cell_count() entries): bit b set when a valid configuration reaches the
   /// cell with its first joint in bin b. 0: unreachable.
   std::vector<std::uint32_t> cells;
+  /// Cells on the edge of the reachable set, split into sub-cells (map4d_subcell) that answer
+  /// on their own: `split_cells` ascending, and for each, `split_bits` with bit s set when
+  /// sub-cell s is reachable (with the first-joint angles of the cell's mask, which is not 0).
+  std::vector<std::uint64_t> split_cells;
+  std::vector<std::uint32_t> split_bits;
   std::uint64_t configurations_sampled = 0;  ///< random configurations the build drew
   std::uint64_t seed = 0;                    ///< the build's random seed
   MapMetadata metadata;
@@ -141,6 +159,8 @@ struct Map4dAnswer {
   Map4dCoordinates coordinates;
   std::optional<std::uint64_t> cell;  ///< the cell holding the pose (none outside the grid)
   std::uint32_t mask = 0;             ///< the cell's first-joint mask
+  bool split = false;                 ///< the cell is split: its sub-cell answered
+  std::uint32_t subcell = 0;          ///< the sub-cell holding the pose, when split
   bool reachable = false;             ///< a bin of the mask is admissible for the pose
 };
 
