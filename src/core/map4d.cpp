@@ -27,6 +27,15 @@ double wrap(double a) noexcept {
   return w >= kPi ? w - kTwoPi : w;
 }
 
+/// The place of `cell` among the map's split cells, if it is split.
+std::optional<std::size_t> split_index(const ReachabilityMap4d& map, std::uint64_t cell) noexcept {
+  const auto it = std::lower_bound(map.split_cells.begin(), map.split_cells.end(), cell);
+  if (it == map.split_cells.end() || *it != cell) {
+    return std::nullopt;
+  }
+  return static_cast<std::size_t>(it - map.split_cells.begin());
+}
+
 }  // namespace
 
 bool Map4dSymmetry::joint1_full_turn() const noexcept {
@@ -210,17 +219,23 @@ Map4dAnswer query_map4d(const ReachabilityMap4d& map, const Pose& T_base_tool) n
   answer.mask = map.cells[*answer.cell];
   const double turn = map.symmetry.axis_sign * answer.coordinates.azimuth;
   answer.reachable = (answer.mask & joint1_admissible_bins(map.grid, map.symmetry, turn)) != 0;
-  if (answer.reachable && !map.split_cells.empty()) {
-    const auto it = std::lower_bound(map.split_cells.begin(), map.split_cells.end(), *answer.cell);
-    if (it != map.split_cells.end() && *it == *answer.cell) {
-      answer.split = true;
-      answer.subcell = map4d_subcell(map.grid, answer.coordinates);
-      const auto i = static_cast<std::size_t>(it - map.split_cells.begin());
-      answer.reachable =
-          i < map.split_bits.size() && ((map.split_bits[i] >> answer.subcell) & 1U) != 0;
-    }
+  if (answer.reachable && split_index(map, *answer.cell)) {
+    answer.split = true;
+    answer.subcell = map4d_subcell(map.grid, answer.coordinates);
+    answer.reachable = ((map4d_subcell_bits(map, *answer.cell) >> answer.subcell) & 1U) != 0;
   }
   return answer;
+}
+
+std::uint32_t map4d_subcell_bits(const ReachabilityMap4d& map, std::uint64_t cell) noexcept {
+  if (cell >= map.cells.size() || map.cells[cell] == 0) {
+    return 0;
+  }
+  if (const std::optional<std::size_t> i = split_index(map, cell)) {
+    return *i < map.split_bits.size() ? map.split_bits[*i] : 0U;
+  }
+  const std::uint32_t n = map4d_subcells_per_cell(map.grid);
+  return n >= 32 ? ~std::uint32_t{0} : (std::uint32_t{1} << n) - 1U;
 }
 
 std::uint64_t reachable_cells(const ReachabilityMap4d& map) noexcept {

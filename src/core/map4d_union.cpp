@@ -101,6 +101,12 @@ UnionMap build_union_map4d(const std::vector<Pose>& T_world_tasks, const Reachab
       continue;  // the task's height is outside the map
     }
     Map4dCellPlace place = map4d_place(g, *centre);
+    // Of a split cell, the sub-cells at the task's height, tilt (and roll): either half in x*, y*.
+    const std::uint32_t fixed = map4d_subcell(g, probe) & ~0b1100U;
+    std::uint32_t at_task = 0;
+    for (const std::uint32_t planar : {0b0000U, 0b0100U, 0b1000U, 0b1100U}) {
+      at_task |= std::uint32_t{1} << (fixed | planar);
+    }
     const Vector3& p = T_world_tasks[t].translation();
     const double cos_psi = std::cos(c.azimuth);
     const double sin_psi = std::sin(c.azimuth);
@@ -108,8 +114,10 @@ UnionMap build_union_map4d(const std::vector<Pose>& T_world_tasks, const Reachab
       for (std::uint32_t iy = 0; iy < g.planar_cells; ++iy) {
         place.x = ix;
         place.y = iy;
-        const std::uint32_t mask = map.cells[map4d_index(g, place)];
-        if (mask == 0) {
+        const std::uint64_t cell = map4d_index(g, place);
+        const std::uint32_t mask = map.cells[cell];
+        if (mask == 0 ||
+            (!map.split_cells.empty() && (map4d_subcell_bits(map, cell) & at_task) == 0)) {
           continue;
         }
         const double xs = -g.planar_radius_m + (ix + 0.5) * g.position_step_m;

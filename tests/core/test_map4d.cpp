@@ -324,6 +324,36 @@ TEST(Map4dUnion, EveryCandidateReachesItsTaskByTheMap) {
       }
     }
     EXPECT_EQ(checked, um.candidate_count);  // every voxel kept
+    // Split cells give a candidate only where a sub-cell at the task's height, tilt and roll is
+    // reachable (a candidate puts the task at the middle of the cell in x*, y*, where all four
+    // planar halves meet).
+    ReachabilityMap4d split = map;
+    std::uniform_int_distribution<std::uint32_t> subcells(1, 0xffffffffU);
+    for (std::uint64_t cell = 0; cell < split.cells.size(); ++cell) {
+      if (split.cells[cell] != 0) {
+        split.split_cells.push_back(cell);
+        split.split_bits.push_back(subcells(rng) & subcells(rng) & subcells(rng));
+        if (split.split_bits.back() == 0) {
+          split.split_bits.back() = 1U;
+        }
+      }
+    }
+    o.T_armbase_base = T_placed_chainbase.inverse();
+    const UnionMap us = build_union_map4d(tasks, split, o);
+    EXPECT_GT(us.candidate_count, 0U);
+    EXPECT_LT(us.candidate_count, um.candidate_count);
+    for (const UnionVoxel& v : us.voxels) {
+      for (const UnionCandidate& c : v.candidates) {
+        const Pose T_chainbase_task = (c.pose() * T_placed_chainbase).inverse() * tasks[c.task];
+        const Map4dAnswer a = query_map4d(map, T_chainbase_task);
+        ASSERT_TRUE(a.cell.has_value());
+        const std::uint32_t at = map4d_subcell(g, a.coordinates) & ~0b1100U;
+        const std::uint32_t sub = map4d_subcell_bits(split, *a.cell);
+        EXPECT_TRUE(((sub >> at) & 1U) != 0 || ((sub >> (at | 4U)) & 1U) != 0 ||
+                    ((sub >> (at | 8U)) & 1U) != 0 || ((sub >> (at | 12U)) & 1U) != 0)
+            << "task " << c.task << " cell " << *a.cell;
+      }
+    }
     // A tilted mount cannot stand upright on the floor.
     o.T_armbase_base = Pose(Eigen::AngleAxisd(0.2, Vector3::UnitX())) * o.T_armbase_base;
     EXPECT_THROW((void)build_union_map4d(tasks, map, o), Error);

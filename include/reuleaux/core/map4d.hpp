@@ -167,6 +167,11 @@ struct Map4dAnswer {
 [[nodiscard]] Map4dAnswer query_map4d(const ReachabilityMap4d& map,
                                       const Pose& T_base_tool) noexcept;
 
+/// The reachable sub-cells of `cell` (bit s for sub-cell s): its split bits when it is split,
+/// every sub-cell when it is not and its mask is not 0, none otherwise.
+[[nodiscard]] std::uint32_t map4d_subcell_bits(const ReachabilityMap4d& map,
+                                               std::uint64_t cell) noexcept;
+
 /// Cells whose mask is not 0.
 [[nodiscard]] std::uint64_t reachable_cells(const ReachabilityMap4d& map) noexcept;
 
