@@ -100,6 +100,7 @@ Json answer4d_json(const Map4dAnswer& a) {
               {"reachable", a.reachable},
               {"cell", a.cell ? Json(*a.cell) : Json(nullptr)},
               {"joint1_mask", a.mask},
+              {"subcell", a.split ? Json(a.subcell) : Json(nullptr)},
               {"z", c.z},
               {"tilt_rad", c.tilt},
               {"x_canonical", c.x},
@@ -123,6 +124,9 @@ void print_answer4d(const ReachabilityMap4d& map, const Map4dAnswer& a) {
     std::cout << "outside the map's cells\n";
   } else if (a.mask == 0) {
     std::cout << "cell " << *a.cell << ": no configuration reached it\n";
+  } else if (a.split) {
+    std::cout << "cell " << *a.cell << ": on the edge of the reachable set, split; sub-cell "
+              << a.subcell << (a.reachable ? " reached" : " not reached") << '\n';
   } else {
     std::cout << "cell " << *a.cell << ": reached"
               << (a.reachable ? "" : ", but not within the first joint's limits") << '\n';
