@@ -169,8 +169,7 @@ void split_edge_cells(ReachabilityMap4d& map, const std::vector<std::uint32_t>& 
     }
   }
   const std::uint32_t subcells = map4d_subcells_per_cell(map.grid);
-  const std::uint32_t all =
-      subcells >= 32 ? ~std::uint32_t{0} : (std::uint32_t{1} << subcells) - 1U;
+  const std::uint32_t all = map4d_all_subcells(map.grid);
   std::vector<std::uint32_t> bits(edge.size(), 0);
   std::vector<std::uint32_t> masks(edge.size(), 0);
   std::atomic<std::uint64_t> done{0};

@@ -151,6 +151,11 @@ std::uint32_t map4d_subcells_per_cell(const Map4dGrid& grid) noexcept {
   return grid.roll_cells > 1 ? 32U : 16U;
 }
 
+std::uint32_t map4d_all_subcells(const Map4dGrid& grid) noexcept {
+  const std::uint32_t n = map4d_subcells_per_cell(grid);
+  return n >= 32 ? ~std::uint32_t{0} : (std::uint32_t{1} << n) - 1U;
+}
+
 std::uint32_t map4d_subcell(const Map4dGrid& grid, const Map4dCoordinates& c) noexcept {
   const double step = grid.position_step_m;
   // Whether v lies in the upper half of its cell along an axis of cells of width w from lo,
@@ -219,10 +224,14 @@ Map4dAnswer query_map4d(const ReachabilityMap4d& map, const Pose& T_base_tool) n
   answer.mask = map.cells[*answer.cell];
   const double turn = map.symmetry.axis_sign * answer.coordinates.azimuth;
   answer.reachable = (answer.mask & joint1_admissible_bins(map.grid, map.symmetry, turn)) != 0;
-  if (answer.reachable && split_index(map, *answer.cell)) {
+  if (!answer.reachable) {
+    return answer;
+  }
+  if (const std::optional<std::size_t> i = split_index(map, *answer.cell)) {
     answer.split = true;
     answer.subcell = map4d_subcell(map.grid, answer.coordinates);
-    answer.reachable = ((map4d_subcell_bits(map, *answer.cell) >> answer.subcell) & 1U) != 0;
+    answer.reachable =
+        *i < map.split_bits.size() && ((map.split_bits[*i] >> answer.subcell) & 1U) != 0;
   }
   return answer;
 }
@@ -234,8 +243,7 @@ std::uint32_t map4d_subcell_bits(const ReachabilityMap4d& map, std::uint64_t cel
   if (const std::optional<std::size_t> i = split_index(map, cell)) {
     return *i < map.split_bits.size() ? map.split_bits[*i] : 0U;
   }
-  const std::uint32_t n = map4d_subcells_per_cell(map.grid);
-  return n >= 32 ? ~std::uint32_t{0} : (std::uint32_t{1} << n) - 1U;
+  return map4d_all_subcells(map.grid);
 }
 
 std::uint64_t reachable_cells(const ReachabilityMap4d& map) noexcept {

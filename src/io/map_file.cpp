@@ -772,8 +772,7 @@ void check_map4d(const ReachabilityMap4d& map, const std::string& file, const st
          std::to_string(map.split_bits.size()) + " sub-cell masks");
   }
   const std::uint32_t subcells = map4d_subcells_per_cell(g);
-  const std::uint32_t all_subcells =
-      subcells >= 32 ? ~std::uint32_t{0} : (std::uint32_t{1} << subcells) - 1U;
+  const std::uint32_t all_subcells = map4d_all_subcells(g);
   for (std::size_t i = 0; i < map.split_cells.size(); ++i) {
     const std::uint64_t c = map.split_cells[i];
     if (c >= map.cells.size() || (i > 0 && c <= map.split_cells[i - 1])) {

@@ -120,6 +120,9 @@ struct Map4dCellPlace {
 /// roll is a dimension.
 [[nodiscard]] std::uint32_t map4d_subcells_per_cell(const Map4dGrid& grid) noexcept;
 
+/// The bits of every sub-cell of a cell (map4d_subcells_per_cell of them).
+[[nodiscard]] std::uint32_t map4d_all_subcells(const Map4dGrid& grid) noexcept;
+
 /// The sub-cell of its cell that `c` (inside the grid) lies in: bit 0 set in the upper half of
 /// the cell along z, bit 1 along the tilt, 2 along x*, 3 along y*, 4 along the roll.
 [[nodiscard]] std::uint32_t map4d_subcell(const Map4dGrid& grid,
