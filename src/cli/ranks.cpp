@@ -13,6 +13,7 @@
 #include <initializer_list>
 #include <iostream>
 #include <optional>
+#include <string>
 
 namespace reuleaux::cli {
 namespace {
@@ -114,10 +115,13 @@ int run_on_ranks(const std::function<int(pipeline::WorkDistributor&)>& work) {
     }
     return code;
   } catch (const std::exception& e) {
-    // Printed before MPI_Abort, which ends every rank with the error's exit code.
-    std::cerr << "error: rank " << session.rank() << " of " << session.size() << ": " << e.what()
-              << '\n'
-              << std::flush;
+    // Printed before MPI_Abort, which ends every rank with the error's exit code. The line is
+    // written whole, in one call: the launcher prints its own abort banner on the same stream,
+    // and a message written piece by piece could be cut by it.
+    const std::string line = "error: rank " + std::to_string(session.rank()) + " of " +
+                             std::to_string(session.size()) + ": " + e.what() + '\n';
+    std::cerr.write(line.data(), static_cast<std::streamsize>(line.size()));
+    std::cerr.flush();
     session.abort(kExitError);
   }
 #else
