@@ -7,6 +7,7 @@
 
 #include <algorithm>
 #include <atomic>
+#include <bit>
 #include <chrono>
 #include <cmath>
 #include <memory>
@@ -156,47 +157,138 @@ struct CellSolver {
   bool solved = false;
 };
 
-/// Splits the cells on the edge of `map` into sub-cells (see map4d_builder.hpp): `drawn` holds
-/// the draws' masks, `entered` the sub-cells the draws entered.
-void split_edge_cells(ReachabilityMap4d& map, const std::vector<std::uint32_t>& drawn,
-                      const std::vector<std::uint32_t>& entered, const Map4dBuildOptions& options,
-                      std::vector<std::optional<CellSolver>>& solvers, Map4dBuildResult& result) {
-  const auto t0 = std::chrono::steady_clock::now();
-  std::vector<std::uint64_t> edge;
-  for (std::uint64_t c = 0; c < map.cells.size(); ++c) {
-    if (on_edge(map.grid, map.cells, c)) {
-      edge.push_back(c);
+/// A worker of the passes over the draws.
+struct DrawWorker {
+  DrawWorker(const KinematicChain& chain, const StateValidator* validator)
+      : fk(chain), q(static_cast<Eigen::Index>(chain.dof())) {
+    if (validator != nullptr) {
+      validity = validator->make_workspace();
     }
   }
-  const std::uint32_t subcells = map4d_subcells_per_cell(map.grid);
-  const std::uint32_t all = map4d_all_subcells(map.grid);
-  std::vector<std::uint32_t> bits(edge.size(), 0);
-  std::vector<std::uint32_t> masks(edge.size(), 0);
-  std::atomic<std::uint64_t> done{0};
+  KinematicsWorkspace fk;
+  JointVector q;
+  std::unique_ptr<ValidityWorkspace> validity;
+  std::uint64_t outside = 0;  ///< draws whose tool fell outside the grid
+  std::uint64_t checks = 0;   ///< validity checks run
+};
+
+/// The build's `total` random configurations (draw i from the generator of its block, so the
+/// same draws on every pass and for any number of threads): `visit(worker, coordinates, cell)`
+/// for each whose tool lies in the grid, with worker.q the configuration (first joint at 0).
+/// `done` counts the draws.
+template <typename Visit>
+ParallelStatus for_each_draw(const KinematicChain& chain, const Map4dSymmetry& symmetry,
+                             const Map4dGrid& grid, const Map4dBuildOptions& options,
+                             std::uint64_t total, const ParallelOptions& loop,
+                             std::vector<std::optional<DrawWorker>>& workers,
+                             std::atomic<std::uint64_t>& done, const Visit& visit) {
+  const std::uint64_t blocks = (total + kDrawsPerBlock - 1) / kDrawsPerBlock;
+  workers.resize(std::max(workers.size(), parallel_worker_count(blocks, loop)));
+  return parallel_for(blocks, loop, [&](std::size_t w, std::size_t block) {
+    std::optional<DrawWorker>& worker = workers[w];
+    if (!worker) {
+      worker.emplace(chain, options.validator);
+    }
+    std::mt19937_64 rng = block_generator(options.seed, block);
+    const std::uint64_t begin = block * kDrawsPerBlock;
+    const std::uint64_t end = std::min(begin + kDrawsPerBlock, total);
+    for (std::uint64_t i = begin; i < end; ++i) {
+      draw_configuration(chain, rng, worker->q);
+      const Pose T = forward_kinematics(chain, worker->q, worker->fk);
+      const Map4dCoordinates c = map4d_coordinates(symmetry, T);
+      const std::optional<std::uint64_t> cell = map4d_cell(grid, c);
+      if (!cell) {
+        ++worker->outside;
+        continue;
+      }
+      visit(*worker, c, *cell);
+    }
+    done.fetch_add(end - begin, std::memory_order_relaxed);
+  });
+}
+
+/// `set` of sub-cells (or of finer sub-cells of one sub-cell; `count` of them) with the ones
+/// next to them: those that differ from one in `set` along one axis.
+std::uint32_t with_neighbours(std::uint32_t set, std::uint32_t count) {
+  std::uint32_t out = set;
+  for (std::uint32_t axis = 1; axis < count; axis <<= 1U) {
+    for (std::uint32_t s = 0; s < count; ++s) {
+      if (((set >> s) & 1U) != 0) {
+        out |= std::uint32_t{1} << (s ^ axis);
+      }
+    }
+  }
+  return out;
+}
+
+/// The edge cells' split before it is written into the map.
+struct EdgeSplit {
+  std::vector<std::uint64_t> cells;  ///< the edge cells, ascending
+  std::vector<std::uint32_t> bits;   ///< their reachable sub-cells
+  std::vector<std::uint32_t> masks;  ///< the draws' and IK's first-joint bins in them
+  /// Sub-cells the edge of the reach passes through, to split once more: those whose centre IK
+  /// finds no configuration for, and that a draw entered or that lie next to a reachable one.
+  std::vector<std::uint32_t> contested;
+  /// Per edge cell: the place of its first contested sub-cell's finer bits in `fine_bits`.
+  std::vector<std::uint32_t> fine_first;
+  std::vector<std::uint32_t> fine_bits;  ///< per contested sub-cell, its reachable finer ones
+};
+
+ParallelOptions solve_loop(const Map4dBuildOptions& options, std::size_t chunk) {
   ParallelOptions loop;
   loop.threads = options.threads;
-  loop.chunk = 16;
+  loop.chunk = chunk;
   loop.cancel = options.cancel;
-  if (options.on_split_progress) {
-    loop.poll = [&] {
-      options.on_split_progress(
-          done.load(std::memory_order_relaxed), edge.size(),
-          std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
+  return loop;
+}
+
+/// `loop` polling `progress` (if set) with `done` of `total` and the seconds since `t0`.
+void poll_progress(ParallelOptions& loop,
+                   const std::function<void(std::uint64_t, std::uint64_t, double)>& progress,
+                   const std::atomic<std::uint64_t>& done, std::uint64_t total,
+                   std::chrono::steady_clock::time_point t0) {
+  if (progress) {
+    loop.poll = [&progress, &done, total, t0] {
+      progress(done.load(std::memory_order_relaxed), total,
+               std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
     };
     loop.poll_interval_s = 0.2;
   }
-  solvers.resize(std::max(solvers.size(), parallel_worker_count(edge.size(), loop)));
-  const ParallelStatus status = parallel_for(edge.size(), loop, [&](std::size_t w, std::size_t i) {
+}
+
+/// Splits the cells on the edge of `map` into sub-cells (see map4d_builder.hpp): `drawn` holds
+/// the draws' masks, `entered` the sub-cells the draws entered. False when cancelled.
+bool split_edge_cells(const ReachabilityMap4d& map, const std::vector<std::uint32_t>& drawn,
+                      const std::vector<std::uint32_t>& entered, const Map4dBuildOptions& options,
+                      std::vector<std::optional<CellSolver>>& solvers, EdgeSplit& split) {
+  const auto t0 = std::chrono::steady_clock::now();
+  for (std::uint64_t c = 0; c < map.cells.size(); ++c) {
+    if (on_edge(map.grid, map.cells, c)) {
+      split.cells.push_back(c);
+    }
+  }
+  const std::size_t n = split.cells.size();
+  const std::uint32_t subcells = map4d_subcells_per_cell(map.grid);
+  split.bits.assign(n, 0);
+  split.masks.assign(n, 0);
+  split.contested.assign(n, 0);
+  std::atomic<std::uint64_t> done{0};
+  ParallelOptions loop = solve_loop(options, 16);
+  poll_progress(loop, options.on_split_progress, done, n, t0);
+  solvers.resize(std::max(solvers.size(), parallel_worker_count(n, loop)));
+  const ParallelStatus status = parallel_for(n, loop, [&](std::size_t w, std::size_t i) {
     if (!solvers[w]) {
       solvers[w].emplace(*options.solver, options.validator);
     }
     CellSolver& solver = *solvers[w];
-    const std::uint64_t c = edge[i];
+    const std::uint64_t c = split.cells[i];
     // A draw's entry proves a sub-cell reachable when draws need no check, or when some draw
     // of the cell passed it.
     const bool entries_count = options.validator == nullptr || drawn[c] != 0;
     std::uint32_t mask = drawn[c];
     std::uint32_t b = 0;
+    std::uint32_t entries = 0;
+    std::uint32_t unsolved = 0;
     for (std::uint32_t sub = 0; sub < subcells; ++sub) {
       const std::uint32_t m =
           solver.mask(map.grid, map.symmetry, *options.solver, options.validator,
@@ -206,27 +298,154 @@ void split_edge_cells(ReachabilityMap4d& map, const std::vector<std::uint32_t>& 
       if (m != 0 || (entered_here && !solver.solved)) {
         b |= std::uint32_t{1} << sub;
       }
+      if (entered_here) {
+        entries |= std::uint32_t{1} << sub;
+      }
+      if (!solver.solved) {
+        unsolved |= std::uint32_t{1} << sub;
+      }
     }
-    bits[i] = b;
-    masks[i] = b != 0 ? mask : 0U;
+    split.bits[i] = b;
+    split.masks[i] = mask;
+    // (Only where the draws' entries count: the finer split relies on them.)
+    split.contested[i] = entries_count ? unsolved & (entries | with_neighbours(b, subcells)) : 0U;
     done.fetch_add(1, std::memory_order_relaxed);
   });
-  result.complete = status == ParallelStatus::Completed;
-  if (!result.complete) {
-    return;
+  return status == ParallelStatus::Completed;
+}
+
+/// Splits the contested sub-cells of `split` once more (see map4d_builder.hpp): a second pass
+/// over the draws finds the finer sub-cells they entered, and each finer sub-cell is decided as
+/// the sub-cells were. `slot` is scratch of one entry per cell. False when cancelled.
+bool split_contested(const KinematicChain& chain, const ReachabilityMap4d& map,
+                     const Map4dBuildOptions& options, std::uint64_t total,
+                     std::vector<std::uint32_t>& slot,
+                     std::vector<std::optional<DrawWorker>>& workers,
+                     std::vector<std::optional<CellSolver>>& solvers, EdgeSplit& split,
+                     Map4dBuildResult& result) {
+  const auto t0 = std::chrono::steady_clock::now();
+  const std::size_t n = split.cells.size();
+  std::fill(slot.begin(), slot.end(), 0U);
+  split.fine_first.assign(n, 0);
+  std::vector<std::uint32_t> contested_edges;
+  std::uint64_t pairs = 0;
+  for (std::size_t i = 0; i < n; ++i) {
+    if (split.contested[i] != 0) {
+      split.fine_first[i] = static_cast<std::uint32_t>(pairs);
+      pairs += static_cast<std::uint64_t>(std::popcount(split.contested[i]));
+      contested_edges.push_back(static_cast<std::uint32_t>(i));
+      slot[split.cells[i]] = static_cast<std::uint32_t>(i) + 1U;
+    }
   }
-  result.subcells_solved += edge.size() * subcells;
+  split.fine_bits.assign(pairs, 0);
+  if (pairs == 0) {
+    return true;
+  }
+  // The finer sub-cells the draws entered (the same draws as the first pass).
+  std::vector<std::uint32_t> entered(pairs, 0);
+  std::atomic<std::uint64_t> drawn{0};
+  ParallelOptions draws;
+  draws.threads = options.threads;
+  draws.cancel = options.cancel;
+  poll_progress(draws, options.on_redraw_progress, drawn, total, t0);
+  const ParallelStatus redraw = for_each_draw(
+      chain, map.symmetry, map.grid, options, total, draws, workers, drawn,
+      [&](DrawWorker&, const Map4dCoordinates& c, std::uint64_t cell) {
+        const std::uint32_t s = slot[cell];
+        if (s == 0) {
+          return;
+        }
+        const std::uint32_t contested = split.contested[s - 1];
+        const std::uint32_t sub = map4d_subcell(map.grid, c);
+        if (((contested >> sub) & 1U) == 0) {
+          return;
+        }
+        const std::uint32_t below = contested & ((std::uint32_t{1} << sub) - 1U);
+        std::atomic_ref<std::uint32_t>(
+            entered[split.fine_first[s - 1] + static_cast<std::uint32_t>(std::popcount(below))])
+            .fetch_or(std::uint32_t{1} << map4d_fine_subcell(map.grid, c),
+                      std::memory_order_relaxed);
+      });
+  if (redraw != ParallelStatus::Completed) {
+    return false;
+  }
+  const std::uint32_t subcells = map4d_subcells_per_cell(map.grid);
+  std::atomic<std::uint64_t> done{0};
+  ParallelOptions loop = solve_loop(options, 4);
+  poll_progress(loop, options.on_fine_progress, done, pairs, std::chrono::steady_clock::now());
+  solvers.resize(std::max(solvers.size(), parallel_worker_count(contested_edges.size(), loop)));
+  const ParallelStatus status =
+      parallel_for(contested_edges.size(), loop, [&](std::size_t w, std::size_t k) {
+        if (!solvers[w]) {
+          solvers[w].emplace(*options.solver, options.validator);
+        }
+        CellSolver& solver = *solvers[w];
+        const std::size_t i = contested_edges[k];
+        const std::uint64_t c = split.cells[i];
+        std::uint32_t at = split.fine_first[i];
+        for (std::uint32_t sub = 0; sub < subcells; ++sub) {
+          if (((split.contested[i] >> sub) & 1U) == 0) {
+            continue;
+          }
+          std::uint32_t valid = 0;
+          std::uint32_t unsolved = 0;
+          for (std::uint32_t f = 0; f < subcells; ++f) {
+            const std::uint32_t m =
+                solver.mask(map.grid, map.symmetry, *options.solver, options.validator,
+                            map4d_fine_subcell_pose(map.grid, map.symmetry, c, sub, f));
+            split.masks[i] |= m;
+            valid |= m != 0 ? std::uint32_t{1} << f : 0U;
+            unsolved |= !solver.solved ? std::uint32_t{1} << f : 0U;
+          }
+          // A finer sub-cell IK finds no configuration for is kept where the draws entered it or
+          // one next to it: the edge passes there, and draws pile up along it.
+          const std::uint32_t keep = with_neighbours(entered[at], subcells);
+          split.fine_bits[at++] = valid | (unsolved & keep);
+          done.fetch_add(1, std::memory_order_relaxed);
+        }
+      });
+  result.fine_solved += pairs * subcells;
+  return status == ParallelStatus::Completed;
+}
+
+/// Writes `split` into `map`: the edge cells' masks, the split cells and the finer sub-cells.
+void apply_split(ReachabilityMap4d& map, const EdgeSplit& split, Map4dBuildResult& result) {
+  const std::uint32_t subcells = map4d_subcells_per_cell(map.grid);
+  const std::uint32_t all = map4d_all_subcells(map.grid);
   map.split_cells.clear();
   map.split_bits.clear();
-  for (std::size_t i = 0; i < edge.size(); ++i) {
-    const std::uint64_t c = edge[i];
-    map.cells[c] = masks[i];
-    if (bits[i] != 0 && bits[i] != all) {
+  map.fine_subcells.clear();
+  map.fine_bits.clear();
+  for (std::size_t i = 0; i < split.cells.size(); ++i) {
+    const std::uint64_t c = split.cells[i];
+    std::uint32_t bits = split.bits[i];
+    bool fine = false;
+    std::uint32_t at = split.fine_first.empty() ? 0U : split.fine_first[i];
+    const std::size_t first_fine = map.fine_subcells.size();
+    for (std::uint32_t sub = 0; sub < subcells && !split.fine_bits.empty(); ++sub) {
+      if (((split.contested[i] >> sub) & 1U) == 0) {
+        continue;
+      }
+      const std::uint32_t f = split.fine_bits[at++];
+      bits = f != 0 ? bits | (std::uint32_t{1} << sub) : bits & ~(std::uint32_t{1} << sub);
+      if (f != 0 && f != all) {
+        map.fine_subcells.push_back(map4d_fine_key(c, sub));
+        map.fine_bits.push_back(f);
+        fine = true;
+      }
+    }
+    map.cells[c] = bits != 0 ? split.masks[i] : 0U;
+    if (bits != 0 && (bits != all || fine)) {
       map.split_cells.push_back(c);
-      map.split_bits.push_back(bits[i]);
+      map.split_bits.push_back(bits);
+    } else {
+      map.fine_subcells.resize(first_fine);
+      map.fine_bits.resize(first_fine);
     }
   }
   result.split = map.split_cells.size();
+  result.fine = map.fine_subcells.size();
+  result.subcells_solved += split.cells.size() * subcells;
 }
 
 }  // namespace
@@ -304,89 +523,54 @@ Map4dBuildResult build_map4d(const KinematicChain& chain, const Map4dSymmetry& s
           ? options.configurations
           : static_cast<std::uint64_t>(std::ceil(options.configurations_per_cell *
                                                  static_cast<double>(map.grid.cell_count())));
-  const std::uint64_t blocks = (total + kDrawsPerBlock - 1) / kDrawsPerBlock;
   // Draws per cell, valid or not: the refinement's measure of how much of a cell is reached.
   std::vector<std::uint32_t> hits(options.solver != nullptr ? map.cells.size() : 0, 0U);
   // For the split of the edge cells: the sub-cells each cell's draws entered, valid or not.
   const bool split = options.solver != nullptr && options.split_edges;
   std::vector<std::uint32_t> entered(split ? map.cells.size() : 0, 0U);
 
-  struct Worker {
-    explicit Worker(const KinematicChain& chain, const StateValidator* validator)
-        : fk(chain), q(static_cast<Eigen::Index>(chain.dof())) {
-      if (validator != nullptr) {
-        validity = validator->make_workspace();
-      }
-    }
-    KinematicsWorkspace fk;
-    JointVector q;
-    std::unique_ptr<ValidityWorkspace> validity;
-  };
   ParallelOptions loop;
   loop.threads = options.threads;
   loop.cancel = options.cancel;
-  std::vector<std::optional<Worker>> workers(parallel_worker_count(blocks, loop));
+  std::vector<std::optional<DrawWorker>> workers;
   std::atomic<std::uint64_t> done{0};
-  std::atomic<std::uint64_t> outside{0};
-  std::atomic<std::uint64_t> checks{0};
-  if (options.on_progress) {
-    loop.poll = [&] {
-      options.on_progress(
-          done.load(std::memory_order_relaxed), total,
-          std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
-    };
-    loop.poll_interval_s = 0.2;
-  }
-  const ParallelStatus status = parallel_for(blocks, loop, [&](std::size_t w, std::size_t block) {
-    std::optional<Worker>& worker = workers[w];
-    if (!worker) {
-      worker.emplace(chain, options.validator);
-    }
-    std::mt19937_64 rng = block_generator(options.seed, block);
-    const std::uint64_t begin = block * kDrawsPerBlock;
-    const std::uint64_t end = std::min(begin + kDrawsPerBlock, total);
-    std::uint64_t block_outside = 0;
-    std::uint64_t block_checks = 0;
-    for (std::uint64_t i = begin; i < end; ++i) {
-      draw_configuration(chain, rng, worker->q);
-      const Pose T = forward_kinematics(chain, worker->q, worker->fk);
-      const Map4dCoordinates c = map4d_coordinates(symmetry, T);
-      const std::optional<std::uint64_t> cell = map4d_cell(map.grid, c);
-      if (!cell) {
-        ++block_outside;
-        continue;
-      }
-      // The configuration turned to the canonical pose: its first joint at -sign * psi.
-      const double q1 = -symmetry.axis_sign * c.azimuth;
-      const std::uint32_t bit = std::uint32_t{1} << joint1_bin(map.grid, q1);
-      std::atomic_ref<std::uint32_t> mask(map.cells[*cell]);
-      if (!hits.empty()) {
-        std::atomic_ref<std::uint32_t>(hits[*cell]).fetch_add(1, std::memory_order_relaxed);
-      }
-      if (split) {
-        const std::uint32_t sub = std::uint32_t{1} << map4d_subcell(map.grid, c);
-        std::atomic_ref<std::uint32_t> seen(entered[*cell]);
-        if ((seen.load(std::memory_order_relaxed) & sub) == 0) {
-          seen.fetch_or(sub, std::memory_order_relaxed);
+  poll_progress(loop, options.on_progress, done, total, t0);
+  const ParallelStatus status = for_each_draw(
+      chain, symmetry, map.grid, options, total, loop, workers, done,
+      [&](DrawWorker& worker, const Map4dCoordinates& c, std::uint64_t cell) {
+        // The configuration turned to the canonical pose: its first joint at -sign * psi.
+        const double q1 = -symmetry.axis_sign * c.azimuth;
+        const std::uint32_t bit = std::uint32_t{1} << joint1_bin(map.grid, q1);
+        std::atomic_ref<std::uint32_t> mask(map.cells[cell]);
+        if (!hits.empty()) {
+          std::atomic_ref<std::uint32_t>(hits[cell]).fetch_add(1, std::memory_order_relaxed);
         }
-      }
-      if ((mask.load(std::memory_order_relaxed) & bit) != 0) {
-        continue;
-      }
-      if (options.validator != nullptr) {
-        worker->q[0] = q1;
-        ++block_checks;
-        if (!options.validator->is_valid(worker->q, *worker->validity)) {
-          continue;
+        if (split) {
+          const std::uint32_t sub = std::uint32_t{1} << map4d_subcell(map.grid, c);
+          std::atomic_ref<std::uint32_t> seen(entered[cell]);
+          if ((seen.load(std::memory_order_relaxed) & sub) == 0) {
+            seen.fetch_or(sub, std::memory_order_relaxed);
+          }
         }
-      }
-      mask.fetch_or(bit, std::memory_order_relaxed);
-    }
-    outside.fetch_add(block_outside, std::memory_order_relaxed);
-    checks.fetch_add(block_checks, std::memory_order_relaxed);
-    done.fetch_add(end - begin, std::memory_order_relaxed);
-  });
+        if ((mask.load(std::memory_order_relaxed) & bit) != 0) {
+          return;
+        }
+        if (options.validator != nullptr) {
+          worker.q[0] = q1;
+          ++worker.checks;
+          if (!options.validator->is_valid(worker.q, *worker.validity)) {
+            return;
+          }
+        }
+        mask.fetch_or(bit, std::memory_order_relaxed);
+      });
   result.complete = status == ParallelStatus::Completed;
+  for (const std::optional<DrawWorker>& w : workers) {
+    if (w) {
+      result.outside += w->outside;
+      result.checks += w->checks;
+    }
+  }
   map.configurations_sampled = done.load();
   // The draws' masks, for the split: the refinement below may clear a cell the draws marked.
   std::vector<std::uint32_t> drawn;
@@ -408,10 +592,7 @@ Map4dBuildResult build_map4d(const KinematicChain& chain, const Map4dSymmetry& s
         break;
       }
       std::vector<std::uint32_t> masks(edge.size(), 0);
-      ParallelOptions refine;
-      refine.threads = options.threads;
-      refine.chunk = 64;
-      refine.cancel = options.cancel;
+      const ParallelOptions refine = solve_loop(options, 64);
       solvers.resize(std::max(solvers.size(), parallel_worker_count(edge.size(), refine)));
       const ParallelStatus s = parallel_for(edge.size(), refine, [&](std::size_t w, std::size_t i) {
         if (!solvers[w]) {
@@ -439,10 +620,18 @@ Map4dBuildResult build_map4d(const KinematicChain& chain, const Map4dSymmetry& s
     }
   }
   if (result.complete && split) {
-    split_edge_cells(map, drawn, entered, options, solvers, result);
+    EdgeSplit edges;
+    result.complete = split_edge_cells(map, drawn, entered, options, solvers, edges);
+    std::vector<std::uint32_t>().swap(drawn);
+    std::vector<std::uint32_t>().swap(entered);
+    if (result.complete && options.split_contested) {
+      result.complete =
+          split_contested(chain, map, options, total, hits, workers, solvers, edges, result);
+    }
+    if (result.complete) {
+      apply_split(map, edges, result);
+    }
   }
-  result.outside = outside.load();
-  result.checks = checks.load();
   result.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   return result;
 }

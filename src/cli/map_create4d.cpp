@@ -45,8 +45,9 @@ void add_map4d_options(CLI::App& app, Map4dArgs& args) {
       ->check(CLI::IsMember({"auto", "on", "off"}));
   app.add_option("--split-edges", args.split_edges,
                  "4d, with --refine: split the cells left on that edge in two along each axis "
-                 "and decide each sub-cell by IK at its centre and by the draws that entered it")
-      ->check(CLI::IsMember({"on", "off"}));
+                 "and decide each sub-cell by IK at its centre and by the draws that entered it; "
+                 "on: then split the sub-cells the edge passes through once more; once: do not")
+      ->check(CLI::IsMember({"on", "once", "off"}));
 }
 
 int create_map4d(const MapBuildArgs& build, const Map4dArgs& args, const std::string& output,
@@ -63,14 +64,16 @@ int create_map4d(const MapBuildArgs& build, const Map4dArgs& args, const std::st
   options.configurations = args.configurations;
   options.configurations_per_cell = args.per_cell;
   options.seed = args.seed;
-  options.split_edges = args.split_edges == "on";
+  options.split_edges = args.split_edges != "off";
+  options.split_contested = args.split_edges == "on";
   options.threads = build.threads;
   options.max_memory_bytes = static_cast<std::uint64_t>(
       build.max_memory_gib * static_cast<double>(std::uint64_t{1} << 30U));
   InterruptGuard interrupt;
   options.cancel = &interrupt.flag();
   const bool terminal = isatty(STDERR_FILENO) == 1;
-  // One progress line per phase (the draws, then the split of the edge cells), on a terminal.
+  // One progress line per phase (the draws, the split of the edge cells, the draws again and
+  // the finer split), on a terminal.
   const char* phase = nullptr;
   const auto progress = [&](const char* what, std::uint64_t done, std::uint64_t total,
                             double elapsed) {
@@ -92,6 +95,12 @@ int create_map4d(const MapBuildArgs& build, const Map4dArgs& args, const std::st
   };
   options.on_split_progress = [&](std::uint64_t done, std::uint64_t total, double elapsed) {
     progress("edge cells split", done, total, elapsed);
+  };
+  options.on_redraw_progress = [&](std::uint64_t done, std::uint64_t total, double elapsed) {
+    progress("configurations drawn again", done, total, elapsed);
+  };
+  options.on_fine_progress = [&](std::uint64_t done, std::uint64_t total, double elapsed) {
+    progress("sub-cells split finer", done, total, elapsed);
   };
   const Map4dGrid grid = plan_map4d_grid(arm->chain(), symmetry, options);
   std::cerr << "map: 4-D, " << grid.z_cells << " z x " << grid.tilt_cells << " tilt x "
@@ -135,6 +144,10 @@ int create_map4d(const MapBuildArgs& build, const Map4dArgs& args, const std::st
   if (result.subcells_solved > 0) {
     std::cerr << "; " << result.split << " edge cells split into " << map4d_subcells_per_cell(grid)
               << " sub-cells each (" << result.subcells_solved << " sub-cell centres solved)";
+  }
+  if (result.fine_solved > 0) {
+    std::cerr << "; " << result.fine << " sub-cells on the edge split finer (" << result.fine_solved
+              << " centres solved)";
   }
   std::cerr << '\n';
   if (result.outside > 0) {

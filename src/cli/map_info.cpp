@@ -159,6 +159,7 @@ int map4d_info(const std::string& file, bool json) {
     j["reachable_cells"] = reachable;
     j["split_cells"] = map.split_cells.size();
     j["subcells_per_split_cell"] = map4d_subcells_per_cell(g);
+    j["fine_subcells"] = map.fine_subcells.size();
     j["configurations_sampled"] = map.configurations_sampled;
     j["seed"] = map.seed;
     j["symmetry"] = symmetry_json(map.symmetry);
@@ -195,7 +196,8 @@ int map4d_info(const std::string& file, bool json) {
                             1)
             << "%), from " << map.configurations_sampled << " configurations (seed " << map.seed
             << ")\nsplit edge:   " << map.split_cells.size() << " cells, "
-            << map4d_subcells_per_cell(g) << " sub-cells each\nmetadata:\n";
+            << map4d_subcells_per_cell(g) << " sub-cells each, " << map.fine_subcells.size()
+            << " of them split finer\nmetadata:\n";
   print_metadata(map.metadata);
   return kExitOk;
 }

@@ -101,6 +101,7 @@ Json answer4d_json(const Map4dAnswer& a) {
               {"cell", a.cell ? Json(*a.cell) : Json(nullptr)},
               {"joint1_mask", a.mask},
               {"subcell", a.split ? Json(a.subcell) : Json(nullptr)},
+              {"fine_subcell", a.fine ? Json(a.fine_subcell) : Json(nullptr)},
               {"z", c.z},
               {"tilt_rad", c.tilt},
               {"x_canonical", c.x},
@@ -126,7 +127,11 @@ void print_answer4d(const ReachabilityMap4d& map, const Map4dAnswer& a) {
     std::cout << "cell " << *a.cell << ": no configuration reached it\n";
   } else if (a.split) {
     std::cout << "cell " << *a.cell << ": on the edge of the reachable set, split; sub-cell "
-              << a.subcell << (a.reachable ? " reached" : " not reached") << '\n';
+              << a.subcell;
+    if (a.fine) {
+      std::cout << ", split finer; finer sub-cell " << a.fine_subcell;
+    }
+    std::cout << (a.reachable ? " reached" : " not reached") << '\n';
   } else {
     std::cout << "cell " << *a.cell << ": reached"
               << (a.reachable ? "" : ", but not within the first joint's limits") << '\n';
@@ -148,7 +153,7 @@ class AnyMapQuery {
   }
   [[nodiscard]] std::vector<std::string> columns() const {
     if (map4d_) {
-      return {"reachable", "cell", "tilt_deg", "joint1_mask"};
+      return {"reachable", "cell", "tilt_deg", "joint1_mask", "subcell", "fine_subcell"};
     }
     return {"reachable", "d", "sphere", "nearest_sample_angle_rad"};
   }
@@ -157,8 +162,12 @@ class AnyMapQuery {
     if (map4d_) {
       const Map4dAnswer a = query_map4d(*map4d_, T);
       reachable = a.reachable;
-      return {Json(a.reachable), a.cell ? Json(*a.cell) : Json(nullptr),
-              Json(a.coordinates.tilt * kDeg), Json(a.mask)};
+      return {Json(a.reachable),
+              a.cell ? Json(*a.cell) : Json(nullptr),
+              Json(a.coordinates.tilt * kDeg),
+              Json(a.mask),
+              a.split ? Json(a.subcell) : Json(nullptr),
+              a.fine ? Json(a.fine_subcell) : Json(nullptr)};
     }
     const MapEstimate e = map6d_->estimate(T);
     reachable = e.predicted_reachable;

@@ -156,23 +156,39 @@ std::uint32_t map4d_all_subcells(const Map4dGrid& grid) noexcept {
   return n >= 32 ? ~std::uint32_t{0} : (std::uint32_t{1} << n) - 1U;
 }
 
-std::uint32_t map4d_subcell(const Map4dGrid& grid, const Map4dCoordinates& c) noexcept {
+namespace {
+
+/// The sub-cell of `c` at `level` (1: halves of the cell, 2: halves of those): along each axis,
+/// bit `level` of the place of `c` within its cell in 2^level parts.
+std::uint32_t subcell_at(const Map4dGrid& grid, const Map4dCoordinates& c, int level) noexcept {
   const double step = grid.position_step_m;
-  // Whether v lies in the upper half of its cell along an axis of cells of width w from lo,
-  // clamped to `cells` (the tilt of pi and the roll of pi belong to the last cell).
-  const auto upper = [](double v, double lo, double w, std::uint32_t cells) {
+  const double parts = std::ldexp(1.0, level);
+  // The bit for v along an axis of cells of width w from lo, clamped to `cells` (the tilt of pi
+  // and the roll of pi belong to the last cell).
+  const auto bit = [parts](double v, double lo, double w, std::uint32_t cells) {
     const double u = (v - lo) / w;
     const double cell = std::clamp(std::floor(u), 0.0, static_cast<double>(cells) - 1.0);
-    return u - cell >= 0.5 ? 1U : 0U;
+    const double part = std::clamp(std::floor((u - cell) * parts), 0.0, parts - 1.0);
+    return static_cast<std::uint32_t>(part) & 1U;
   };
-  std::uint32_t s = upper(c.z, grid.z_min_m, step, grid.z_cells);
-  s |= upper(c.tilt, 0.0, kPi / grid.tilt_cells, grid.tilt_cells) << 1U;
-  s |= upper(c.x, -grid.planar_radius_m, step, grid.planar_cells) << 2U;
-  s |= upper(c.y, -grid.planar_radius_m, step, grid.planar_cells) << 3U;
+  std::uint32_t s = bit(c.z, grid.z_min_m, step, grid.z_cells);
+  s |= bit(c.tilt, 0.0, kPi / grid.tilt_cells, grid.tilt_cells) << 1U;
+  s |= bit(c.x, -grid.planar_radius_m, step, grid.planar_cells) << 2U;
+  s |= bit(c.y, -grid.planar_radius_m, step, grid.planar_cells) << 3U;
   if (grid.roll_cells > 1) {
-    s |= upper(wrap(c.roll), -kPi, kTwoPi / grid.roll_cells, grid.roll_cells) << 4U;
+    s |= bit(wrap(c.roll), -kPi, kTwoPi / grid.roll_cells, grid.roll_cells) << 4U;
   }
   return s;
+}
+
+}  // namespace
+
+std::uint32_t map4d_subcell(const Map4dGrid& grid, const Map4dCoordinates& c) noexcept {
+  return subcell_at(grid, c, 1);
+}
+
+std::uint32_t map4d_fine_subcell(const Map4dGrid& grid, const Map4dCoordinates& c) noexcept {
+  return subcell_at(grid, c, 2);
 }
 
 Pose map4d_subcell_pose(const Map4dGrid& grid, const Map4dSymmetry& symmetry, std::uint64_t cell,
@@ -180,6 +196,17 @@ Pose map4d_subcell_pose(const Map4dGrid& grid, const Map4dSymmetry& symmetry, st
   std::array<double, 5> at{};
   for (std::size_t axis = 0; axis < at.size(); ++axis) {
     at[axis] = ((subcell >> axis) & 1U) != 0 ? 0.75 : 0.25;
+  }
+  return cell_point_pose(grid, symmetry, cell, at);
+}
+
+Pose map4d_fine_subcell_pose(const Map4dGrid& grid, const Map4dSymmetry& symmetry,
+                             std::uint64_t cell, std::uint32_t subcell,
+                             std::uint32_t fine) noexcept {
+  std::array<double, 5> at{};
+  for (std::size_t axis = 0; axis < at.size(); ++axis) {
+    at[axis] = 0.125 + (((subcell >> axis) & 1U) != 0 ? 0.5 : 0.0) +
+               (((fine >> axis) & 1U) != 0 ? 0.25 : 0.0);
   }
   return cell_point_pose(grid, symmetry, cell, at);
 }
@@ -232,6 +259,17 @@ Map4dAnswer query_map4d(const ReachabilityMap4d& map, const Pose& T_base_tool) n
     answer.subcell = map4d_subcell(map.grid, answer.coordinates);
     answer.reachable =
         *i < map.split_bits.size() && ((map.split_bits[*i] >> answer.subcell) & 1U) != 0;
+    if (!answer.reachable || map.fine_subcells.empty()) {
+      return answer;
+    }
+    const std::uint64_t key = map4d_fine_key(*answer.cell, answer.subcell);
+    const auto it = std::lower_bound(map.fine_subcells.begin(), map.fine_subcells.end(), key);
+    const auto f = static_cast<std::size_t>(it - map.fine_subcells.begin());
+    if (it != map.fine_subcells.end() && *it == key && f < map.fine_bits.size()) {
+      answer.fine = true;
+      answer.fine_subcell = map4d_fine_subcell(map.grid, answer.coordinates);
+      answer.reachable = ((map.fine_bits[f] >> answer.fine_subcell) & 1U) != 0;
+    }
   }
   return answer;
 }

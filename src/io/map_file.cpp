@@ -33,6 +33,8 @@ constexpr const char* kBuild = "/Reuleaux/build";
 constexpr const char* kMap4dCells = "/Reuleaux/map4d_cells";
 constexpr const char* kMap4dSplitCells = "/Reuleaux/map4d_split_cells";
 constexpr const char* kMap4dSplitBits = "/Reuleaux/map4d_split_bits";
+constexpr const char* kMap4dFineSubcells = "/Reuleaux/map4d_fine_subcells";
+constexpr const char* kMap4dFineBits = "/Reuleaux/map4d_fine_bits";
 constexpr std::uint32_t kFormatVersion = 1;
 
 /// The rotation stored as (w, x, y, z) at `where`: finite and of unit norm (to 1e-3, as files
@@ -785,6 +787,28 @@ void check_map4d(const ReachabilityMap4d& map, const std::string& file, const st
            " (both must be non-zero, the sub-cells within " + std::to_string(subcells) + ")");
     }
   }
+  if (map.fine_subcells.size() != map.fine_bits.size()) {
+    fail("it lists " + std::to_string(map.fine_subcells.size()) + " finer split sub-cells but " +
+         std::to_string(map.fine_bits.size()) + " finer sub-cell masks");
+  }
+  for (std::size_t i = 0; i < map.fine_subcells.size(); ++i) {
+    const std::uint64_t key = map.fine_subcells[i];
+    const std::uint64_t c = key / 32U;
+    const auto sub = static_cast<std::uint32_t>(key % 32U);
+    const auto at = std::lower_bound(map.split_cells.begin(), map.split_cells.end(), c);
+    if ((i > 0 && key <= map.fine_subcells[i - 1]) || at == map.split_cells.end() || *at != c ||
+        ((map.split_bits[static_cast<std::size_t>(at - map.split_cells.begin())] >> sub) & 1U) ==
+            0) {
+      fail("finer split " + std::to_string(i) + " is sub-cell " + std::to_string(sub) +
+           " of cell " + std::to_string(c) +
+           ", not ascending or not a reachable sub-cell of a split cell");
+    }
+    if (map.fine_bits[i] == 0 || (map.fine_bits[i] & ~all_subcells) != 0) {
+      fail("sub-cell " + std::to_string(sub) + " of cell " + std::to_string(c) +
+           " has finer sub-cell mask " + std::to_string(map.fine_bits[i]) +
+           " (it must be non-zero, the finer sub-cells within " + std::to_string(subcells) + ")");
+    }
+  }
   if (g.joint1_bins < kMaxJoint1Bins) {
     const std::uint32_t allowed = (std::uint32_t{1} << g.joint1_bins) - 1U;
     for (std::size_t i = 0; i < map.cells.size(); ++i) {
@@ -827,6 +851,12 @@ void save_map4d(const ReachabilityMap4d& map, const std::filesystem::path& path,
       f.write(kMap4dSplitCells, Element::UInt64, map.split_cells.size(), 1, map.split_cells.data(),
               Storage::Compressed);
       f.write(kMap4dSplitBits, Element::UInt32, map.split_bits.size(), 1, map.split_bits.data(),
+              Storage::Compressed);
+    }
+    if (!map.fine_subcells.empty()) {
+      f.write(kMap4dFineSubcells, Element::UInt64, map.fine_subcells.size(), 1,
+              map.fine_subcells.data(), Storage::Compressed);
+      f.write(kMap4dFineBits, Element::UInt32, map.fine_bits.size(), 1, map.fine_bits.data(),
               Storage::Compressed);
     }
   });
@@ -883,22 +913,33 @@ ReachabilityMap4d load_map4d(const std::filesystem::path& path) {
                 " cells");
   }
   f.read(kMap4dCells, Element::UInt32, map.cells);
-  if (f.exists(kMap4dSplitCells) != f.exists(kMap4dSplitBits)) {
-    throw Error(path.string() + ": " + kMap4dSplitCells + " and " + kMap4dSplitBits +
-                " come together; the file has only one of them");
-  }
-  if (f.exists(kMap4dSplitCells)) {
-    for (const char* name : {kMap4dSplitCells, kMap4dSplitBits}) {
+  // A sparse list: `keys_name` and `bits_name` come together, one column of at most `limit`.
+  const auto read_list = [&](const char* keys_name, const char* bits_name,
+                             std::vector<std::uint64_t>& keys, std::vector<std::uint32_t>& bits,
+                             std::uint64_t limit, const std::string& bound) {
+    if (f.exists(keys_name) != f.exists(bits_name)) {
+      throw Error(path.string() + ": " + keys_name + " and " + bits_name +
+                  " come together; the file has only one of them");
+    }
+    if (!f.exists(keys_name)) {
+      return;
+    }
+    for (const char* name : {keys_name, bits_name}) {
       const auto [n, width] = f.shape(name);
-      if (width != 1 || n > map.cells.size()) {
+      if (width != 1 || n > limit) {
         throw Error(path.string() + ": " + name + " has " + std::to_string(n) + " x " +
-                    std::to_string(width) + " values, more than the grid's " +
-                    std::to_string(map.cells.size()) + " cells or not one column");
+                    std::to_string(width) + " values, more than " + bound + " or not one column");
       }
     }
-    f.read(kMap4dSplitCells, Element::UInt64, map.split_cells);
-    f.read(kMap4dSplitBits, Element::UInt32, map.split_bits);
-  }
+    f.read(keys_name, Element::UInt64, keys);
+    f.read(bits_name, Element::UInt32, bits);
+  };
+  read_list(kMap4dSplitCells, kMap4dSplitBits, map.split_cells, map.split_bits, map.cells.size(),
+            "the grid's " + std::to_string(map.cells.size()) + " cells");
+  read_list(
+      kMap4dFineSubcells, kMap4dFineBits, map.fine_subcells, map.fine_bits,
+      32U * map.split_cells.size(),
+      "the 32 sub-cells of each of " + std::to_string(map.split_cells.size()) + " split cells");
   check_map4d(map, path.string(), "the 4-D map is inconsistent");
   return map;
 }

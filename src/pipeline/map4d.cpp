@@ -96,6 +96,9 @@ Map4dBuildResult build_map4d(const Arm& arm, Map4dBuildOptions options,
     m.sampling += ",refined=" + std::to_string(result.refined);
     if (options.split_edges) {
       m.sampling += ",split=" + std::to_string(result.split);
+      if (options.split_contested) {
+        m.sampling += ",fine=" + std::to_string(result.fine);
+      }
     }
   }
   m.solver = options.solver != nullptr

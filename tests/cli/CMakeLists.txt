@@ -295,15 +295,21 @@ set(MAP4D ${MAP_DIR}/ur5_like_4d.h5)
 reuleaux_cli_test(map_create_4d
                   ARGS map create ${UR5_LIKE} --srdf ${UR5_LIKE_SRDF} --type 4d --resolution 0.1
                        --tilt-step 10 --per-cell 2 -o ${MAP4D}
-                  PASS "wrote .*ur5_like_4d.h5: [0-9]+ cells, [0-9]+ reachable")
+                  PASS "wrote .*ur5_like_4d.h5: [0-9]+ cells, [0-9]+ reachable"
+                  STDERR "edge cells split into 16 sub-cells each \\([0-9]+ sub-cell centres solved\\); [1-9][0-9]* sub-cells on the edge split finer \\([0-9]+ centres solved\\)\n")
 set_tests_properties(cli.map_create_4d PROPERTIES FIXTURES_SETUP ur5_like_map4d)
+reuleaux_cli_test(map_create_4d_split_once
+                  ARGS map create ${UR5_LIKE} --srdf ${UR5_LIKE_SRDF} --type 4d --resolution 0.15
+                       --tilt-step 15 --per-cell 2 --split-edges once -o ${MAP_DIR}/split_once_4d.h5
+                  PASS "wrote .*split_once_4d.h5"
+                  STDERR "edge cells split into 16 sub-cells each \\([0-9]+ sub-cell centres solved\\)\n")
 reuleaux_cli_test(map_create_4d_unsplit
                   ARGS map create ${UR5_LIKE} --srdf ${UR5_LIKE_SRDF} --type 4d --resolution 0.15
                        --tilt-step 15 --per-cell 2 --split-edges off -o ${MAP_DIR}/unsplit_4d.h5
                   PASS "wrote .*unsplit_4d.h5"
                   STDERR "edge cells decided by IK \\([0-9]+ added, [0-9]+ removed\\)\n")
 reuleaux_cli_test(map_info_4d ARGS map info ${MAP4D}
-                  PASS "kind: +4-D reachability map\ncells: +[0-9]+ z x 18 tilt x .*first joint: +turns fully\ntool roll: +free.*\nsplit edge: +[1-9][0-9]* cells, 16 sub-cells each")
+                  PASS "kind: +4-D reachability map\ncells: +[0-9]+ z x 18 tilt x .*first joint: +turns fully\ntool roll: +free.*\nsplit edge: +[1-9][0-9]* cells, 16 sub-cells each, [1-9][0-9]* of them split finer\nmetadata:\n.*,fine=[1-9][0-9]*")
 reuleaux_cli_test(map_info_4d_json ARGS map info ${MAP4D} --json
                   PASS "\"kind\": \"reachability_4d\",.*\"free_roll\": true")
 reuleaux_cli_test(map_query_4d ARGS map query ${MAP4D} --pose 0.4 0.2 0.3 1 0 0 0

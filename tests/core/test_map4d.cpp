@@ -187,6 +187,26 @@ TEST(Map4d, SubCellCentrePosesLieInTheirSubCells) {
           EXPECT_NEAR(angle_difference(c.roll, centre.roll),
                       ((sub & 16U) != 0 ? 0.25 : -0.25) * 2.0 * kPi / g.roll_cells, 1e-9);
         }
+        // Its finer sub-cells: an eighth of a cell from the sub-cell's centre along each axis.
+        if (i % 50 != 0) {
+          continue;
+        }
+        for (std::uint32_t f = 0; f < map4d_subcells_per_cell(g); ++f) {
+          const Map4dCoordinates d =
+              map4d_coordinates(s, map4d_fine_subcell_pose(g, s, cell, sub, f));
+          EXPECT_EQ(map4d_cell(g, d), cell);
+          EXPECT_EQ(map4d_subcell(g, d), sub);
+          EXPECT_EQ(map4d_fine_subcell(g, d), f);
+          const double e = 0.125 * g.position_step_m;
+          EXPECT_NEAR(d.z - c.z, (f & 1U) != 0 ? e : -e, 1e-9);
+          EXPECT_NEAR(d.tilt - c.tilt, ((f & 2U) != 0 ? 0.125 : -0.125) * kPi / g.tilt_cells, 1e-9);
+          EXPECT_NEAR(d.x - c.x, (f & 4U) != 0 ? e : -e, 1e-9);
+          EXPECT_NEAR(d.y - c.y, (f & 8U) != 0 ? e : -e, 1e-9);
+          if (!free_roll) {
+            EXPECT_NEAR(angle_difference(d.roll, c.roll),
+                        ((f & 16U) != 0 ? 0.125 : -0.125) * 2.0 * kPi / g.roll_cells, 1e-9);
+          }
+        }
       }
     }
   }
@@ -200,6 +220,9 @@ TEST(Map4d, SubCellCentrePosesLieInTheirSubCells) {
   EXPECT_EQ(map4d_subcell(g, c), 0b00010U);
   c.roll = kPi - 0.1;
   EXPECT_EQ(map4d_subcell(g, c), 0b10010U);
+  // ...and to the upper half of that half; the lower end to the lower half of the lower half.
+  c.roll = kPi;
+  EXPECT_EQ(map4d_fine_subcell(g, c), 0b00010U);
 }
 
 // Limits of [-90, 90] deg and four bins with centres -135, -45, 45, 135 deg.
@@ -257,6 +280,24 @@ TEST(Map4d, QueryReadsTheCellAndTheMask) {
   EXPECT_FALSE(split.reachable);
   map.split_bits = {1U << 4U};
   EXPECT_TRUE(query_map4d(map, T).reachable);
+  // Split once more, the sub-cell answers by the finer sub-cell the pose lies in: x* = 0.4 in
+  // the upper half of its sub-cell [0.25, 0.5), the rest in the lower halves: 0b0100 again.
+  map.fine_subcells = {map4d_fine_key(*empty.cell, 0b0100U)};
+  map.fine_bits = {0xffffU & ~(1U << 4U)};
+  const Map4dAnswer fine = query_map4d(map, T);
+  EXPECT_TRUE(fine.fine);
+  EXPECT_EQ(fine.subcell, 0b0100U);
+  EXPECT_EQ(fine.fine_subcell, 0b0100U);
+  EXPECT_FALSE(fine.reachable);
+  map.fine_bits = {1U << 4U};
+  EXPECT_TRUE(query_map4d(map, T).reachable);
+  // Another sub-cell's finer split does not answer for this one.
+  map.fine_subcells = {map4d_fine_key(*empty.cell, 0b0101U)};
+  map.fine_bits = {0U};
+  EXPECT_FALSE(query_map4d(map, T).fine);
+  EXPECT_TRUE(query_map4d(map, T).reachable);
+  map.fine_subcells.clear();
+  map.fine_bits.clear();
   // The sub-cell answers only for first-joint angles the mask admits.
   map.cells[*empty.cell] = 0b0001U;
   EXPECT_FALSE(query_map4d(map, T).reachable);

@@ -18,10 +18,12 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <numbers>
 #include <random>
+#include <string>
 #include <variant>
 
 namespace reuleaux {
@@ -126,7 +128,10 @@ TEST(Map4dBuild, SameCellsForAnyThreadCount) {
   EXPECT_EQ(one.map.cells, three.map.cells);
   EXPECT_EQ(one.map.split_cells, three.map.split_cells);
   EXPECT_EQ(one.map.split_bits, three.map.split_bits);
+  EXPECT_EQ(one.map.fine_subcells, three.map.fine_subcells);
+  EXPECT_EQ(one.map.fine_bits, three.map.fine_bits);
   EXPECT_GT(one.split, 0U);
+  EXPECT_GT(one.fine, 0U);
   EXPECT_GT(reachable_cells(one.map), 0U);
   EXPECT_EQ(one.outside, 0U);
   // Another seed draws other configurations.
@@ -147,10 +152,14 @@ TEST(Map4dBuild, AnswersAgreeWithExactIk) {
   Map4dBuildOptions unsplit = coarse();
   unsplit.split_edges = false;
   const Map4dBuildResult refined = pipeline::build_map4d(*arm, unsplit);
-  const Map4dBuildResult split = pipeline::build_map4d(*arm, coarse());
+  Map4dBuildOptions once = coarse();
+  once.split_contested = false;
+  const Map4dBuildResult split = pipeline::build_map4d(*arm, once);
+  const Map4dBuildResult fine = pipeline::build_map4d(*arm, coarse());
   ASSERT_TRUE(plain.complete);
   ASSERT_TRUE(refined.complete);
   ASSERT_TRUE(split.complete);
+  ASSERT_TRUE(fine.complete);
   EXPECT_EQ(plain.refined, 0U);
   EXPECT_EQ(plain.split, 0U);
   EXPECT_GT(refined.refined, 0U);
@@ -159,6 +168,9 @@ TEST(Map4dBuild, AnswersAgreeWithExactIk) {
   EXPECT_EQ(refined.split, 0U);
   EXPECT_TRUE(refined.map.split_cells.empty());
   EXPECT_GT(split.split, 0U);
+  EXPECT_EQ(split.fine, 0U);
+  EXPECT_TRUE(split.map.fine_subcells.empty());
+  EXPECT_GT(fine.fine, 0U);
   const EvaluationResult a = pipeline::evaluate_accuracy(*arm, plain.map, e);
   const EvaluationResult r = pipeline::evaluate_accuracy(*arm, refined.map, e);
   const EvaluationResult f = pipeline::evaluate_accuracy(*arm, split.map, e);
@@ -167,6 +179,13 @@ TEST(Map4dBuild, AnswersAgreeWithExactIk) {
       << "FP " << f.uniform.false_positive << " FN " << f.uniform.false_negative << " against "
       << r.uniform.false_positive << " and " << r.uniform.false_negative;
   EXPECT_GE(f.forward_kinematics.recall(), r.forward_kinematics.recall() - 0.01);
+  // Splitting the sub-cells the edge passes through once more: better again on the uniform set,
+  // with the fk recall kept.
+  const EvaluationResult g = pipeline::evaluate_accuracy(*arm, fine.map, e);
+  EXPECT_GT(g.uniform.accuracy(), f.uniform.accuracy())
+      << "FP " << g.uniform.false_positive << " FN " << g.uniform.false_negative << " against "
+      << f.uniform.false_positive << " and " << f.uniform.false_negative;
+  EXPECT_GE(g.forward_kinematics.recall(), f.forward_kinematics.recall() - 0.005);
   EXPECT_GT(r.uniform.true_positive, 0U);
   EXPECT_GT(r.uniform.true_negative, 0U);
   EXPECT_GE(r.uniform.accuracy(), 0.93)
@@ -178,42 +197,68 @@ TEST(Map4dBuild, AnswersAgreeWithExactIk) {
   EXPECT_GT(r.uniform.precision(), a.uniform.precision());
 }
 
-// A split cell's sub-cells are decided at their centres: where exact IK (limits, self-collision)
-// reaches the centre, the map must say reachable there; where IK finds configurations that all
-// collide, it must say unreachable.
+// A split cell's sub-cells, and the finer sub-cells of those split once more, are decided at
+// their centres: where exact IK (limits, self-collision) reaches the centre, the map must say
+// reachable there; where IK finds configurations that all collide, it must say unreachable.
 TEST(Map4dBuild, SplitCellsFollowExactIkAtTheirSubCellCentres) {
   const auto arm = ur5_like(true);
   const Map4dBuildResult built = pipeline::build_map4d(*arm, coarse());
   ASSERT_TRUE(built.complete);
   const ReachabilityMap4d& map = built.map;
   ASSERT_GT(map.split_cells.size(), 50U);
+  ASSERT_GT(map.fine_subcells.size(), 50U);
   const auto solver = arm->solver().make_workspace();
   IkResult all;
   all.expand_equivalents = false;
   std::size_t reached = 0;
   std::size_t colliding = 0;
+  std::size_t fine_reached = 0;
+  const auto check = [&](const Pose& T, const Map4dAnswer& answer, const std::string& where,
+                         std::size_t& count) {
+    const bool exact = pipeline::solve_exact(*arm, T).solutions > 0;
+    arm->solver().solve(T, *solver, all);
+    if (exact) {
+      ++count;
+      EXPECT_TRUE(answer.reachable) << where;
+    } else if (all.count > 0) {
+      ++colliding;
+      EXPECT_FALSE(answer.reachable) << where;
+    }
+  };
+  const std::uint32_t subcells = map4d_subcells_per_cell(map.grid);
   const std::size_t stride = std::max<std::size_t>(map.split_cells.size() / 300, 1);
   for (std::size_t i = 0; i < map.split_cells.size(); i += stride) {
     const std::uint64_t cell = map.split_cells[i];
     EXPECT_NE(map.cells[cell], 0U);
-    for (std::uint32_t sub = 0; sub < map4d_subcells_per_cell(map.grid); ++sub) {
-      const Pose T = map4d_subcell_pose(map.grid, map.symmetry, cell, sub);
-      const Map4dAnswer answer = query_map4d(map, T);
-      ASSERT_TRUE(answer.split);
-      ASSERT_EQ(answer.subcell, sub);
-      EXPECT_EQ(answer.reachable, ((map.split_bits[i] >> sub) & 1U) != 0);
-      const bool exact = pipeline::solve_exact(*arm, T).solutions > 0;
-      arm->solver().solve(T, *solver, all);
-      if (exact) {
-        ++reached;
-        EXPECT_TRUE(answer.reachable) << "cell " << cell << " sub-cell " << sub;
-      } else if (all.count > 0) {
-        ++colliding;
-        EXPECT_FALSE(answer.reachable) << "cell " << cell << " sub-cell " << sub;
+    for (std::uint32_t sub = 0; sub < subcells; ++sub) {
+      const auto fine =
+          std::find(map.fine_subcells.begin(), map.fine_subcells.end(), map4d_fine_key(cell, sub));
+      const std::string where = "cell " + std::to_string(cell) + " sub-cell " + std::to_string(sub);
+      if (fine == map.fine_subcells.end()) {
+        const Pose T = map4d_subcell_pose(map.grid, map.symmetry, cell, sub);
+        const Map4dAnswer answer = query_map4d(map, T);
+        ASSERT_TRUE(answer.split);
+        ASSERT_EQ(answer.subcell, sub);
+        EXPECT_FALSE(answer.fine);
+        EXPECT_EQ(answer.reachable, ((map.split_bits[i] >> sub) & 1U) != 0);
+        check(T, answer, where, reached);
+        continue;
+      }
+      const std::uint32_t bits =
+          map.fine_bits[static_cast<std::size_t>(fine - map.fine_subcells.begin())];
+      for (std::uint32_t f = 0; f < subcells; ++f) {
+        const Pose T = map4d_fine_subcell_pose(map.grid, map.symmetry, cell, sub, f);
+        const Map4dAnswer answer = query_map4d(map, T);
+        ASSERT_TRUE(answer.fine) << where;
+        ASSERT_EQ(answer.subcell, sub);
+        ASSERT_EQ(answer.fine_subcell, f);
+        EXPECT_EQ(answer.reachable, ((bits >> f) & 1U) != 0);
+        check(T, answer, where + " finer sub-cell " + std::to_string(f), fine_reached);
       }
     }
   }
   EXPECT_GT(reached, 100U);
+  EXPECT_GT(fine_reached, 20U);
   EXPECT_GT(colliding, 0U);
 }
 
@@ -318,6 +363,9 @@ TEST(Map4dFile, RoundTripAndChecks) {
   ASSERT_FALSE(built.map.split_cells.empty());
   EXPECT_EQ(read.split_cells, built.map.split_cells);
   EXPECT_EQ(read.split_bits, built.map.split_bits);
+  ASSERT_FALSE(built.map.fine_subcells.empty());
+  EXPECT_EQ(read.fine_subcells, built.map.fine_subcells);
+  EXPECT_EQ(read.fine_bits, built.map.fine_bits);
   EXPECT_EQ(read.configurations_sampled, built.map.configurations_sampled);
   EXPECT_EQ(read.metadata.sampling, built.map.metadata.sampling);
   EXPECT_THAT(read.metadata.solver, HasSubstr("forward kinematics"));
@@ -346,6 +394,37 @@ TEST(Map4dFile, RoundTripAndChecks) {
   bad.split_bits.pop_back();
   EXPECT_THAT([&] { io::save_map4d(bad, dir / "bad.h5"); },
               ::testing::ThrowsMessage<Error>(HasSubstr("sub-cell masks")));
+  // Finer sub-cells out of order, of a sub-cell that is not split or not reachable, with no
+  // finer sub-cell reachable or bits beyond 16, or without their masks.
+  bad = built.map;
+  std::swap(bad.fine_subcells.front(), bad.fine_subcells.back());
+  EXPECT_THAT([&] { io::save_map4d(bad, dir / "bad.h5"); },
+              ::testing::ThrowsMessage<Error>(HasSubstr("not a reachable sub-cell of a split")));
+  for (std::uint64_t c = 0; c < bad.cells.size(); ++c) {
+    if (!std::binary_search(bad.split_cells.begin(), bad.split_cells.end(), c)) {
+      bad = built.map;
+      bad.fine_subcells.insert(std::lower_bound(bad.fine_subcells.begin(), bad.fine_subcells.end(),
+                                                map4d_fine_key(c, 0)),
+                               map4d_fine_key(c, 0));
+      bad.fine_bits.push_back(1U);
+      EXPECT_THAT(
+          [&] { io::save_map4d(bad, dir / "bad.h5"); },
+          ::testing::ThrowsMessage<Error>(HasSubstr("sub-cell 0 of cell " + std::to_string(c))));
+      break;
+    }
+  }
+  bad = built.map;
+  bad.fine_bits.front() = 0U;
+  EXPECT_THAT([&] { io::save_map4d(bad, dir / "bad.h5"); },
+              ::testing::ThrowsMessage<Error>(HasSubstr("finer sub-cell mask 0")));
+  bad = built.map;
+  bad.fine_bits.front() = 1U << 16U;
+  EXPECT_THAT([&] { io::save_map4d(bad, dir / "bad.h5"); },
+              ::testing::ThrowsMessage<Error>(HasSubstr("finer sub-cells within 16")));
+  bad = built.map;
+  bad.fine_bits.pop_back();
+  EXPECT_THAT([&] { io::save_map4d(bad, dir / "bad.h5"); },
+              ::testing::ThrowsMessage<Error>(HasSubstr("finer sub-cell masks")));
   bad = built.map;
   bad.cells.pop_back();
   EXPECT_THAT([&] { io::save_map4d(bad, dir / "bad.h5"); },

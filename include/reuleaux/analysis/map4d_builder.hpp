@@ -24,6 +24,13 @@
 /// configuration, or when a draw entered it and IK at its centre found no configuration at all
 /// (the reachable set's boundary passes through it; where IK finds configurations that are all
 /// invalid, that answer stands). The map's answers on its edge are then as fine as half a cell.
+///
+/// Where the edge of the reach still passes through a sub-cell (IK finds no configuration at its
+/// centre, and a draw entered it or a reachable sub-cell lies next to it) that sub-cell is split
+/// once more, into finer sub-cells a quarter of the cell wide. A second pass over the same draws
+/// finds the finer sub-cells they entered; a finer sub-cell is reachable when IK reaches its
+/// centre with a valid configuration, or when IK finds no configuration there and a draw
+/// entered it or a finer sub-cell next to it (the draws pile up along the edge of the reach).
 
 #include "reuleaux/core/map4d.hpp"
 #include "reuleaux/robot/ik.hpp"
@@ -54,12 +61,20 @@ struct Map4dBuildOptions {
   std::size_t refine_passes = 2;  ///< passes of that refinement (each may move the edge)
   /// With a solver: split the cells left on the edge into sub-cells (see the file comment).
   bool split_edges = true;
+  /// With split_edges: split the sub-cells the edge passes through once more.
+  bool split_contested = true;
   const std::atomic<bool>* cancel = nullptr;
   /// Called about every 0.2 s with the configurations drawn so far and the total.
   std::function<void(std::uint64_t done, std::uint64_t total, double elapsed_s)> on_progress;
   /// Called about every 0.2 s while the edge cells are split, with the cells split so far and
   /// the total; elapsed_s counts from the start of the split.
   std::function<void(std::uint64_t done, std::uint64_t total, double elapsed_s)> on_split_progress;
+  /// Called about every 0.2 s while the configurations are drawn again for the finer split, as
+  /// on_progress; elapsed_s counts from the start of that pass.
+  std::function<void(std::uint64_t done, std::uint64_t total, double elapsed_s)> on_redraw_progress;
+  /// Called about every 0.2 s while the sub-cells the edge passes through are split, with the
+  /// sub-cells split so far and the total; elapsed_s counts from the start of that split.
+  std::function<void(std::uint64_t done, std::uint64_t total, double elapsed_s)> on_fine_progress;
 };
 
 /// The grid a build with `options` uses for `chain`: z and the planar radius span the tool
@@ -78,6 +93,8 @@ struct Map4dBuildResult {
   std::uint64_t removed = 0;          ///< of them, marked cells whose centre IK found unreachable
   std::uint64_t split = 0;            ///< edge cells split into sub-cells (map.split_cells)
   std::uint64_t subcells_solved = 0;  ///< sub-cell centres solved by IK
+  std::uint64_t fine = 0;             ///< sub-cells split once more (map.fine_subcells)
+  std::uint64_t fine_solved = 0;      ///< finer sub-cell centres solved by IK
   double seconds = 0.0;
 };
 

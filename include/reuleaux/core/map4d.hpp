@@ -132,6 +132,23 @@ struct Map4dCellPlace {
 [[nodiscard]] Pose map4d_subcell_pose(const Map4dGrid& grid, const Map4dSymmetry& symmetry,
                                       std::uint64_t cell, std::uint32_t subcell) noexcept;
 
+/// The finer sub-cell of its sub-cell that `c` (inside the grid) lies in, when a sub-cell is
+/// split in two along each axis again (quarters of the cell): bits as map4d_subcell.
+[[nodiscard]] std::uint32_t map4d_fine_subcell(const Map4dGrid& grid,
+                                               const Map4dCoordinates& c) noexcept;
+
+/// The canonical tool pose at the centre of finer sub-cell `fine` of sub-cell `subcell` of
+/// `cell` (as map4d_cell_pose).
+[[nodiscard]] Pose map4d_fine_subcell_pose(const Map4dGrid& grid, const Map4dSymmetry& symmetry,
+                                           std::uint64_t cell, std::uint32_t subcell,
+                                           std::uint32_t fine) noexcept;
+
+/// The key of sub-cell `subcell` of `cell` in ReachabilityMap4d::fine_subcells.
+[[nodiscard]] constexpr std::uint64_t map4d_fine_key(std::uint64_t cell,
+                                                     std::uint32_t subcell) noexcept {
+  return cell * 32U + subcell;
+}
+
 /// The bin of a first-joint angle (rad, any value: wrapped into [-pi, pi)).
 [[nodiscard]] std::uint32_t joint1_bin(const Map4dGrid& grid, double q1) noexcept;
 
@@ -152,6 +169,13 @@ struct ReachabilityMap4d {
   /// sub-cell s is reachable (with the first-joint angles of the cell's mask, which is not 0).
   std::vector<std::uint64_t> split_cells;
   std::vector<std::uint32_t> split_bits;
+  /// Reachable sub-cells of split cells through which the edge still passes, split once more
+  /// (map4d_fine_subcell) and answering by their finer sub-cells: `fine_subcells` ascending, as
+  /// map4d_fine_key(cell, subcell) of a split cell and a sub-cell whose split bit is set, and
+  /// for each, `fine_bits` with bit f set when finer sub-cell f is reachable (neither 0 nor
+  /// every finer sub-cell).
+  std::vector<std::uint64_t> fine_subcells;
+  std::vector<std::uint32_t> fine_bits;
   std::uint64_t configurations_sampled = 0;  ///< random configurations the build drew
   std::uint64_t seed = 0;                    ///< the build's random seed
   MapMetadata metadata;
@@ -164,6 +188,8 @@ struct Map4dAnswer {
   std::uint32_t mask = 0;             ///< the cell's first-joint mask
   bool split = false;                 ///< the cell is split: its sub-cell answered
   std::uint32_t subcell = 0;          ///< the sub-cell holding the pose, when split
+  bool fine = false;                  ///< that sub-cell is split too: its finer sub-cell answered
+  std::uint32_t fine_subcell = 0;     ///< the finer sub-cell holding the pose, when fine
   bool reachable = false;             ///< a bin of the mask is admissible for the pose
 };
 
