@@ -21,11 +21,13 @@ declare -A runs=(
   [mh5_fine]="mh5 --resolution 0.035 --tilt-step 4 --per-cell 4"
   [mh5_finer]="mh5 --resolution 0.025 --tilt-step 3 --per-cell 4"
   [mh5_fine_dense]="mh5 --resolution 0.035 --tilt-step 4 --per-cell 8"
+  [mh5_030]="mh5 --resolution 0.03 --tilt-step 4 --per-cell 6"
+  [mh5_030_dense]="mh5 --resolution 0.03 --tilt-step 4 --per-cell 7"
   [panda_coarse]="panda --resolution 0.06 --tilt-step 8 --roll-step 45 --per-cell 4"
 )
 names=("$@")
 if [[ ${#names[@]} -eq 0 ]]; then
-  names=(ur5_default ur5_fine mh5_default mh5_fine mh5_finer mh5_fine_dense panda_coarse)
+  names=(ur5_default ur5_fine mh5_default mh5_fine mh5_finer mh5_fine_dense mh5_030 panda_coarse)
 fi
 for name in "${names[@]}"; do
   read -r robot extra <<<"${runs[$name]}"
