@@ -230,7 +230,7 @@ struct EdgeSplit {
   /// finds no configuration for, and that a draw entered or that lie next to a reachable one.
   std::vector<std::uint32_t> contested;
   /// Per edge cell: the place of its first contested sub-cell's finer bits in `fine_bits`.
-  std::vector<std::uint32_t> fine_first;
+  std::vector<std::uint64_t> fine_first;
   std::vector<std::uint32_t> fine_bits;  ///< per contested sub-cell, its reachable finer ones
 };
 
@@ -331,7 +331,7 @@ bool split_contested(const KinematicChain& chain, const ReachabilityMap4d& map,
   std::uint64_t pairs = 0;
   for (std::size_t i = 0; i < n; ++i) {
     if (split.contested[i] != 0) {
-      split.fine_first[i] = static_cast<std::uint32_t>(pairs);
+      split.fine_first[i] = pairs;
       pairs += static_cast<std::uint64_t>(std::popcount(split.contested[i]));
       contested_edges.push_back(static_cast<std::uint32_t>(i));
       slot[split.cells[i]] = static_cast<std::uint32_t>(i) + 1U;
@@ -362,7 +362,7 @@ bool split_contested(const KinematicChain& chain, const ReachabilityMap4d& map,
         }
         const std::uint32_t below = contested & ((std::uint32_t{1} << sub) - 1U);
         std::atomic_ref<std::uint32_t>(
-            entered[split.fine_first[s - 1] + static_cast<std::uint32_t>(std::popcount(below))])
+            entered[split.fine_first[s - 1] + static_cast<std::uint64_t>(std::popcount(below))])
             .fetch_or(std::uint32_t{1} << map4d_fine_subcell(map.grid, c),
                       std::memory_order_relaxed);
       });
@@ -382,7 +382,7 @@ bool split_contested(const KinematicChain& chain, const ReachabilityMap4d& map,
         CellSolver& solver = *solvers[w];
         const std::size_t i = contested_edges[k];
         const std::uint64_t c = split.cells[i];
-        std::uint32_t at = split.fine_first[i];
+        std::uint64_t at = split.fine_first[i];
         for (std::uint32_t sub = 0; sub < subcells; ++sub) {
           if (((split.contested[i] >> sub) & 1U) == 0) {
             continue;
@@ -420,7 +420,7 @@ void apply_split(ReachabilityMap4d& map, const EdgeSplit& split, Map4dBuildResul
     const std::uint64_t c = split.cells[i];
     std::uint32_t bits = split.bits[i];
     bool fine = false;
-    std::uint32_t at = split.fine_first.empty() ? 0U : split.fine_first[i];
+    std::uint64_t at = split.fine_first.empty() ? 0U : split.fine_first[i];
     const std::size_t first_fine = map.fine_subcells.size();
     for (std::uint32_t sub = 0; sub < subcells && !split.fine_bits.empty(); ++sub) {
       if (((split.contested[i] >> sub) & 1U) == 0) {
