@@ -31,6 +31,7 @@
 /// finds the finer sub-cells they entered; a finer sub-cell is reachable when IK reaches its
 /// centre with a valid configuration, or when IK finds no configuration there and a draw
 /// entered it or a finer sub-cell next to it (the draws pile up along the edge of the reach).
+/// There the map's answers are as fine as a quarter of a cell.
 
 #include "reuleaux/core/map4d.hpp"
 #include "reuleaux/robot/ik.hpp"
