@@ -6,6 +6,7 @@
 #include "reuleaux/robot/kinematics.hpp"
 
 #include <algorithm>
+#include <array>
 #include <atomic>
 #include <bit>
 #include <chrono>
@@ -314,6 +315,30 @@ bool split_edge_cells(const ReachabilityMap4d& map, const std::vector<std::uint3
   return status == ParallelStatus::Completed;
 }
 
+/// Whether IK reaches, with a valid configuration, one of the probe points of finer sub-cell
+/// `fine` of sub-cell `sub` of `cell`: the centres of its halves along every axis (16, or 32
+/// with a roll). The first-joint bins found are added to `mask`.
+bool probe_fine_subcell(const ReachabilityMap4d& map, const Map4dBuildOptions& options,
+                        CellSolver& solver, std::uint64_t cell, std::uint32_t sub,
+                        std::uint32_t fine, std::uint32_t& mask) {
+  const std::uint32_t points = map4d_subcells_per_cell(map.grid);
+  for (std::uint32_t p = 0; p < points; ++p) {
+    std::array<double, 5> at{};
+    for (std::size_t axis = 0; axis < at.size(); ++axis) {
+      at[axis] = 0.125 + (((sub >> axis) & 1U) != 0 ? 0.5 : 0.0) +
+                 (((fine >> axis) & 1U) != 0 ? 0.25 : 0.0) +
+                 (((p >> axis) & 1U) != 0 ? 0.0625 : -0.0625);
+    }
+    const std::uint32_t m = solver.mask(map.grid, map.symmetry, *options.solver, options.validator,
+                                        map4d_cell_point_pose(map.grid, map.symmetry, cell, at));
+    if (m != 0) {
+      mask |= m;
+      return true;
+    }
+  }
+  return false;
+}
+
 /// Splits the contested sub-cells of `split` once more (see map4d_builder.hpp): a second pass
 /// over the draws finds the finer sub-cells they entered, and each finer sub-cell is decided as
 /// the sub-cells were. `slot` is scratch of one entry per cell. False when cancelled.
@@ -374,6 +399,7 @@ bool split_contested(const KinematicChain& chain, const ReachabilityMap4d& map,
   ParallelOptions loop = solve_loop(options, 4);
   poll_progress(loop, options.on_fine_progress, done, pairs, std::chrono::steady_clock::now());
   solvers.resize(std::max(solvers.size(), parallel_worker_count(contested_edges.size(), loop)));
+  std::atomic<std::uint64_t> probed_total{0};
   const ParallelStatus status =
       parallel_for(contested_edges.size(), loop, [&](std::size_t w, std::size_t k) {
         if (!solvers[w]) {
@@ -383,6 +409,7 @@ bool split_contested(const KinematicChain& chain, const ReachabilityMap4d& map,
         const std::size_t i = contested_edges[k];
         const std::uint64_t c = split.cells[i];
         std::uint64_t at = split.fine_first[i];
+        std::uint64_t probed = 0;
         for (std::uint32_t sub = 0; sub < subcells; ++sub) {
           if (((split.contested[i] >> sub) & 1U) == 0) {
             continue;
@@ -397,13 +424,29 @@ bool split_contested(const KinematicChain& chain, const ReachabilityMap4d& map,
             valid |= m != 0 ? std::uint32_t{1} << f : 0U;
             unsolved |= !solver.solved ? std::uint32_t{1} << f : 0U;
           }
-          // A finer sub-cell IK finds no configuration for is kept where the draws entered it or
-          // one next to it: the edge passes there, and draws pile up along it.
-          const std::uint32_t keep = with_neighbours(entered[at], subcells);
-          split.fine_bits[at++] = valid | (unsolved & keep);
+          std::uint32_t bits = valid;
+          if (options.probe_contested) {
+            // The finer sub-cells next to a reachable one or to one the draws entered: reachable
+            // when IK reaches one of their probe points.
+            const std::uint32_t near = unsolved & with_neighbours(valid | entered[at], subcells);
+            for (std::uint32_t f = 0; f < subcells; ++f) {
+              if (((near >> f) & 1U) != 0 &&
+                  probe_fine_subcell(map, options, solver, c, sub, f, split.masks[i])) {
+                bits |= std::uint32_t{1} << f;
+              }
+            }
+            probed += static_cast<std::uint64_t>(std::popcount(near));
+          } else {
+            // A finer sub-cell IK finds no configuration for is kept where the draws entered it
+            // or one next to it: the edge passes there, and draws pile up along it.
+            bits |= unsolved & with_neighbours(entered[at], subcells);
+          }
+          split.fine_bits[at++] = bits;
           done.fetch_add(1, std::memory_order_relaxed);
         }
+        probed_total.fetch_add(probed, std::memory_order_relaxed);
       });
+  result.probed += probed_total.load();
   result.fine_solved += pairs * subcells;
   return status == ParallelStatus::Completed;
 }

@@ -46,8 +46,11 @@ void add_map4d_options(CLI::App& app, Map4dArgs& args) {
   app.add_option("--split-edges", args.split_edges,
                  "4d, with --refine: split the cells left on that edge in two along each axis "
                  "and decide each sub-cell by IK at its centre and by the draws that entered it; "
-                 "on: then split the sub-cells the edge passes through once more; once: do not")
-      ->check(CLI::IsMember({"on", "once", "off"}));
+                 "on: then split the sub-cells the edge passes through once more; once: do not; "
+                 "probe: as on, with the finer sub-cells whose centre IK cannot reach decided by "
+                 "IK at 16 (32) points inside them instead of by the draws (more accurate at "
+                 "the edge, slower)")
+      ->check(CLI::IsMember({"on", "once", "off", "probe"}));
 }
 
 int create_map4d(const MapBuildArgs& build, const Map4dArgs& args, const std::string& output,
@@ -65,7 +68,8 @@ int create_map4d(const MapBuildArgs& build, const Map4dArgs& args, const std::st
   options.configurations_per_cell = args.per_cell;
   options.seed = args.seed;
   options.split_edges = args.split_edges != "off";
-  options.split_contested = args.split_edges == "on";
+  options.split_contested = args.split_edges == "on" || args.split_edges == "probe";
+  options.probe_contested = args.split_edges == "probe";
   options.threads = build.threads;
   options.max_memory_bytes = static_cast<std::uint64_t>(
       build.max_memory_gib * static_cast<double>(std::uint64_t{1} << 30U));
@@ -148,6 +152,9 @@ int create_map4d(const MapBuildArgs& build, const Map4dArgs& args, const std::st
   if (result.fine_solved > 0) {
     std::cerr << "; " << result.fine << " sub-cells on the edge split finer (" << result.fine_solved
               << " centres solved)";
+  }
+  if (result.probed > 0) {
+    std::cerr << "; " << result.probed << " finer sub-cells decided by probe points";
   }
   std::cerr << '\n';
   if (result.outside > 0) {

@@ -111,12 +111,8 @@ std::uint64_t map4d_index(const Map4dGrid& grid, const Map4dCellPlace& p) noexce
   return index * grid.roll_cells + p.roll;
 }
 
-namespace {
-
-/// The canonical tool pose at the point of `cell` whose fractions along each axis (0: the
-/// cell's lower end, 1: its upper end) are z, tilt, x*, y*, roll of `at`.
-Pose cell_point_pose(const Map4dGrid& grid, const Map4dSymmetry& symmetry, std::uint64_t cell,
-                     const std::array<double, 5>& at) noexcept {
+Pose map4d_cell_point_pose(const Map4dGrid& grid, const Map4dSymmetry& symmetry, std::uint64_t cell,
+                           const std::array<double, 5>& at) noexcept {
   const Map4dCellPlace p = map4d_place(grid, cell);
   const double step = grid.position_step_m;
   const double tilt = (p.tilt + at[1]) * kPi / grid.tilt_cells;
@@ -140,11 +136,9 @@ Pose cell_point_pose(const Map4dGrid& grid, const Map4dSymmetry& symmetry, std::
   return T;
 }
 
-}  // namespace
-
 Pose map4d_cell_pose(const Map4dGrid& grid, const Map4dSymmetry& symmetry,
                      std::uint64_t cell) noexcept {
-  return cell_point_pose(grid, symmetry, cell, {0.5, 0.5, 0.5, 0.5, 0.5});
+  return map4d_cell_point_pose(grid, symmetry, cell, {0.5, 0.5, 0.5, 0.5, 0.5});
 }
 
 std::uint32_t map4d_subcells_per_cell(const Map4dGrid& grid) noexcept {
@@ -197,7 +191,7 @@ Pose map4d_subcell_pose(const Map4dGrid& grid, const Map4dSymmetry& symmetry, st
   for (std::size_t axis = 0; axis < at.size(); ++axis) {
     at[axis] = ((subcell >> axis) & 1U) != 0 ? 0.75 : 0.25;
   }
-  return cell_point_pose(grid, symmetry, cell, at);
+  return map4d_cell_point_pose(grid, symmetry, cell, at);
 }
 
 Pose map4d_fine_subcell_pose(const Map4dGrid& grid, const Map4dSymmetry& symmetry,
@@ -208,7 +202,7 @@ Pose map4d_fine_subcell_pose(const Map4dGrid& grid, const Map4dSymmetry& symmetr
     at[axis] = 0.125 + (((subcell >> axis) & 1U) != 0 ? 0.5 : 0.0) +
                (((fine >> axis) & 1U) != 0 ? 0.25 : 0.0);
   }
-  return cell_point_pose(grid, symmetry, cell, at);
+  return map4d_cell_point_pose(grid, symmetry, cell, at);
 }
 
 std::uint32_t joint1_bin(const Map4dGrid& grid, double q1) noexcept {

@@ -98,6 +98,9 @@ Map4dBuildResult build_map4d(const Arm& arm, Map4dBuildOptions options,
       m.sampling += ",split=" + std::to_string(result.split);
       if (options.split_contested) {
         m.sampling += ",fine=" + std::to_string(result.fine);
+        if (options.probe_contested) {
+          m.sampling += ",probed=" + std::to_string(result.probed);
+        }
       }
     }
   }

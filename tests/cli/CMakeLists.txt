@@ -303,6 +303,11 @@ reuleaux_cli_test(map_create_4d_split_once
                        --tilt-step 15 --per-cell 2 --split-edges once -o ${MAP_DIR}/split_once_4d.h5
                   PASS "wrote .*split_once_4d.h5"
                   STDERR "edge cells split into 16 sub-cells each \\([0-9]+ sub-cell centres solved\\)\n")
+reuleaux_cli_test(map_create_4d_probe
+                  ARGS map create ${UR5_LIKE} --srdf ${UR5_LIKE_SRDF} --type 4d --resolution 0.15
+                       --tilt-step 15 --per-cell 2 --split-edges probe -o ${MAP_DIR}/probe_4d.h5
+                  PASS "wrote .*probe_4d.h5"
+                  STDERR "sub-cells on the edge split finer \\([0-9]+ centres solved\\); [1-9][0-9]* finer sub-cells decided by probe points\n")
 reuleaux_cli_test(map_create_4d_unsplit
                   ARGS map create ${UR5_LIKE} --srdf ${UR5_LIKE_SRDF} --type 4d --resolution 0.15
                        --tilt-step 15 --per-cell 2 --split-edges off -o ${MAP_DIR}/unsplit_4d.h5

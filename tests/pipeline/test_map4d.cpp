@@ -19,6 +19,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <filesystem>
 #include <numbers>
@@ -50,6 +51,19 @@ std::shared_ptr<const pipeline::Arm> make(const std::filesystem::path& urdf,
 std::shared_ptr<const pipeline::Arm> ur5_like(bool self_collision) {
   return make(test::bundled("robots/ur5_like/ur5_like.urdf"), "base_link", "tool0", self_collision,
               test::bundled("robots/ur5_like/ur5_like.srdf"));
+}
+
+// `set` with the sub-cells that differ from one in it along one axis (of `count` sub-cells).
+std::uint32_t with_neighbours_of(std::uint32_t set, std::uint32_t count) {
+  std::uint32_t out = set;
+  for (std::uint32_t s = 0; s < count; ++s) {
+    if (((set >> s) & 1U) != 0) {
+      for (std::uint32_t axis = 1; axis < count; axis <<= 1U) {
+        out |= std::uint32_t{1} << (s ^ axis);
+      }
+    }
+  }
+  return out;
 }
 
 // Coarse cells, coarser still in the light (sanitizer) runs.
@@ -260,6 +274,94 @@ TEST(Map4dBuild, SplitCellsFollowExactIkAtTheirSubCellCentres) {
   EXPECT_GT(reached, 100U);
   EXPECT_GT(fine_reached, 20U);
   EXPECT_GT(colliding, 0U);
+}
+
+// With probes, a finer sub-cell whose centre IK cannot reach is reachable exactly when IK
+// reaches one of its 16 probe points (the centres of its halves) with a valid configuration,
+// for those next to a reachable finer sub-cell; such a sub-cell far from every reachable and
+// entered one stays unreachable. The probed map answers the fk set at least as well.
+TEST(Map4dBuild, ProbedFinerSubCellsFollowExactIkAtTheirProbePoints) {
+  const auto arm = ur5_like(true);
+  Map4dBuildOptions o = coarse();
+  o.probe_contested = true;
+  const Map4dBuildResult built = pipeline::build_map4d(*arm, o);
+  ASSERT_TRUE(built.complete);
+  EXPECT_GT(built.probed, 0U);
+  const ReachabilityMap4d& map = built.map;
+  ASSERT_GT(map.fine_subcells.size(), 50U);
+  const auto solver = arm->solver().make_workspace();
+  IkResult all;
+  all.expand_equivalents = false;
+  const auto unsolved = [&](const Pose& T) {
+    arm->solver().solve(T, *solver, all);
+    return all.count == 0;
+  };
+  const std::uint32_t subcells = map4d_subcells_per_cell(map.grid);
+  std::size_t kept = 0;
+  std::size_t dropped = 0;
+  const std::size_t stride = std::max<std::size_t>(map.fine_subcells.size() / 200, 1);
+  for (std::size_t i = 0; i < map.fine_subcells.size(); i += stride) {
+    const std::uint64_t cell = map.fine_subcells[i] / 32U;
+    const auto sub = static_cast<std::uint32_t>(map.fine_subcells[i] % 32U);
+    const std::uint32_t bits = map.fine_bits[i];
+    std::uint32_t valid = 0;
+    std::uint32_t open = 0;
+    for (std::uint32_t f = 0; f < subcells; ++f) {
+      const Pose T = map4d_fine_subcell_pose(map.grid, map.symmetry, cell, sub, f);
+      if (pipeline::solve_exact(*arm, T).solutions > 0) {
+        valid |= std::uint32_t{1} << f;
+      } else if (unsolved(T)) {
+        open |= std::uint32_t{1} << f;
+      }
+    }
+    EXPECT_EQ(bits & valid, valid) << "cell " << cell << " sub-cell " << sub;
+    for (std::uint32_t f = 0; f < subcells; ++f) {
+      if (((open >> f) & 1U) == 0) {
+        continue;
+      }
+      bool reached = false;
+      for (std::uint32_t p = 0; p < subcells && !reached; ++p) {
+        std::array<double, 5> at{};
+        for (std::size_t axis = 0; axis < 4; ++axis) {
+          // The probe's place in the cell: its sub-cell's half, its finer sub-cell's quarter,
+          // and its own eighth.
+          at[axis] =
+              (4.0 * ((sub >> axis) & 1U) + 2.0 * ((f >> axis) & 1U) + ((p >> axis) & 1U) + 0.5) /
+              8.0;
+        }
+        reached =
+            pipeline::solve_exact(*arm, map4d_cell_point_pose(map.grid, map.symmetry, cell, at))
+                .solutions > 0;
+      }
+      const bool bit = ((bits >> f) & 1U) != 0;
+      const std::string where = "cell " + std::to_string(cell) + " sub-cell " +
+                                std::to_string(sub) + " finer sub-cell " + std::to_string(f);
+      if (bit) {
+        ++kept;
+        EXPECT_TRUE(reached) << where;
+      } else {
+        ++dropped;
+        // Not reached at any probe, or no reachable finer sub-cell next to it.
+        const bool beside_valid = ((with_neighbours_of(valid, subcells) >> f) & 1U) != 0;
+        EXPECT_TRUE(!reached || !beside_valid) << where;
+      }
+    }
+  }
+  EXPECT_GT(kept, 10U);
+  EXPECT_GT(dropped, 10U);
+  MapEvaluationOptions e;
+  e.samples = 4000;
+  e.fk_samples = e.samples;
+  e.threads = 2;
+  const Map4dBuildResult plain = pipeline::build_map4d(*arm, coarse());
+  ASSERT_TRUE(plain.complete);
+  const EvaluationResult p = pipeline::evaluate_accuracy(*arm, built.map, e);
+  const EvaluationResult d = pipeline::evaluate_accuracy(*arm, plain.map, e);
+  EXPECT_GE(p.forward_kinematics.accuracy(), d.forward_kinematics.accuracy() - 0.002)
+      << "FP " << p.forward_kinematics.false_positive << " FN "
+      << p.forward_kinematics.false_negative << " against " << d.forward_kinematics.false_positive
+      << " and " << d.forward_kinematics.false_negative;
+  EXPECT_GE(p.uniform.accuracy(), d.uniform.accuracy() - 0.005);
 }
 
 // The MH5's first joint stops at +-170 deg. Poses of in-limit configurations turned about the

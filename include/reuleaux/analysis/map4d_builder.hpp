@@ -31,7 +31,13 @@
 /// finds the finer sub-cells they entered; a finer sub-cell is reachable when IK reaches its
 /// centre with a valid configuration, or when IK finds no configuration there and a draw
 /// entered it or a finer sub-cell next to it (the draws pile up along the edge of the reach).
-/// There the map's answers are as fine as a quarter of a cell.
+/// There the map's answers are as fine as a quarter of a cell. With `probe_contested`, the
+/// finer sub-cells IK finds no configuration for at their centre, and that lie next to a
+/// reachable finer sub-cell or to one a draw entered, are decided by IK instead of by the
+/// draws: reachable when IK reaches one of 16 (32 with a roll) probe points inside them, the
+/// centres of their halves, with a valid configuration. That follows thin reachable slivers
+/// along the edge better than the sparse draws (fk accuracy up by 0.16-0.5 points on the UR5
+/// and the MH5, BENCHMARKS.md), at the cost of the probes' IK.
 
 #include "reuleaux/core/map4d.hpp"
 #include "reuleaux/robot/ik.hpp"
@@ -64,6 +70,9 @@ struct Map4dBuildOptions {
   bool split_edges = true;
   /// With split_edges: split the sub-cells the edge passes through once more.
   bool split_contested = true;
+  /// With split_contested: decide the finer sub-cells whose centre IK cannot reach by IK at
+  /// probe points inside them (see the file comment).
+  bool probe_contested = false;
   const std::atomic<bool>* cancel = nullptr;
   /// Called about every 0.2 s with the configurations drawn so far and the total.
   std::function<void(std::uint64_t done, std::uint64_t total, double elapsed_s)> on_progress;
@@ -96,6 +105,7 @@ struct Map4dBuildResult {
   std::uint64_t subcells_solved = 0;  ///< sub-cell centres solved by IK
   std::uint64_t fine = 0;             ///< sub-cells split once more (map.fine_subcells)
   std::uint64_t fine_solved = 0;      ///< finer sub-cell centres solved by IK
+  std::uint64_t probed = 0;           ///< finer sub-cells decided by probe points
   double seconds = 0.0;
 };
 

@@ -32,6 +32,7 @@
 #include "reuleaux/core/reachability_map.hpp"
 #include "reuleaux/core/types.hpp"
 
+#include <array>
 #include <cstdint>
 #include <optional>
 #include <vector>
@@ -142,6 +143,12 @@ struct Map4dCellPlace {
 [[nodiscard]] Pose map4d_fine_subcell_pose(const Map4dGrid& grid, const Map4dSymmetry& symmetry,
                                            std::uint64_t cell, std::uint32_t subcell,
                                            std::uint32_t fine) noexcept;
+
+/// The canonical tool pose at the point of `cell` whose place along each axis (0: the cell's
+/// lower end, 1: its upper end) is given by `at`: z, tilt, x*, y*, roll (unused without a roll).
+[[nodiscard]] Pose map4d_cell_point_pose(const Map4dGrid& grid, const Map4dSymmetry& symmetry,
+                                         std::uint64_t cell,
+                                         const std::array<double, 5>& at) noexcept;
 
 /// The key of sub-cell `subcell` of `cell` in ReachabilityMap4d::fine_subcells.
 [[nodiscard]] constexpr std::uint64_t map4d_fine_key(std::uint64_t cell,
