@@ -6,7 +6,6 @@
 #include "reuleaux/robot/kinematics.hpp"
 
 #include <algorithm>
-#include <array>
 #include <atomic>
 #include <bit>
 #include <chrono>
@@ -323,14 +322,9 @@ bool probe_fine_subcell(const ReachabilityMap4d& map, const Map4dBuildOptions& o
                         std::uint32_t fine, std::uint32_t& mask) {
   const std::uint32_t points = map4d_subcells_per_cell(map.grid);
   for (std::uint32_t p = 0; p < points; ++p) {
-    std::array<double, 5> at{};
-    for (std::size_t axis = 0; axis < at.size(); ++axis) {
-      at[axis] = 0.125 + (((sub >> axis) & 1U) != 0 ? 0.5 : 0.0) +
-                 (((fine >> axis) & 1U) != 0 ? 0.25 : 0.0) +
-                 (((p >> axis) & 1U) != 0 ? 0.0625 : -0.0625);
-    }
-    const std::uint32_t m = solver.mask(map.grid, map.symmetry, *options.solver, options.validator,
-                                        map4d_cell_point_pose(map.grid, map.symmetry, cell, at));
+    const std::uint32_t m =
+        solver.mask(map.grid, map.symmetry, *options.solver, options.validator,
+                    map4d_fine_probe_pose(map.grid, map.symmetry, cell, sub, fine, p));
     if (m != 0) {
       mask |= m;
       return true;

@@ -18,8 +18,8 @@ struct Map4dArgs {
   double per_cell = 8.0;
   std::uint64_t seed = 1;
   std::string refine = "auto";  ///< auto (closed-form solvers), on, off
-  std::string split_edges =
-      "on";  ///< on, once, off, probe: split the edge cells the refinement leaves
+  /// on, once, off, probe: split the edge cells the refinement leaves
+  std::string split_edges = "on";
 };
 
 void add_map4d_options(CLI::App& app, Map4dArgs& args);

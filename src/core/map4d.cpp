@@ -194,13 +194,33 @@ Pose map4d_subcell_pose(const Map4dGrid& grid, const Map4dSymmetry& symmetry, st
   return map4d_cell_point_pose(grid, symmetry, cell, at);
 }
 
-Pose map4d_fine_subcell_pose(const Map4dGrid& grid, const Map4dSymmetry& symmetry,
-                             std::uint64_t cell, std::uint32_t subcell,
-                             std::uint32_t fine) noexcept {
+namespace {
+
+/// The place in its cell (0 to 1 along each axis) of the centre of finer sub-cell `fine` of
+/// sub-cell `subcell`.
+std::array<double, 5> fine_subcell_centre(std::uint32_t subcell, std::uint32_t fine) noexcept {
   std::array<double, 5> at{};
   for (std::size_t axis = 0; axis < at.size(); ++axis) {
     at[axis] = 0.125 + (((subcell >> axis) & 1U) != 0 ? 0.5 : 0.0) +
                (((fine >> axis) & 1U) != 0 ? 0.25 : 0.0);
+  }
+  return at;
+}
+
+}  // namespace
+
+Pose map4d_fine_subcell_pose(const Map4dGrid& grid, const Map4dSymmetry& symmetry,
+                             std::uint64_t cell, std::uint32_t subcell,
+                             std::uint32_t fine) noexcept {
+  return map4d_cell_point_pose(grid, symmetry, cell, fine_subcell_centre(subcell, fine));
+}
+
+Pose map4d_fine_probe_pose(const Map4dGrid& grid, const Map4dSymmetry& symmetry, std::uint64_t cell,
+                           std::uint32_t subcell, std::uint32_t fine,
+                           std::uint32_t probe) noexcept {
+  std::array<double, 5> at = fine_subcell_centre(subcell, fine);
+  for (std::size_t axis = 0; axis < at.size(); ++axis) {
+    at[axis] += ((probe >> axis) & 1U) != 0 ? 0.0625 : -0.0625;
   }
   return map4d_cell_point_pose(grid, symmetry, cell, at);
 }

@@ -144,6 +144,13 @@ struct Map4dCellPlace {
                                            std::uint64_t cell, std::uint32_t subcell,
                                            std::uint32_t fine) noexcept;
 
+/// The canonical tool pose at probe point `probe` of finer sub-cell `fine` of sub-cell
+/// `subcell` of `cell`: the centre of the half of the finer sub-cell along each axis given by
+/// the probe's bits (numbered as the sub-cells), an eighth of the cell from its other halves.
+[[nodiscard]] Pose map4d_fine_probe_pose(const Map4dGrid& grid, const Map4dSymmetry& symmetry,
+                                         std::uint64_t cell, std::uint32_t subcell,
+                                         std::uint32_t fine, std::uint32_t probe) noexcept;
+
 /// The canonical tool pose at the point of `cell` whose place along each axis (0: the cell's
 /// lower end, 1: its upper end) is given by `at`: z, tilt, x*, y*, roll (unused without a roll).
 [[nodiscard]] Pose map4d_cell_point_pose(const Map4dGrid& grid, const Map4dSymmetry& symmetry,
