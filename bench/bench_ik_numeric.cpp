@@ -2,11 +2,13 @@
 // Numeric IK: time per solve and success rate on random reachable poses (FK of random in-limit
 // configurations), on reachable poses of configurations with joints at their limits, time on
 // unreachable poses, and Orocos KDL's position solvers on the same
-// poses as a baseline. Each benchmark runs exactly once over its pose set, so the "success"
-// counter is the fraction of that set solved.
+// poses as a baseline. Arms the shoulder solver fits (spherical shoulder, joint 7 swept: Panda,
+// iiwa) are also timed with it on the same sets. Each benchmark runs exactly once over its pose
+// set, so the "success" counter is the fraction of that set solved.
 
 #include "reuleaux/io/urdf_loader.hpp"
 #include "reuleaux/robot/ik_numeric.hpp"
+#include "reuleaux/robot/ik_shoulder.hpp"
 #include "reuleaux/robot/kinematics.hpp"
 
 #include <benchmark/benchmark.h>
@@ -38,6 +40,7 @@ struct Problem {
   std::string name;
   std::unique_ptr<KinematicChain> chain;
   std::unique_ptr<reuleaux::IkSolver> solver;
+  std::unique_ptr<reuleaux::IkSolver> shoulder;  ///< when the chain fits it, else null
   std::vector<Pose> reachable;
   std::vector<Pose> some_at_limits;  ///< FK of configurations with about half the joints at limits
   std::vector<Pose> all_at_limits;   ///< FK of configurations with every bounded joint at a limit
@@ -62,6 +65,9 @@ std::unique_ptr<Problem> make_problem(const std::string& name, const std::filesy
   p->chain = std::make_unique<KinematicChain>(
       model, reuleaux::ChainOptions{base, tip, Pose::Identity(), {}});
   p->solver = reuleaux::make_numeric_solver(*p->chain);
+  if (reuleaux::check_shoulder_fit(*p->chain).fits) {
+    p->shoulder = reuleaux::make_shoulder_solver(*p->chain);
+  }
   const double reach = reuleaux::numeric_reach_bound(*p->chain);
   const reuleaux::Vector3 centre = p->chain->fixed_transforms().front().translation();
   reuleaux::KinematicsWorkspace kin(*p->chain);
@@ -128,13 +134,14 @@ std::vector<std::unique_ptr<Problem>> make_problems() {
   return problems;
 }
 
-void bm_numeric(benchmark::State& state, const Problem* p, const std::vector<Pose>* poses) {
-  const auto ws = p->solver->make_workspace();
+void bm_solver(benchmark::State& state, const reuleaux::IkSolver* solver,
+               const std::vector<Pose>* poses) {
+  const auto ws = solver->make_workspace();
   IkResult result;
   std::size_t k = 0;
   std::size_t solved = 0;
   for (auto _ : state) {
-    p->solver->solve((*poses)[k % poses->size()], *ws, result);
+    solver->solve((*poses)[k % poses->size()], *ws, result);
     solved += result.status == IkStatus::Solved ? 1U : 0U;
     ++k;
     benchmark::DoNotOptimize(result.count);
@@ -250,26 +257,39 @@ int main(int argc, char** argv) {
   const std::vector<std::unique_ptr<Problem>> problems = make_problems();
   for (const auto& p : problems) {
     const auto n = static_cast<benchmark::IterationCount>(p->reachable.size());
-    benchmark::RegisterBenchmark(("numeric_ik/" + p->name + "/reachable").c_str(), bm_numeric,
-                                 p.get(), &p->reachable)
+    benchmark::RegisterBenchmark(("numeric_ik/" + p->name + "/reachable").c_str(), bm_solver,
+                                 p->solver.get(), &p->reachable)
         ->Iterations(n)
         ->Unit(benchmark::kMicrosecond);
-    benchmark::RegisterBenchmark(("numeric_ik/" + p->name + "/some_at_limits").c_str(), bm_numeric,
-                                 p.get(), &p->some_at_limits)
+    benchmark::RegisterBenchmark(("numeric_ik/" + p->name + "/some_at_limits").c_str(), bm_solver,
+                                 p->solver.get(), &p->some_at_limits)
         ->Iterations(n)
         ->Unit(benchmark::kMicrosecond);
-    benchmark::RegisterBenchmark(("numeric_ik/" + p->name + "/all_at_limits").c_str(), bm_numeric,
-                                 p.get(), &p->all_at_limits)
+    benchmark::RegisterBenchmark(("numeric_ik/" + p->name + "/all_at_limits").c_str(), bm_solver,
+                                 p->solver.get(), &p->all_at_limits)
         ->Iterations(n)
         ->Unit(benchmark::kMicrosecond);
-    benchmark::RegisterBenchmark(("numeric_ik/" + p->name + "/unreachable_far").c_str(), bm_numeric,
-                                 p.get(), &p->far)
+    benchmark::RegisterBenchmark(("numeric_ik/" + p->name + "/unreachable_far").c_str(), bm_solver,
+                                 p->solver.get(), &p->far)
         ->Iterations(n)
         ->Unit(benchmark::kMicrosecond);
-    benchmark::RegisterBenchmark(("numeric_ik/" + p->name + "/near_reach_bound").c_str(),
-                                 bm_numeric, p.get(), &p->hard)
+    benchmark::RegisterBenchmark(("numeric_ik/" + p->name + "/near_reach_bound").c_str(), bm_solver,
+                                 p->solver.get(), &p->hard)
         ->Iterations(n)
         ->Unit(benchmark::kMicrosecond);
+    if (p->shoulder) {
+      const std::vector<std::pair<const char*, const std::vector<Pose>*>> sets{
+          {"reachable", &p->reachable},
+          {"some_at_limits", &p->some_at_limits},
+          {"all_at_limits", &p->all_at_limits},
+          {"near_reach_bound", &p->hard}};
+      for (const auto& [set, poses] : sets) {
+        benchmark::RegisterBenchmark(("shoulder_ik/" + p->name + "/" + set).c_str(), bm_solver,
+                                     p->shoulder.get(), poses)
+            ->Iterations(n)
+            ->Unit(benchmark::kMicrosecond);
+      }
+    }
     benchmark::RegisterBenchmark(("kdl_lma/" + p->name + "/reachable").c_str(), bm_kdl_lma, p.get())
         ->Iterations(n)
         ->Unit(benchmark::kMicrosecond);

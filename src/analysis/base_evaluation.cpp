@@ -129,6 +129,20 @@ BaseEvaluation evaluate_base(const PlacementProblem& problem, const Pose& T_worl
       options.quality.terms.begin(), options.quality.terms.end(),
       [](const ScoreTerm& t) { return t.metric == SolutionMetric::JointLimitDistance; });
 
+  // A search that stops at its first solution (numeric IK) goes on past configurations that
+  // collide: a redundant arm may reach the task with another one of its self-motion.
+  if (problem.validators.empty()) {
+    ws.result.accept = nullptr;
+  } else {
+    ws.result.accept = [&problem, &ws, T_world_base](const Eigen::Ref<const JointVector>& q) {
+      for (std::size_t v = 0; v < problem.validators.size(); ++v) {
+        if (!problem.validators[v]->is_valid(T_world_base, q, *ws.validators[v])) {
+          return false;
+        }
+      }
+      return true;
+    };
+  }
   const std::size_t task_count = problem.T_world_tasks.size();
   // A path's samples need every valid configuration, copies turned by 2 pi included: the
   // trajectory through them is chosen afterwards.

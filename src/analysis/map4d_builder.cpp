@@ -137,10 +137,12 @@ struct CellSolver {
       solved = solved || result.count > 0;
       for (std::size_t k = 0; k < result.count; ++k) {
         const auto q = result.solution(k);
-        if (validator != nullptr && !validator->is_valid(q, *validity)) {
+        const std::uint32_t bit = std::uint32_t{1} << joint1_bin(g, q[0] - s.axis_sign * turn);
+        // (A bin already held needs no second valid configuration.)
+        if ((bits & bit) != 0 || (validator != nullptr && !validator->is_valid(q, *validity))) {
           continue;
         }
-        bits |= std::uint32_t{1} << joint1_bin(g, q[0] - s.axis_sign * turn);
+        bits |= bit;
         if (!limited) {
           return bits;
         }

@@ -28,6 +28,13 @@ PoseEvaluator::PoseEvaluator(const KinematicChain& chain, const IkSolver& solver
       fk_ws_(chain),
       J_(6, static_cast<Eigen::Index>(chain.dof())) {
   result_.reset(chain.dof());
+  if (validator != nullptr) {
+    // A search that stops at its first solution goes on past colliding ones (a redundant arm
+    // may reach the pose with another configuration of its self-motion).
+    result_.accept = [validator, ws = validity_ws_.get()](const Eigen::Ref<const JointVector>& q) {
+      return validator->is_valid(q, *ws);
+    };
+  }
   valid_.reserve(16);
   classes_.reserve(16);
 }

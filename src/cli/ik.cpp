@@ -201,7 +201,8 @@ void add_ik_command(CLI::App& app, Action& run) {
   add_batch_options(*sub, args->batch, pose);
   sub->add_flag("--all-solutions", args->all_solutions,
                 "With --poses: one row per solution (column 'solution'), not only the first");
-  sub->add_option("--ik", args->solver, "IK solver: auto, ur, opw, numeric or ikfast:LIBRARY");
+  sub->add_option("--ik", args->solver,
+                  "IK solver: auto, ur, opw, shoulder[:N], numeric or ikfast:LIBRARY");
   sub->add_option("--max-solutions", args->max_solutions,
                   "Distinct solutions a numeric search looks for before it stops")
       ->check(count_in(1, 100'000));

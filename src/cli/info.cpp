@@ -52,13 +52,8 @@ int run_info(const InfoArgs& args) {
   for (const Link& l : model.links()) {
     collision_shapes += l.collision.size();
   }
-  std::string chosen = "numeric";
+  std::string chosen = auto_family(chain);
   const auto fits = analytic_fits(chain);
-  for (const auto& [family, fit] : fits) {
-    if (fit.fits && chosen == "numeric") {
-      chosen = family;
-    }
-  }
   const std::string followers = followers_reason(chain);
   if (!followers.empty()) {
     chosen = "none";
@@ -159,7 +154,9 @@ int run_info(const InfoArgs& args) {
   }
   std::cout << "IK solvers:\n";
   for (const auto& [family, fit] : fits) {
-    std::cout << "  " << family << ": " << (fit.fits ? "fits (closed form)" : fit.reason) << '\n';
+    const char* fits_text =
+        family == "shoulder" ? "fits (closed form, joint 7 swept)" : "fits (closed form)";
+    std::cout << "  " << family << ": " << (fit.fits ? fits_text : fit.reason) << '\n';
   }
   std::cout << "  numeric: "
             << (followers.empty() ? "fits any chain (damped least squares with restarts)"

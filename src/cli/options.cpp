@@ -84,7 +84,8 @@ pipeline::RobotRequest robot_request(const RobotArgs& args) {
 }
 
 void add_solver_options(CLI::App& app, SolverArgs& args) {
-  app.add_option("--ik", args.ik, "IK solver: auto, ur, opw, numeric or ikfast:LIBRARY");
+  app.add_option("--ik", args.ik,
+                 "IK solver: auto, ur, opw, shoulder[:N], numeric or ikfast:LIBRARY");
   app.add_flag("--no-collision", args.no_collision, "Do not check self-collision");
   app.add_flag("--adjacent-only", args.adjacent_only,
                "Without --srdf or --acm, check every link pair but adjacent ones (default: skip "

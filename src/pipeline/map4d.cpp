@@ -81,7 +81,7 @@ Map4dBuildResult build_map4d(const Arm& arm, Map4dBuildOptions options,
     io::check_writable(output);
   }
   options.validator = arm.self_collision();
-  if (refine > 0 || (refine < 0 && arm.solver().exhaustive())) {
+  if (refine > 0 || (refine < 0 && arm.solver().closed_form())) {
     options.solver = &arm.solver();
   }
   Map4dBuildResult result = reuleaux::build_map4d(arm.chain(), symmetry, options);

@@ -227,6 +227,7 @@ class IkfastSolver final : public IkSolver {
   [[nodiscard]] std::string_view name() const noexcept override { return "ikfast"; }
   [[nodiscard]] std::size_t dof() const noexcept override { return chain_.dof(); }
   [[nodiscard]] bool exhaustive() const noexcept override { return free_.empty(); }
+  [[nodiscard]] bool closed_form() const noexcept override { return true; }
   [[nodiscard]] std::unique_ptr<IkWorkspace> make_workspace() const override {
     return std::make_unique<IkfastWorkspace>(chain_);
   }

@@ -272,6 +272,7 @@ class NumericSolver final : public IkSolver {
     }
     SplitMix64 rng{options_.seed};
     int budget = options_.iteration_budget;
+    std::size_t accepted = 0;
     for (int attempt = 0; attempt < options_.max_attempts && budget > 0; ++attempt) {
       if (attempt == 0) {
         ws.q = mid_;
@@ -280,10 +281,21 @@ class NumericSolver final : public IkSolver {
       }
       if (descend(T_base_tool, ws, budget) &&
           !known_solution(chain_, ws.q, result, options_.distinct_tolerance)) {
+        const std::size_t first = result.count;
         append_solution(chain_, ws.q, result);
-        if (result.count >= options_.max_solutions) {
-          result.count = options_.max_solutions;
-          break;
+        if (!result.accept) {
+          if (result.count >= options_.max_solutions) {
+            result.count = options_.max_solutions;
+            break;
+          }
+          continue;
+        }
+        // (The appended equivalents are one configuration: accepted or rejected together.)
+        if (result.count > first && result.accept(result.solution(first))) {
+          accepted += result.count - first;
+          if (accepted >= options_.max_solutions) {
+            break;
+          }
         }
       }
     }

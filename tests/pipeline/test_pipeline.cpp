@@ -202,6 +202,49 @@ TEST(PipelineArm, OwnsEverythingItUses) {
   EXPECT_EQ(arm->collision(), "self");
 }
 
+// The exact answer for a redundant arm with self-collision: "some configuration reaches the pose
+// without collision". Two independent searches must agree on the Panda: the numeric solver
+// (random restarts, going on past colliding configurations) and the shoulder solver (joint 7
+// swept, every branch of each value checked). A numeric search that stopped at its first,
+// colliding, configuration called 3 % of these poses unreachable.
+TEST(PipelineArm, RedundantArmExactAnswersAgreeBetweenSolvers) {
+  REULEAUX_REQUIRE_SHARED_ROBOTS();
+  pipeline::RobotRequest r;
+  r.urdf = test::shared_robot("panda/panda.urdf");
+  r.srdf = test::shared_robot("panda/panda.srdf");
+  r.base_link = "panda_link0";
+  r.tip_link = "panda_link8";
+  const auto robot = pipeline::load_robot(r);
+  pipeline::ArmOptions numeric_options;
+  numeric_options.ik = "numeric";
+  pipeline::ArmOptions shoulder_options;
+  shoulder_options.ik = "shoulder:256";
+  const pipeline::Arm numeric(robot, numeric_options);
+  const pipeline::Arm shoulder(robot, shoulder_options);
+  ASSERT_NE(numeric.self_collision(), nullptr);
+  PoseEvaluator by_numeric(numeric.chain(), numeric.solver(), numeric.self_collision());
+  PoseEvaluator by_shoulder(shoulder.chain(), shoulder.solver(), shoulder.self_collision());
+  std::mt19937_64 rng(23);
+  KinematicsWorkspace kin(numeric.chain());
+  int reached_numeric = 0;
+  int reached_shoulder = 0;
+  int disagree = 0;
+  const int poses = test::scaled(1500);
+  for (int k = 0; k < poses; ++k) {
+    const Pose T =
+        forward_kinematics(numeric.chain(), test::random_configuration(numeric.chain(), rng), kin);
+    const bool a = by_numeric.evaluate(T) > 0;
+    const bool b = by_shoulder.evaluate(T) > 0;
+    reached_numeric += a ? 1 : 0;
+    reached_shoulder += b ? 1 : 0;
+    disagree += a != b ? 1 : 0;
+  }
+  // Measured on 20,000 poses: 18,841 and 18,839 reached, 94 % of the poses.
+  EXPECT_GT(reached_shoulder, poses * 9 / 10);
+  EXPECT_LE(disagree, poses / 200) << reached_numeric << " reached by numeric IK, "
+                                   << reached_shoulder << " by the shoulder solver";
+}
+
 TEST(PipelineArm, NoCollisionBuildsNoCollisionModel) {
   pipeline::ArmOptions o;
   o.self_collision = false;

@@ -291,6 +291,50 @@ TEST(NumericIk, RedundantArmReturnsSeveralDistinctSolutions) {
   }
 }
 
+// With an acceptance test, the search goes on past the configurations it rejects: here every
+// configuration near the one found first (a stand-in for a configuration in collision).
+TEST(NumericIk, SearchGoesOnPastRejectedConfigurations) {
+  const RobotModel model = io::load_urdf(test::bundled("robots/arm7/arm7.urdf")).model;
+  const KinematicChain chain(model, {"arm7_link_0", "arm7_link_ee", Pose::Identity(), {}});
+  const auto solver = make_numeric_solver(chain);
+  const auto ws = solver->make_workspace();
+  KinematicsWorkspace kin(chain);
+  IkResult plain;
+  IkResult filtered;
+  std::mt19937_64 rng(17);
+  int found_other = 0;
+  const int poses = test::scaled(50);
+  for (int k = 0; k < poses; ++k) {
+    const Pose target = forward_kinematics(chain, test::random_configuration(chain, rng), kin);
+    solver->solve(target, *ws, plain);
+    ASSERT_EQ(plain.status, IkStatus::Solved);
+    ASSERT_EQ(plain.count, 1U);
+    const JointVector first = plain.solution(0);
+    int calls = 0;
+    filtered.accept = [&](const Eigen::Ref<const JointVector>& q) {
+      ++calls;
+      return (q - first).cwiseAbs().maxCoeff() > 0.2;
+    };
+    solver->solve(target, *ws, filtered);
+    ASSERT_GE(filtered.count, 1U);
+    EXPECT_TRUE(all_solutions_valid(chain, filtered, target, kin));
+    // The same first descent, rejected, is still returned; the last one found is accepted.
+    EXPECT_LT((filtered.solution(0) - first).cwiseAbs().maxCoeff(), 1e-9);
+    EXPECT_GE(calls, 1);
+    bool accepted = false;
+    for (std::size_t s = 0; s < filtered.count; ++s) {
+      accepted = accepted || (filtered.solution(s) - first).cwiseAbs().maxCoeff() > 0.2;
+    }
+    if (accepted) {
+      // The search stopped at the first configuration it accepted.
+      EXPECT_GT((filtered.solution(filtered.count - 1) - first).cwiseAbs().maxCoeff(), 0.2);
+      ++found_other;
+    }
+  }
+  // A redundant arm's self-motion leaves other configurations for almost every pose.
+  EXPECT_GE(found_other, poses * 9 / 10);
+}
+
 TEST(NumericIk, SixDofArmReturnsSeveralBranches) {
   REULEAUX_REQUIRE_SHARED_ROBOTS();
   // UR5 joints span +-2 pi, so each branch also comes with its 2 pi equivalents.

@@ -182,15 +182,21 @@ inline ::testing::AssertionResult round_trips(const KinematicChain& chain, const
 }
 
 /// Brute force: damped least squares from `seeds` random starts within the limits; returns the
-/// distinct converged solutions (pose error < 1e-10, within limits).
+/// distinct converged solutions (pose error < 1e-10, within limits). With `held_joint` >= 0,
+/// that joint stays at `held_value` (a redundant arm's free joint) and the others are searched.
 inline std::vector<JointVector> multistart_solutions(const KinematicChain& chain, const Pose& T,
-                                                     int seeds, std::mt19937_64& rng) {
+                                                     int seeds, std::mt19937_64& rng,
+                                                     Eigen::Index held_joint = -1,
+                                                     double held_value = 0.0) {
   const auto n = static_cast<Eigen::Index>(chain.dof());
   KinematicsWorkspace kin(chain);
   Jacobian J(6, n);
   std::vector<JointVector> found;
   for (int s = 0; s < seeds; ++s) {
     JointVector q = random_configuration(chain, rng);
+    if (held_joint >= 0) {
+      q[held_joint] = held_value;
+    }
     for (int it = 0; it < 100; ++it) {
       const Pose C = forward_kinematics(chain, q, kin);
       Eigen::Matrix<double, 6, 1> e;
@@ -201,6 +207,9 @@ inline std::vector<JointVector> multistart_solutions(const KinematicChain& chain
         break;
       }
       jacobian(chain, kin, J);
+      if (held_joint >= 0) {
+        J.col(held_joint).setZero();
+      }
       const double lambda2 = std::min(1e-2, e.squaredNorm());
       const Eigen::Matrix<double, 6, 6> A =
           J * J.transpose() + lambda2 * Eigen::Matrix<double, 6, 6>::Identity();

@@ -13,6 +13,7 @@
 
 #include <cstddef>
 #include <cstdint>
+#include <functional>
 #include <memory>
 #include <string>
 #include <string_view>
@@ -39,6 +40,11 @@ struct IkResult {
   /// equivalent within the limits) instead of once per 2 pi equivalent; count_equivalents()
   /// tells how many each stands for. reset() keeps this setting.
   bool expand_equivalents = true;
+  /// Input to searches that stop early (the numeric solver's max_solutions): when set, only the
+  /// configurations it accepts (e.g. those free of collision) count towards that limit, so the
+  /// search goes on, within its budget, past configurations it rejects; those are still
+  /// returned. Closed-form solvers return every solution and ignore it. reset() keeps it.
+  std::function<bool(const Eigen::Ref<const JointVector>&)> accept;
 
   /// Empties the result for a chain of `dof` joints (keeps the storage).
   void reset(std::size_t dof) noexcept;
@@ -69,11 +75,14 @@ class IkSolver {
   IkSolver& operator=(IkSolver&&) = delete;
   virtual ~IkSolver() = default;
 
-  /// Short name of the solver family: "ur", "opw", "numeric", "ikfast".
+  /// Short name of the solver family: "ur", "opw", "shoulder", "numeric", "ikfast".
   [[nodiscard]] virtual std::string_view name() const noexcept = 0;
   [[nodiscard]] virtual std::size_t dof() const noexcept = 0;
   /// True when the solver returns every solution (closed form), false for a numeric search.
   [[nodiscard]] virtual bool exhaustive() const noexcept = 0;
+  /// True when each solve is a closed form (over sampled values of any free joints): a small,
+  /// bounded amount of work, cheap enough to decide many cells of a map. Numeric searches are not.
+  [[nodiscard]] virtual bool closed_form() const noexcept { return exhaustive(); }
   [[nodiscard]] virtual std::unique_ptr<IkWorkspace> make_workspace() const = 0;
   /// All solutions within the limits for the tool pose `T_base_tool` (chain base frame).
   /// `ws` must come from this solver's make_workspace(). Deterministic.
