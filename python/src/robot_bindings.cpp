@@ -345,7 +345,7 @@ void register_robot(py::module_& m) {
           "an upper bound of the tool's distance from the base frame's origin (m)")
       .def_property_readonly(
           "solver", [](const PyChain& c) { return std::string(c.arm->solver().name()); },
-          "the IK solver in use: 'ur', 'opw', 'numeric' or 'ikfast'")
+          "the IK solver in use: 'ur', 'opw', 'shoulder', 'numeric' or 'ikfast'")
       .def_property_readonly(
           "collision", [](const PyChain& c) { return c.arm->collision(); },
           "'self' when IK solutions are checked for self-collision, else 'none'")
@@ -462,7 +462,8 @@ void register_robot(py::module_& m) {
           "missing base is the root link, a missing tip the robot's tool frame).\n\n"
           "tool: tool offset after the tip, x y z roll pitch yaw (m, rad, fixed axes X, Y, Z) or "
           "a (4, 4) transform. ik: 'auto' (the closed-form UR or OPW solver when the chain has "
-          "that structure, else numeric), 'ur', 'opw', 'numeric' or 'ikfast:LIBRARY'. "
+          "that structure, else numeric), 'ur', 'opw', 'shoulder[:N]', 'numeric' or "
+          "'ikfast:LIBRARY'. "
           "collision: check self-collision (False: none). max_solutions: the distinct solutions "
           "a numeric search looks for before it stops (default 1, as map building uses).")
       .def(

@@ -65,6 +65,17 @@ def test_fk_ik_round_trip_iiwa_numeric():
     assert check_round_trip(chain, q, exhaustive=False, fk_tol=1e-5) >= 36
 
 
+def test_fk_ik_round_trip_arm7_shoulder():
+    # The bundled 7-DOF arm has a spherical shoulder: joint 7 swept, the rest in closed form.
+    robot = reuleaux.Robot.from_urdf(str(DATA_DIR / "robots" / "arm7" / "arm7.urdf"))
+    chain = robot.chain("arm7_link_0", "arm7_link_ee", ik="shoulder:24", collision=False)
+    assert chain.solver == "shoulder"
+    q = random_configurations(chain, 200, seed=5)
+    # With q's own joint 7 on the sweep, the closed form would return q; between two values it
+    # returns neighbours on the self-motion, so only the poses are compared.
+    assert check_round_trip(chain, q, exhaustive=False, fk_tol=1e-9) >= 190
+
+
 def test_fk_single_and_batch_agree(ur5_arm):
     q = random_configurations(ur5_arm, 5, seed=4)
     batch = reuleaux.fk(ur5_arm, q)

@@ -148,7 +148,9 @@ int run_ik(const IkArgs& args) {
     Json j;
     j["chain"] = {
         {"base_link", chain.base_link()}, {"tip_link", chain.tip_link()}, {"dof", chain.dof()}};
-    j["solver"] = {{"name", std::string(solver.name())}, {"exhaustive", solver.exhaustive()}};
+    j["solver"] = {{"name", std::string(solver.name())},
+                   {"exhaustive", solver.exhaustive()},
+                   {"closed_form", solver.closed_form()}};
     j["pose"] = pose_json(target);
     j["status"] = std::string(to_string(result.status));
     j["solved"] = result.count > 0;
@@ -166,7 +168,11 @@ int run_ik(const IkArgs& args) {
   std::cout << "chain:     " << chain.base_link() << " -> " << chain.tip_link() << " ("
             << chain.dof() << " DOF)\n"
             << "solver:    " << solver.name()
-            << (solver.exhaustive() ? " (all solutions)" : " (numeric search)") << '\n'
+            << (solver.exhaustive()
+                    ? " (all solutions)"
+                    : (solver.closed_form() ? " (closed form over sampled free joints)"
+                                            : " (numeric search)"))
+            << '\n'
             << "status:    " << to_string(result.status) << ", " << count(result.count, "solution")
             << '\n';
   if (result.count == 0) {

@@ -239,6 +239,7 @@ add_test(NAME cli.map_full_disk
 # --- one consistent command line ---------------------------------------------------------------
 set(UR5_LIKE ${PROJECT_SOURCE_DIR}/data/robots/ur5_like/ur5_like.urdf)
 set(UR5_LIKE_SRDF ${PROJECT_SOURCE_DIR}/data/robots/ur5_like/ur5_like.srdf)
+set(ARM7 ${PROJECT_SOURCE_DIR}/data/robots/arm7/arm7.urdf)
 reuleaux_cli_test(info_robot_option ARGS info --robot ${CLI_TEST_DATA}/planar_2r.urdf
                   PASS "chain: +base_link -> tip \\(2 DOF")
 # The planar 2R arm stretches to 1.5 m, its offsets' sum: the sampled bound with its margin is
@@ -267,6 +268,15 @@ reuleaux_cli_test(ik_json ARGS ik ${UR5_LIKE} --tip tool0 --pose 0.4 0.2 0.3 1 0
                   PASS "\"solved\": true,.*\"solutions\": \\[\n +{\n +\"q\": \\[")
 reuleaux_cli_test(ik_all_solutions_needs_poses ARGS ik ${UR5_LIKE} --tip tool0 --pose 0.4 0.2 0.3 1 0 0 0
                   --all-solutions FAIL "--all-solutions is for --poses")
+reuleaux_cli_test(ik_shoulder ARGS ik ${ARM7} --tip arm7_link_ee --ik shoulder:16
+                  --pose 0.3 0.2 0.6 1 0 0 0
+                  PASS "solver: +shoulder \\(closed form over sampled free joints\\)\nstatus: +solved")
+reuleaux_cli_test(ik_shoulder_bad_count ARGS ik ${ARM7} --tip arm7_link_ee --ik shoulder:many
+                  --pose 0.3 0.2 0.6 1 0 0 0
+                  FAIL "IK solver 'shoulder:many': the number of joint-7 values must be a whole number >= 1")
+reuleaux_cli_test(ik_shoulder_refused ARGS ik ${UR5_LIKE} --tip tool0 --ik shoulder
+                  --pose 0.4 0.2 0.3 1 0 0 0
+                  FAIL "does not fit the shoulder solver: 6 joints")
 reuleaux_cli_test(ik_json_unreachable ARGS ik ${UR5_LIKE} --tip tool0 --pose 3 0 0 0 0 0 1 --json
                   EXIT 2 PASS "\"solved\": false,.*\"solutions\": \\[\\]")
 reuleaux_cli_test(collision_analyse_json ARGS collision analyse --robot ${UR5_LIKE}
