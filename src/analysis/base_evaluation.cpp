@@ -130,8 +130,9 @@ BaseEvaluation evaluate_base(const PlacementProblem& problem, const Pose& T_worl
       [](const ScoreTerm& t) { return t.metric == SolutionMetric::JointLimitDistance; });
 
   // A search that stops at its first solution (numeric IK) goes on past configurations that
-  // collide: a redundant arm may reach the task with another one of its self-motion.
-  if (problem.validators.empty()) {
+  // collide: a redundant arm may reach the task with another one of its self-motion. (Closed
+  // forms return every solution and ignore the test.)
+  if (problem.validators.empty() || problem.ik->closed_form()) {
     ws.result.accept = nullptr;
   } else {
     ws.result.accept = [&problem, &ws, T_world_base](const Eigen::Ref<const JointVector>& q) {
