@@ -2,7 +2,9 @@
 # SPDX-License-Identifier: BSD-3-Clause
 # 4-D maps of the UR5 (with its SRDF, self-collision), the MH5 (no collision) and the Panda (SRDF,
 # self-collision): build time and peak memory, file size, and the accuracy against exact IK on
-# both pose sets (100,000 poses each, seed 1).
+# both pose sets (100,000 poses each, seed 1). The exact answer is the arm's own solver (the Panda:
+# numeric IK, which goes on past colliding configurations), also where the map's edge was decided
+# by another (panda_edge: the shoulder closed form).
 #   usage: bench/map4d_accuracy.sh REULEAUX_BINARY SHARED_ROBOTS_DIR OUT_DIR [NAME...]
 set -euo pipefail
 exe="$1"
@@ -24,10 +26,12 @@ declare -A runs=(
   [mh5_030]="mh5 --resolution 0.03 --tilt-step 4 --per-cell 6"
   [mh5_030_dense]="mh5 --resolution 0.03 --tilt-step 4 --per-cell 7"
   [panda_coarse]="panda --resolution 0.06 --tilt-step 8 --roll-step 45 --per-cell 4"
+  [panda_edge]="panda --resolution 0.06 --tilt-step 8 --roll-step 45 --per-cell 4 --ik shoulder --split-edges off"
 )
 names=("$@")
 if [[ ${#names[@]} -eq 0 ]]; then
-  names=(ur5_default ur5_fine mh5_default mh5_fine mh5_finer mh5_fine_dense mh5_030 panda_coarse)
+  names=(ur5_default ur5_fine mh5_default mh5_fine mh5_finer mh5_fine_dense mh5_030 panda_coarse
+    panda_edge)
 fi
 for name in "${names[@]}"; do
   read -r robot extra <<<"${runs[$name]}"

@@ -46,11 +46,12 @@ void add_map4d_options(CLI::App& app, Map4dArgs& args) {
   app.add_option("--split-edges", args.split_edges,
                  "4d, with --refine: split the cells left on that edge in two along each axis "
                  "and decide each sub-cell by IK at its centre and by the draws that entered it; "
-                 "on: then split the sub-cells the edge passes through once more; once: do not; "
+                 "on: then split the sub-cells the edge passes through once more; auto: on with "
+                 "a solver that returns every solution (ur, opw), else off; once: do not; "
                  "probe: as on, with the finer sub-cells whose centre IK cannot reach decided by "
                  "IK at 16 (32) points inside them instead of by the draws (more accurate at "
                  "the edge, slower)")
-      ->check(CLI::IsMember({"on", "once", "off", "probe"}));
+      ->check(CLI::IsMember({"auto", "on", "once", "off", "probe"}));
 }
 
 int create_map4d(const MapBuildArgs& build, const Map4dArgs& args, const std::string& output,
@@ -67,9 +68,20 @@ int create_map4d(const MapBuildArgs& build, const Map4dArgs& args, const std::st
   options.configurations = args.configurations;
   options.configurations_per_cell = args.per_cell;
   options.seed = args.seed;
-  options.split_edges = args.split_edges != "off";
-  options.split_contested = args.split_edges == "on" || args.split_edges == "probe";
-  options.probe_contested = args.split_edges == "probe";
+  std::string split = args.split_edges;
+  if (split == "auto") {
+    split = arm->solver().exhaustive() ? "on" : "off";
+    if (!arm->solver().exhaustive() && arm->solver().closed_form() && args.refine != "off") {
+      print_notes({"4-D map: the edge cells are decided by IK " +
+                   std::string(arm->solver().name()) +
+                   " at their centres but not split: it samples a free joint, and 16-32 solves "
+                   "per edge cell would take many times the build (--split-edges on to split "
+                   "them)"});
+    }
+  }
+  options.split_edges = split != "off";
+  options.split_contested = split == "on" || split == "probe";
+  options.probe_contested = split == "probe";
   options.threads = build.threads;
   options.max_memory_bytes = static_cast<std::uint64_t>(
       build.max_memory_gib * static_cast<double>(std::uint64_t{1} << 30U));

@@ -18,8 +18,9 @@ struct Map4dArgs {
   double per_cell = 8.0;
   std::uint64_t seed = 1;
   std::string refine = "auto";  ///< auto (closed-form solvers), on, off
-  /// on, once, off, probe: split the edge cells the refinement leaves
-  std::string split_edges = "on";
+  /// auto (on with a solver that returns every solution, else off), on, once, off, probe: split
+  /// the edge cells the refinement leaves
+  std::string split_edges = "auto";
 };
 
 void add_map4d_options(CLI::App& app, Map4dArgs& args);

@@ -318,6 +318,12 @@ reuleaux_cli_test(map_create_4d_probe
                        --tilt-step 15 --per-cell 2 --split-edges probe -o ${MAP_DIR}/probe_4d.h5
                   PASS "wrote .*probe_4d.h5"
                   STDERR "sub-cells on the edge split finer \\([0-9]+ centres solved\\); [1-9][0-9]* finer sub-cells decided by probe points\n")
+reuleaux_cli_test(map_create_4d_shoulder
+                  ARGS map create ${ARM7} --tip arm7_link_ee --type 4d --ik shoulder:8
+                       --resolution 0.2 --tilt-step 20 --roll-step 60 --per-cell 1
+                       -o ${MAP_DIR}/arm7_4d.h5
+                  PASS "wrote .*arm7_4d.h5"
+                  STDERR "decided by IK shoulder at their centres but not split.*[1-9][0-9]* edge cells decided by IK \\([0-9]+ added, [0-9]+ removed\\)\n")
 reuleaux_cli_test(map_create_4d_unsplit
                   ARGS map create ${UR5_LIKE} --srdf ${UR5_LIKE_SRDF} --type 4d --resolution 0.15
                        --tilt-step 15 --per-cell 2 --split-edges off -o ${MAP_DIR}/unsplit_4d.h5
