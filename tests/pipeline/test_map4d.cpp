@@ -409,6 +409,59 @@ TEST(Map4dBuild, LimitedFirstJointFollowsExactIk) {
       << " unreachable, the map: " << map_unreachable;
 }
 
+// A 7-DOF arm's edge, decided by the shoulder solver (joint 7 swept, a closed form for the other
+// six) at the cell centres, answers the uniform set better than its draws alone, measured
+// against the numeric search (an independent exact answer).
+TEST(Map4dBuild, SweptClosedFormDecidesTheEdgeOfA7DofArm) {
+  pipeline::RobotRequest r;
+  r.urdf = test::bundled("robots/arm7/arm7.urdf");
+  r.srdf = test::bundled("robots/arm7/arm7.srdf");
+  r.base_link = "arm7_link_0";
+  r.tip_link = "arm7_link_ee";
+  const auto robot = pipeline::load_robot(r);
+  const auto arm_with = [&robot](const char* ik) {
+    pipeline::ArmOptions options;
+    options.ik = ik;
+    return pipeline::Arm(robot, options);
+  };
+  const pipeline::Arm by_sweep = arm_with("shoulder:12");
+  const pipeline::Arm by_search = arm_with("numeric");
+  ASSERT_TRUE(by_sweep.solver().closed_form());
+  ASSERT_FALSE(by_search.solver().closed_form());
+  Map4dBuildOptions o;
+  const bool light = test::test_scale() < 1.0;
+  o.position_step_m = light ? 0.2 : 0.15;
+  o.tilt_step_rad = (light ? 20.0 : 15.0) * kPi / 180.0;
+  o.roll_step_rad = 45.0 * kPi / 180.0;
+  o.configurations_per_cell = 4.0;
+  o.split_edges = false;
+  o.threads = 2;
+  const Map4dBuildResult plain = pipeline::build_map4d(by_sweep, o, {}, 0);
+  const Map4dBuildResult refined = pipeline::build_map4d(by_sweep, o);  // refine auto
+  const Map4dBuildResult not_refined = pipeline::build_map4d(by_search, o);
+  ASSERT_TRUE(plain.complete && refined.complete && not_refined.complete);
+  EXPECT_EQ(plain.refined, 0U);
+  EXPECT_EQ(not_refined.refined, 0U);  // a numeric search is not used by --refine auto
+  EXPECT_GT(refined.refined, 0U);
+  EXPECT_GT(refined.removed, 0U);
+  EXPECT_EQ(not_refined.map.cells, plain.map.cells);
+  MapEvaluationOptions e;
+  e.samples = 3000;
+  e.fk_samples = e.samples;
+  e.threads = 2;
+  const EvaluationResult a = pipeline::evaluate_accuracy(by_search, plain.map, e);
+  const EvaluationResult b = pipeline::evaluate_accuracy(by_search, refined.map, e);
+  EXPECT_GT(b.uniform.accuracy(), a.uniform.accuracy() + 0.005)
+      << "FP " << b.uniform.false_positive << " FN " << b.uniform.false_negative << " against "
+      << a.uniform.false_positive << " and " << a.uniform.false_negative;
+  EXPECT_GT(b.uniform.precision(), a.uniform.precision());
+  // The price: the edge cells it removes (unreachable at their centre) still hold poses of real
+  // configurations. At these coarse cells the fk recall falls from 0.993 to 0.954 (measured);
+  // finer cells shrink the loss (the Panda at 0.06 m: 0.989 to 0.980, BENCHMARKS.md).
+  EXPECT_GE(b.forward_kinematics.recall(), a.forward_kinematics.recall() - 0.06);
+  EXPECT_GE(b.forward_kinematics.precision(), a.forward_kinematics.precision() - 0.01);
+}
+
 // Vertical placement from the 4-D map alone (no inverse map): the bases it returns are
 // evaluated exactly (IK, limits, self-collision), so reaching every task is the exact answer.
 TEST(Map4dPlacement, VerticalBasesFromThe4dMapReachEveryTask) {
