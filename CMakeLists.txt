@@ -43,7 +43,8 @@ find_package(yaml-cpp REQUIRED)
 find_package(Qhull REQUIRED)
 enable_language(C)  # FindHDF5 probes the C compiler
 find_package(HDF5 REQUIRED COMPONENTS C)
-find_package(ZLIB REQUIRED)
+list(APPEND CMAKE_MODULE_PATH "${PROJECT_SOURCE_DIR}/cmake")
+find_package(Libdeflate REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
 
 if(REULEAUX_ENABLE_CLANG_TIDY)
@@ -96,9 +97,10 @@ target_link_libraries(reuleaux_io PUBLIC reuleaux_robot
 target_include_directories(reuleaux_io SYSTEM PRIVATE ${HDF5_C_INCLUDE_DIRS})
 target_compile_definitions(reuleaux_io PRIVATE ${HDF5_C_DEFINITIONS})
 target_link_libraries(reuleaux_io PRIVATE ${HDF5_C_LIBRARIES})
-# zlib: compressed datasets are deflated chunk by chunk on every core, then written as they are.
-target_include_directories(reuleaux_io SYSTEM PRIVATE ${ZLIB_INCLUDE_DIRS})
-target_link_libraries(reuleaux_io PRIVATE ${ZLIB_LIBRARIES})
+# libdeflate: compressed datasets are deflated chunk by chunk on every core (in zlib's format,
+# which HDF5's deflate filter reads), then written as they are. By its path, as HDF5.
+target_include_directories(reuleaux_io SYSTEM PRIVATE ${Libdeflate_INCLUDE_DIR})
+target_link_libraries(reuleaux_io PRIVATE ${Libdeflate_LIBRARY})
 
 reuleaux_add_layer(analysis)
 target_link_libraries(reuleaux_analysis PUBLIC reuleaux_robot PRIVATE Threads::Threads)

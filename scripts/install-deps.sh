@@ -10,7 +10,7 @@ packages=(
   clang-format clang-tidy
   libeigen3-dev liburdfdom-dev liburdfdom-tools libconsole-bridge-dev libtinyxml2-dev
   libassimp-dev libfcl-dev libccd-dev libqhull-dev
-  libhdf5-dev hdf5-tools zlib1g-dev libcli11-dev libyaml-cpp-dev
+  libhdf5-dev hdf5-tools zlib1g-dev libdeflate-dev libcli11-dev libyaml-cpp-dev
   libgtest-dev libgmock-dev libbenchmark-dev liborocos-kdl-dev
   libcairo2-dev fonts-dejavu-core
   libcpp-httplib-dev nlohmann-json3-dev

@@ -23,6 +23,9 @@ target_compile_definitions(reuleaux_tests PRIVATE
 # The map-file tests write original-layout files with the HDF5 C API, independently of our writer.
 target_include_directories(reuleaux_tests SYSTEM PRIVATE ${HDF5_C_INCLUDE_DIRS})
 target_link_libraries(reuleaux_tests PRIVATE ${HDF5_C_LIBRARIES})
+# zlib inflates the compressed chunks of our writer, independently of the deflate that wrote them.
+find_package(ZLIB REQUIRED)
+target_link_libraries(reuleaux_tests PRIVATE ZLIB::ZLIB)
 reuleaux_target_warnings(reuleaux_tests)
 
 # IKFast C API stand-ins: the IKFast 61 interface, the 0x1000004c interface (also with a wrong

@@ -6,8 +6,8 @@
 
 #include "atomic_file_detail.hpp"
 #include <fcntl.h>
+#include <libdeflate.h>
 #include <unistd.h>
-#include <zlib.h>
 
 #include <algorithm>
 #include <array>
@@ -194,7 +194,8 @@ void File::write_filtered_chunks(hid_t ds, const std::string& dataset, Element e
   // What HDF5's shuffle and deflate filters make of each chunk, computed here on several
   // threads: a chunk is always whole (rows past the dataset's end are zero); shuffling puts
   // byte b of every element together (byte b of element i at b * elements + i); deflate is
-  // zlib's compress2 at the level the dataset declares.
+  // libdeflate's, in zlib's format (what HDF5's filter reads), at the level the dataset
+  // declares.
   const std::size_t element_bytes = element_size(element);
   const std::size_t chunk_bytes = chunk_rows * cols * element_bytes;
   const std::size_t chunk_elements = chunk_rows * cols;
@@ -203,19 +204,28 @@ void File::write_filtered_chunks(hid_t ds, const std::string& dataset, Element e
   std::vector<std::vector<unsigned char>> packed(chunks);
   ParallelOptions options;
   options.threads = threads_;
-  // Per worker: the shuffled chunk and zlib's output, reused from chunk to chunk (not zeroed:
-  // every byte zlib reads is written first).
-  const auto bound = static_cast<std::size_t>(compressBound(static_cast<uLong>(chunk_bytes)));
+  // Per worker: a compressor, the shuffled chunk and the compressed one, reused from chunk to
+  // chunk (not zeroed: every byte the compressor reads is written first).
+  struct FreeCompressor {
+    void operator()(libdeflate_compressor* c) const noexcept { libdeflate_free_compressor(c); }
+  };
   struct Buffers {
+    std::unique_ptr<libdeflate_compressor, FreeCompressor> compressor;
     std::unique_ptr<unsigned char[]> shuffled;
     std::unique_ptr<unsigned char[]> compressed;
+    std::size_t bound = 0;
   };
   std::vector<Buffers> buffers(parallel_worker_count(chunks, options));
   parallel_for(chunks, options, [&](std::size_t worker, std::size_t k) {
     Buffers& buf = buffers[worker];
-    if (!buf.shuffled) {
+    if (!buf.compressor) {
+      buf.compressor.reset(libdeflate_alloc_compressor(kDeflateLevel));
+      if (!buf.compressor) {
+        throw Error(name_ + ": cannot compress dataset " + dataset + " (out of memory)");
+      }
+      buf.bound = libdeflate_zlib_compress_bound(buf.compressor.get(), chunk_bytes);
       buf.shuffled = std::make_unique_for_overwrite<unsigned char[]>(chunk_bytes);
-      buf.compressed = std::make_unique_for_overwrite<unsigned char[]>(bound);
+      buf.compressed = std::make_unique_for_overwrite<unsigned char[]>(buf.bound);
     }
     const std::size_t first = k * chunk_rows;
     const std::size_t present = std::min(chunk_rows, rows - first) * cols;
@@ -228,10 +238,11 @@ void File::write_filtered_chunks(hid_t ds, const std::string& dataset, Element e
       }
       std::fill(lane + present, lane + chunk_elements, static_cast<unsigned char>(0));
     }
-    uLongf size = static_cast<uLongf>(bound);
-    if (compress2(buf.compressed.get(), &size, shuffled, static_cast<uLong>(chunk_bytes),
-                  kDeflateLevel) != Z_OK) {
-      throw Error(name_ + ": cannot compress dataset " + dataset + " (out of memory?)");
+    // (Within the bound the compressor always succeeds.)
+    const std::size_t size = libdeflate_zlib_compress(buf.compressor.get(), shuffled, chunk_bytes,
+                                                      buf.compressed.get(), buf.bound);
+    if (size == 0) {
+      throw Error(name_ + ": cannot compress dataset " + dataset);
     }
     packed[k].assign(buf.compressed.get(), buf.compressed.get() + size);
   });

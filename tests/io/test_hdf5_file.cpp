@@ -4,6 +4,7 @@
 #include "io/hdf5_file.hpp"
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
+#include <zlib.h>
 
 #include <array>
 #include <cmath>
@@ -179,9 +180,25 @@ StoredChunks stored_chunks(const fs::path& path, const std::string& dataset) {
   return out;
 }
 
+/// A stored chunk inflated by zlib (the library HDF5's own deflate filter uses), or empty when
+/// it is not a whole zlib stream of `expected_size` bytes.
+std::vector<unsigned char> inflated(const std::vector<unsigned char>& chunk,
+                                    std::size_t expected_size) {
+  std::vector<unsigned char> out(expected_size + 1);
+  uLongf size = static_cast<uLongf>(out.size());
+  if (uncompress(out.data(), &size, chunk.data(), static_cast<uLong>(chunk.size())) != Z_OK ||
+      size != expected_size) {
+    return {};
+  }
+  out.resize(size);
+  return out;
+}
+
 TEST(Hdf5File, CompressedChunksAreWhatHdf5sOwnFiltersWrite) {
   // Several chunks of 1 MiB, the last one partial, on 1 and 3 threads; as reference the same
-  // data through HDF5's own shuffle and deflate filters (H5Dwrite).
+  // data through HDF5's own shuffle and deflate filters (H5Dwrite). Each stored chunk must be a
+  // zlib stream that inflates to the very bytes of the reference's chunk (the shuffled rows,
+  // zero past the end), in about its size (another deflate's bytes may differ).
   const std::size_t rows = 250'000;
   std::vector<double> values(rows * 3);
   std::vector<std::uint16_t> small(rows);
@@ -236,7 +253,14 @@ TEST(Hdf5File, CompressedChunksAreWhatHdf5sOwnFiltersWrite) {
     EXPECT_EQ(w.filters, expected.filters);
     ASSERT_EQ(w.chunks.size(), expected.chunks.size());
     for (std::size_t k = 0; k < w.chunks.size(); ++k) {
-      EXPECT_EQ(w.chunks[k], expected.chunks[k]) << "chunk " << k;
+      const std::size_t chunk_bytes = ((1U << 20U) / 24) * 24;
+      const std::vector<unsigned char> ours = inflated(w.chunks[k], chunk_bytes);
+      const std::vector<unsigned char> theirs = inflated(expected.chunks[k], chunk_bytes);
+      ASSERT_EQ(theirs.size(), chunk_bytes) << "chunk " << k;
+      ASSERT_EQ(ours.size(), chunk_bytes) << "chunk " << k << " is not a whole zlib stream";
+      EXPECT_TRUE(ours == theirs) << "chunk " << k;
+      EXPECT_LT(static_cast<double>(w.chunks[k].size()), 1.1 * static_cast<double>(expected.chunks[k].size()))
+          << "chunk " << k;
     }
   }
 }
