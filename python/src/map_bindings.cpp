@@ -112,11 +112,11 @@ std::shared_ptr<const pipeline::Arm> build_arm(const PyChain& c, const py::objec
     options.self_collision = collision.cast<bool>();
   }
   const bool same_collision = options.self_collision == (c.arm->self_collision() != nullptr);
-  if (same_collision && c.arm->collision_model() != nullptr) {
+  if (same_collision && (c.arm->collision_model() != nullptr || options.body_filter_model)) {
     return c.arm;
   }
-  options.collision_model = true;  // the robot-body voxel filter needs it...
-  options.convex_pieces = false;   // ...but not the checkers' convex pieces
+  options.body_filter_model = true;  // the robot-body voxel filter needs it...
+  options.convex_pieces = false;     // ...but not the checkers' convex pieces
   py::gil_scoped_release release;
   return std::make_shared<const pipeline::Arm>(c.arm->robot_ptr(), options);
 }

@@ -115,8 +115,8 @@ std::optional<ReachabilityMap> build_map(const MapBuildArgs& args, const std::st
   request.numeric_ik_budget = args.ik_budget;
 
   pipeline::ArmOptions arm_opts = arm_options(args.solver);
-  arm_opts.collision_model = true;  // the robot-body voxel filter needs it...
-  arm_opts.convex_pieces = false;   // ...but not the checkers' convex pieces
+  arm_opts.body_filter_model = true;  // the robot-body voxel filter needs it...
+  arm_opts.convex_pieces = false;     // ...but not the checkers' convex pieces
   const auto arm = pipeline::make_arm(robot_request(args.robot), arm_opts);
   print_arm_notes(*arm);
 

@@ -4,6 +4,7 @@
 #include "reuleaux/io/acm_file.hpp"
 #include "reuleaux/io/mesh_loader.hpp"
 #include "reuleaux/pipeline/acm_cache.hpp"
+#include "reuleaux/robot/body_filter.hpp"
 
 #include <cstdio>
 
@@ -14,7 +15,8 @@ Arm::Arm(std::shared_ptr<const Robot> robot, const ArmOptions& options)
       options_(options),
       chain_(robot_->model, robot_->chain_options),
       solver_(make_ik_solver(chain_, options.ik, options.ik_options)) {
-  if (!options.self_collision && !options.collision_model) {
+  if (!options.self_collision && !options.collision_model &&
+      !(options.body_filter_model && !body_filter_links(robot_->model, chain_).empty())) {
     return;
   }
   const RobotModel& model = robot_->model;

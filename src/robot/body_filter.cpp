@@ -42,18 +42,31 @@ bool ray_crosses(const Vector3& p, const Vector3& d, const Vector3& a, const Vec
 
 }  // namespace
 
-RobotBodyFilter::RobotBodyFilter(const RobotModel& model, const CollisionModel& collision,
-                                 const KinematicChain& chain, const BodyFilterOptions& options) {
+std::vector<std::size_t> body_filter_links(const RobotModel& model, const KinematicChain& chain,
+                                           const BodyFilterOptions& options) {
   const auto& anchors = chain.link_anchors();
   const std::vector<std::size_t> group = rigid_link_groups(model);
   const std::size_t base_group = group[model.link_index(chain.base_link())];
-  const detail::CollisionModelData& d = collision.data();
-  std::map<std::size_t, std::size_t> mesh_copy;  // collision model mesh -> meshes_
-  for (std::size_t l = 0; l < anchors.size() && l < d.links.size(); ++l) {
-    if (anchors[l].anchor >= 0 || d.links[l].empty()) {
+  std::vector<std::size_t> links;
+  for (std::size_t l = 0; l < anchors.size() && l < model.links().size(); ++l) {
+    if (anchors[l].anchor >= 0 || model.links()[l].collision.empty()) {
       continue;  // moved by the chain, or nothing to be inside of
     }
     if (!options.include_chain_base && group[l] == base_group) {
+      continue;
+    }
+    links.push_back(l);
+  }
+  return links;
+}
+
+RobotBodyFilter::RobotBodyFilter(const RobotModel& model, const CollisionModel& collision,
+                                 const KinematicChain& chain, const BodyFilterOptions& options) {
+  const auto& anchors = chain.link_anchors();
+  const detail::CollisionModelData& d = collision.data();
+  std::map<std::size_t, std::size_t> mesh_copy;  // collision model mesh -> meshes_
+  for (const std::size_t l : body_filter_links(model, chain, options)) {
+    if (l >= d.links.size() || d.links[l].empty()) {
       continue;
     }
     links_.push_back(l);

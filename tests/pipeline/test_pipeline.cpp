@@ -288,6 +288,41 @@ TEST(PipelineMapBuild, EqualsTheBuilderCalledByHand) {
   EXPECT_EQ(built.map->metadata.urdf_sha256, arm.robot().urdf_sha256);
 }
 
+// Without the self-collision check, a map build loads the meshes only where the robot-body
+// voxel filter has bodies to test: not for a lone arm, for an arm on a mobile base. The maps are
+// those of an arm that always builds the collision model.
+TEST(PipelineMapBuild, BodyFilterModelOnlyWhereTheFilterHasBodies) {
+  pipeline::RobotRequest mobile;
+  mobile.urdf = test::bundled("robots/mobile_manipulator/mobile_manipulator.urdf");
+  mobile.base_link = "arm_base_link";
+  mobile.tip_link = "arm_tool0";
+  for (const auto& [request, bodies] :
+       {std::pair{ur5_like(), false}, std::pair{mobile, true}}) {
+    SCOPED_TRACE(request.urdf.filename().string());
+    const auto robot = pipeline::load_robot(request);
+    pipeline::ArmOptions when_needed;
+    when_needed.self_collision = false;
+    when_needed.body_filter_model = true;
+    when_needed.convex_pieces = false;
+    pipeline::ArmOptions always = when_needed;
+    always.body_filter_model = false;
+    always.collision_model = true;
+    const pipeline::Arm lean(robot, when_needed);
+    const pipeline::Arm full(robot, always);
+    EXPECT_EQ(lean.collision_model() != nullptr, bodies);
+    ASSERT_NE(full.collision_model(), nullptr);
+    pipeline::MapBuildRequest build = small_build();
+    build.radius_m = 1.5;
+    const pipeline::MapBuildPlanSummary plan = pipeline::estimate_map_build(lean, build);
+    EXPECT_EQ(plan.excluded_voxels, pipeline::estimate_map_build(full, build).excluded_voxels);
+    EXPECT_EQ(plan.excluded_voxels > 0, bodies);
+    const pipeline::MapBuildResult a = pipeline::build_reachability_map(lean, build);
+    const pipeline::MapBuildResult b = pipeline::build_reachability_map(full, build);
+    ASSERT_TRUE(a.map.has_value() && b.map.has_value());
+    expect_same_maps(*a.map, *b.map);
+  }
+}
+
 // A numeric solver builds the map with the request's iteration budget (the arm's solver keeps its
 // own): the same map as the builder given a solver of that budget, and fewer reachable poses with
 // a budget too small to converge from the first seeds.

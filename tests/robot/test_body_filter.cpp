@@ -41,6 +41,10 @@ TEST(RobotBodyFilter, VoxelInsideFetchBaseIsFilteredFreeVoxelKept) {
   // With the chain base included, a point inside the torso link is filtered too.
   const RobotBodyFilter with_torso(r->model, r->collision, r->chain, {.include_chain_base = true});
   EXPECT_GT(with_torso.links().size(), filter.links().size());
+  // The links are known from the description alone, before any mesh is loaded.
+  EXPECT_EQ(body_filter_links(r->model, r->chain), filter.links());
+  EXPECT_EQ(body_filter_links(r->model, r->chain, {.include_chain_base = true}),
+            with_torso.links());
 }
 
 /// A cube of edge 1 m centred on the origin, as a Wavefront OBJ.

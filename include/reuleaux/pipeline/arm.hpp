@@ -32,6 +32,10 @@ struct ArmOptions {
   /// Build the collision model even without the self-collision check (for scene checks and the
   /// robot-body voxel filter). Implied by self_collision.
   bool collision_model = false;
+  /// Build the collision model only where the robot-body voxel filter has bodies to test (links
+  /// the chain does not move, beside its base: body_filter_links); a lone arm then loads no
+  /// mesh. For map builds without the self-collision check.
+  bool body_filter_model = false;
   /// Cover the collision model's meshes by convex pieces too (the checkers' fast path, see
   /// CollisionModelOptions::convex_hulls). Needed for fast self- and scene checks, not by the
   /// robot-body voxel filter, which tests the meshes themselves.

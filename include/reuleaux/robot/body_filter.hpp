@@ -26,6 +26,13 @@ struct BodyFilterOptions {
   bool include_chain_base = false;
 };
 
+/// The links whose bodies a RobotBodyFilter of `chain` tests (RobotModel::links() indices,
+/// ascending): links with collision geometry that the chain's joints do not move, beside the
+/// chain base's rigid group unless options.include_chain_base. Known without loading a mesh.
+[[nodiscard]] std::vector<std::size_t> body_filter_links(const RobotModel& model,
+                                                         const KinematicChain& chain,
+                                                         const BodyFilterOptions& options = {});
+
 /// Immutable, thread-safe: `contains` may be called from any number of threads.
 class RobotBodyFilter {
  public:
