@@ -100,7 +100,9 @@ std::size_t PoseEvaluator::evaluate(const Pose& T_base_tool) {
     if (!known->valid) {
       continue;
     }
-    if (valid_.empty() || known->manipulability > best_manipulability_) {
+    // Ties within rounding (a wrist flip's twin has the same manipulability) go to the first
+    // in the solver's order, so that the choice does not hang on the last bits of arithmetic.
+    if (valid_.empty() || known->manipulability > best_manipulability_ * (1.0 + 1e-9)) {
       best_ = valid_.size();
       best_manipulability_ = known->manipulability;
     }

@@ -111,6 +111,10 @@ void jacobian(const KinematicChain& chain, const KinematicsWorkspace& ws,
 }
 
 double manipulability(const Eigen::Ref<const Jacobian>& J) noexcept {
+  if (J.cols() == 6) {
+    // Square: det(J J^T) = det(J)^2, without the product and its squared condition number.
+    return std::abs(Eigen::Matrix<double, 6, 6>(J).determinant());
+  }
   const Eigen::Matrix<double, 6, 6> JJt = J * J.transpose();
   const double det = JJt.determinant();
   return det > 0.0 ? std::sqrt(det) : 0.0;

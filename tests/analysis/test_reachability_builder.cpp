@@ -2,15 +2,21 @@
 #include "reuleaux/analysis/reachability_builder.hpp"
 #include "reuleaux/core/error.hpp"
 #include "reuleaux/io/checkpoint_file.hpp"
+#include "reuleaux/io/urdf_loader.hpp"
+#include "reuleaux/robot/ik_factory.hpp"
 #include "reuleaux/robot/kinematics.hpp"
 
 #include "support/positioner.hpp"
 #include "support/test_support.hpp"
+#include <Eigen/SVD>
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <atomic>
+#include <cmath>
 #include <filesystem>
+#include <random>
 #include <vector>
 
 namespace reuleaux {
@@ -138,6 +144,42 @@ TEST(ReachabilityBuilder, StoredSolutionsReachTheirPoseAndAreTheMostManipulable)
     EXPECT_LT((T.translation() - pose.position).norm(), 1e-9);
     EXPECT_NEAR(pose.manipulability, best, 1e-6 * (1.0 + best));
   }
+}
+
+// On a six-joint arm each configuration has a wrist-flipped twin of the same manipulability:
+// the stored one is the most manipulable, and of ties within rounding the first the solver
+// returns.
+TEST(PoseEvaluator, BestSolutionIsTheMostManipulableAndTiesGoToTheFirst) {
+  const auto loaded = io::load_urdf(test::bundled("robots/ur5_like/ur5_like.urdf"));
+  const KinematicChain chain(loaded.model, {"base_link", "tool0", Pose::Identity(), {}});
+  const auto solver = make_ik_solver(chain, "ur");
+  PoseEvaluator evaluator(chain, *solver, nullptr);
+  evaluator.set_expand_equivalents(false);
+  KinematicsWorkspace ws(chain);
+  Jacobian J(6, 6);
+  std::mt19937_64 rng(11);
+  int ties = 0;
+  for (int n = 0; n < 300; ++n) {
+    const Pose T = forward_kinematics(chain, test::random_configuration(chain, rng), ws);
+    ASSERT_GT(evaluator.evaluate(T), 0U);
+    std::vector<double> m;
+    for (std::size_t k = 0; k < evaluator.valid_configurations(); ++k) {
+      forward_kinematics(chain, evaluator.valid_solution(k), ws);
+      jacobian(chain, ws, J);
+      m.push_back(Eigen::JacobiSVD<Eigen::MatrixXd>(J).singularValues().prod());
+    }
+    const std::size_t best = evaluator.best_index();
+    ASSERT_LT(best, m.size());
+    const double top = *std::max_element(m.begin(), m.end());
+    EXPECT_GE(m[best], top * (1.0 - 1e-8));
+    for (std::size_t k = 0; k < best; ++k) {
+      EXPECT_LT(m[k], m[best] * (1.0 - 1e-10)) << "solution " << k << " ties the best, " << best;
+    }
+    for (std::size_t k = best + 1; k < m.size(); ++k) {
+      ties += std::abs(m[k] - m[best]) <= 1e-10 * m[best] ? 1 : 0;
+    }
+  }
+  EXPECT_GT(ties, 100);  // the twins are there, and later ones lose
 }
 
 TEST(ReachabilityBuilder, OutputIsIdenticalForOneAndTwoThreads) {

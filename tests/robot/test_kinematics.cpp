@@ -6,6 +6,8 @@
 #include "support/test_support.hpp"
 #include <gtest/gtest.h>
 
+#include <Eigen/SVD>
+
 #include <cmath>
 #include <numbers>
 #include <random>
@@ -178,6 +180,30 @@ TEST(Manipulability, VanishesAtStretchedSingularity) {
   Jacobian J(6, 2);
   jacobian(chain, ws, J);
   EXPECT_EQ(manipulability(J), 0.0);
+}
+
+// sqrt(det(J J^T)) is the product of J's singular values: six joints (|det J|) and seven.
+TEST(Manipulability, IsTheProductOfTheSingularValues) {
+  struct Case {
+    const char* urdf;
+    const char* base;
+    const char* tip;
+  };
+  for (const Case& c : {Case{"robots/ur5_like/ur5_like.urdf", "base_link", "tool0"},
+                        Case{"robots/arm7/arm7.urdf", "arm7_link_0", "arm7_link_ee"}}) {
+    SCOPED_TRACE(c.urdf);
+    const auto loaded = io::load_urdf(test::bundled(c.urdf));
+    const KinematicChain chain(loaded.model, {c.base, c.tip, Pose::Identity(), {}});
+    KinematicsWorkspace ws(chain);
+    Jacobian J(6, static_cast<Eigen::Index>(chain.dof()));
+    std::mt19937_64 rng(5);
+    for (int k = 0; k < 100; ++k) {
+      forward_kinematics(chain, test::random_configuration(chain, rng), ws);
+      jacobian(chain, ws, J);
+      const double product = Eigen::JacobiSVD<Eigen::MatrixXd>(J).singularValues().prod();
+      EXPECT_NEAR(manipulability(J), product, 1e-12 + 1e-9 * product);
+    }
+  }
 }
 
 TEST(LinkPoses, AgreeWithWholeTreeForwardKinematics) {

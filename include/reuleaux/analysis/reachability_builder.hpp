@@ -126,7 +126,8 @@ class PoseEvaluator {
 
   /// Valid solution k < the last evaluate()'s count.
   [[nodiscard]] auto valid_solution(std::size_t k) const { return result_.solution(valid_[k]); }
-  /// Index (for valid_solution) of the valid solution of highest manipulability; 0 when none.
+  /// Index (for valid_solution) of the valid solution of highest manipulability (of solutions
+  /// within a relative 1e-9 of each other, the first in the solver's order); 0 when none.
   [[nodiscard]] std::size_t best_index() const noexcept { return best_; }
   [[nodiscard]] double best_manipulability() const noexcept { return best_manipulability_; }
   /// The solver's status for the last pose.

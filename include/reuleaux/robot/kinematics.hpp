@@ -41,7 +41,8 @@ void link_poses(const KinematicChain& chain, const KinematicsWorkspace& ws,
 void jacobian(const KinematicChain& chain, const KinematicsWorkspace& ws,
               Eigen::Ref<Jacobian> J) noexcept;
 
-/// Yoshikawa's manipulability sqrt(det(J J^T)) of a 6 x n Jacobian (0 at singularities).
+/// Yoshikawa's manipulability sqrt(det(J J^T)) of a 6 x n Jacobian (0 at singularities; |det J|
+/// for six joints).
 [[nodiscard]] double manipulability(const Eigen::Ref<const Jacobian>& J) noexcept;
 
 }  // namespace reuleaux
