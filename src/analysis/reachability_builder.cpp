@@ -23,6 +23,8 @@ PoseEvaluator::PoseEvaluator(const KinematicChain& chain, const IkSolver& solver
     : chain_(&chain),
       solver_(&solver),
       validator_(validator),
+      validator_kinematics_(validator != nullptr && validator->chain_of_check() != nullptr &&
+                            same_kinematics(*validator->chain_of_check(), chain)),
       ik_ws_(solver.make_workspace()),
       validity_ws_(validator != nullptr ? validator->make_workspace() : nullptr),
       fk_ws_(chain),
@@ -81,8 +83,14 @@ std::size_t PoseEvaluator::evaluate(const Pose& T_base_tool) {
       if (validator_ != nullptr && !validator_->is_valid(q, *validity_ws_)) {
         c.valid = false;
       } else {
-        forward_kinematics(*chain_, q, fk_ws_);
-        jacobian(*chain_, fk_ws_, J_);
+        // The validator's kinematics of q when it computed them for this chain.
+        const KinematicsWorkspace* fk =
+            validator_kinematics_ ? validator_->checked_kinematics(*validity_ws_) : nullptr;
+        if (fk == nullptr) {
+          forward_kinematics(*chain_, q, fk_ws_);
+          fk = &fk_ws_;
+        }
+        jacobian(*chain_, *fk, J_);
         // sqrt(det(J J^T)) vanishes identically for fewer than 6 joints; there the measure of
         // the joint-space volume, sqrt(det(J^T J)), is the meaningful one.
         if (chain_->dof() >= 6) {

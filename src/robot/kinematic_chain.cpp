@@ -293,6 +293,39 @@ void KinematicChain::check_joint_ranges() const {
   }
 }
 
+bool same_kinematics(const KinematicChain& a, const KinematicChain& b) noexcept {
+  if (&a == &b) {
+    return true;
+  }
+  const auto same_pose = [](const Pose& x, const Pose& y) { return x.matrix() == y.matrix(); };
+  const auto& ja = a.joints();
+  const auto& jb = b.joints();
+  const auto& fa = a.followers();
+  const auto& fb = b.followers();
+  if (ja.size() != jb.size() || fa.size() != fb.size() ||
+      a.fixed_transforms().size() != b.fixed_transforms().size()) {
+    return false;
+  }
+  for (std::size_t i = 0; i < ja.size(); ++i) {
+    if (ja[i].type != jb[i].type || ja[i].axis != jb[i].axis) {
+      return false;
+    }
+  }
+  for (std::size_t i = 0; i < a.fixed_transforms().size(); ++i) {
+    if (!same_pose(a.fixed_transforms()[i], b.fixed_transforms()[i])) {
+      return false;
+    }
+  }
+  for (std::size_t k = 0; k < fa.size(); ++k) {
+    if (fa[k].master != fb[k].master || fa[k].multiplier != fb[k].multiplier ||
+        fa[k].offset != fb[k].offset || fa[k].type != fb[k].type || fa[k].axis != fb[k].axis ||
+        !same_pose(fa[k].T_after, fb[k].T_after)) {
+      return false;
+    }
+  }
+  return true;
+}
+
 bool KinematicChain::within_limits(const Eigen::Ref<const JointVector>& q,
                                    double tol) const noexcept {
   if (q.size() != lower_.size()) {

@@ -68,6 +68,11 @@ std::unique_ptr<ValidityWorkspace> SelfCollisionChecker::make_workspace() const 
   return std::make_unique<SelfCollisionWorkspace>(chain_);
 }
 
+const KinematicsWorkspace* SelfCollisionChecker::checked_kinematics(
+    const ValidityWorkspace& ws) const noexcept {
+  return &static_cast<const SelfCollisionWorkspace&>(ws).kinematics;
+}
+
 bool SelfCollisionChecker::is_valid(const Eigen::Ref<const JointVector>& q,
                                     ValidityWorkspace& ws) const {
   return !in_collision(q, ws);

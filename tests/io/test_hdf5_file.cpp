@@ -259,7 +259,8 @@ TEST(Hdf5File, CompressedChunksAreWhatHdf5sOwnFiltersWrite) {
       ASSERT_EQ(theirs.size(), chunk_bytes) << "chunk " << k;
       ASSERT_EQ(ours.size(), chunk_bytes) << "chunk " << k << " is not a whole zlib stream";
       EXPECT_TRUE(ours == theirs) << "chunk " << k;
-      EXPECT_LT(static_cast<double>(w.chunks[k].size()), 1.1 * static_cast<double>(expected.chunks[k].size()))
+      EXPECT_LT(static_cast<double>(w.chunks[k].size()),
+                1.1 * static_cast<double>(expected.chunks[k].size()))
           << "chunk " << k;
     }
   }

@@ -20,6 +20,7 @@
 #include "reuleaux/pipeline/robot.hpp"
 #include "reuleaux/robot/ik_factory.hpp"
 #include "reuleaux/robot/kinematics.hpp"
+#include "reuleaux/robot/self_collision.hpp"
 
 #include "support/test_support.hpp"
 #include <gmock/gmock.h>
@@ -202,6 +203,57 @@ TEST(PipelineArm, OwnsEverythingItUses) {
   EXPECT_EQ(arm->collision(), "self");
 }
 
+/// A validator that checks as `inner` does but hands out none of its kinematics.
+class OpaqueValidator final : public StateValidator {
+ public:
+  explicit OpaqueValidator(const StateValidator& inner) : inner_(inner) {}
+  [[nodiscard]] std::unique_ptr<ValidityWorkspace> make_workspace() const override {
+    return inner_.make_workspace();
+  }
+  [[nodiscard]] bool is_valid(const Eigen::Ref<const JointVector>& q,
+                              ValidityWorkspace& ws) const override {
+    return inner_.is_valid(q, ws);
+  }
+
+ private:
+  const StateValidator& inner_;
+};
+
+// The evaluator takes the self-collision checker's kinematics of a valid configuration for its
+// manipulability rather than computing them again: the same answers, bit for bit, as with a
+// validator that hands out none.
+TEST(PipelineArm, EvaluatorTakesTheCheckersKinematics) {
+  const pipeline::Arm arm(pipeline::load_robot(ur5_like()), {});
+  const SelfCollisionChecker* checker = arm.self_collision();
+  ASSERT_NE(checker, nullptr);
+  ASSERT_NE(checker->chain_of_check(), nullptr);
+  EXPECT_TRUE(same_kinematics(*checker->chain_of_check(), arm.chain()));
+  ChainOptions offset = arm.robot().chain_options;
+  offset.T_tip_tool = Pose(Eigen::Translation3d(0.0, 0.0, 0.1));
+  EXPECT_FALSE(same_kinematics(KinematicChain(arm.robot().model, offset), arm.chain()));
+  const OpaqueValidator opaque(*checker);
+  PoseEvaluator taking(arm.chain(), arm.solver(), checker);
+  PoseEvaluator computing(arm.chain(), arm.solver(), &opaque);
+  PoseEvaluator unchecked(arm.chain(), arm.solver(), nullptr);
+  std::mt19937_64 rng(29);
+  KinematicsWorkspace kin(arm.chain());
+  std::size_t rejected = 0;
+  for (int n = 0; n < 400; ++n) {
+    const Pose T =
+        forward_kinematics(arm.chain(), test::random_configuration(arm.chain(), rng), kin);
+    const std::size_t count = taking.evaluate(T);
+    ASSERT_EQ(count, computing.evaluate(T));
+    rejected += unchecked.evaluate(T) - count;
+    EXPECT_EQ(taking.best_index(), computing.best_index());
+    EXPECT_EQ(taking.best_manipulability(), computing.best_manipulability());
+    if (count > 0) {
+      EXPECT_EQ(taking.valid_solution(taking.best_index()),
+                computing.valid_solution(computing.best_index()));
+    }
+  }
+  EXPECT_GT(rejected, 0U);  // the checker does reject configurations here
+}
+
 // The exact answer for a redundant arm with self-collision: "some configuration reaches the pose
 // without collision". Two independent searches must agree on the Panda: the numeric solver
 // (random restarts, going on past colliding configurations) and the shoulder solver (joint 7
@@ -296,8 +348,7 @@ TEST(PipelineMapBuild, BodyFilterModelOnlyWhereTheFilterHasBodies) {
   mobile.urdf = test::bundled("robots/mobile_manipulator/mobile_manipulator.urdf");
   mobile.base_link = "arm_base_link";
   mobile.tip_link = "arm_tool0";
-  for (const auto& [request, bodies] :
-       {std::pair{ur5_like(), false}, std::pair{mobile, true}}) {
+  for (const auto& [request, bodies] : {std::pair{ur5_like(), false}, std::pair{mobile, true}}) {
     SCOPED_TRACE(request.urdf.filename().string());
     const auto robot = pipeline::load_robot(request);
     pipeline::ArmOptions when_needed;

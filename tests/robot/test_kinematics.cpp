@@ -4,9 +4,8 @@
 
 #include "support/planar.hpp"
 #include "support/test_support.hpp"
-#include <gtest/gtest.h>
-
 #include <Eigen/SVD>
+#include <gtest/gtest.h>
 
 #include <cmath>
 #include <numbers>

@@ -137,6 +137,8 @@ class PoseEvaluator {
   const KinematicChain* chain_;
   const IkSolver* solver_;
   const StateValidator* validator_;
+  /// Whether the validator's kinematics of a checked configuration serve this chain.
+  bool validator_kinematics_ = false;
   std::unique_ptr<IkWorkspace> ik_ws_;
   std::unique_ptr<ValidityWorkspace> validity_ws_;
   KinematicsWorkspace fk_ws_;

@@ -33,6 +33,12 @@
 
 namespace reuleaux {
 
+class KinematicChain;
+
+/// True when `a` and `b` give the same joint frames and tool pose for every q (the same joints,
+/// constant transforms and followers, e.g. a chain and its copy).
+[[nodiscard]] bool same_kinematics(const KinematicChain& a, const KinematicChain& b) noexcept;
+
 /// The most moving joints a chain may have.
 inline constexpr int kMaxChainDof = 64;
 /// The largest magnitude of a revolute joint limit, rad: beyond it v + 2 pi loses the 2 pi.

@@ -49,6 +49,11 @@ class SelfCollisionChecker final : public StateValidator {
   /// True when no tested pair collides at q.
   [[nodiscard]] bool is_valid(const Eigen::Ref<const JointVector>& q,
                               ValidityWorkspace& ws) const override;
+  /// The chain's kinematics at the configuration of the last check on `ws` (every check computes
+  /// them first).
+  [[nodiscard]] const KinematicsWorkspace* checked_kinematics(
+      const ValidityWorkspace& ws) const noexcept override;
+  [[nodiscard]] const KinematicChain* chain_of_check() const noexcept override { return &chain_; }
   /// True when some tested pair collides at q (stops at the first).
   [[nodiscard]] bool in_collision(const Eigen::Ref<const JointVector>& q,
                                   ValidityWorkspace& ws) const;

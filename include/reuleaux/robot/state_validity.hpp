@@ -12,6 +12,9 @@
 
 namespace reuleaux {
 
+class KinematicChain;
+struct KinematicsWorkspace;
+
 /// Per-thread scratch of a StateValidator; each validator defines its own.
 class ValidityWorkspace {
  public:
@@ -37,6 +40,15 @@ class StateValidator {
   /// e.g. free of collisions. `ws` must come from this validator's make_workspace().
   [[nodiscard]] virtual bool is_valid(const Eigen::Ref<const JointVector>& q,
                                       ValidityWorkspace& ws) const = 0;
+  /// The forward kinematics of `chain_of_check()` that the last is_valid() call on `ws`
+  /// computed for its configuration (joint frames and tool pose), so that a caller need not
+  /// compute them again; null when this validator does not compute them.
+  [[nodiscard]] virtual const KinematicsWorkspace* checked_kinematics(
+      const ValidityWorkspace& /*ws*/) const noexcept {
+    return nullptr;
+  }
+  /// The chain of checked_kinematics() (null with it).
+  [[nodiscard]] virtual const KinematicChain* chain_of_check() const noexcept { return nullptr; }
 };
 
 }  // namespace reuleaux
