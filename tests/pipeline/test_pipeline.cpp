@@ -291,10 +291,13 @@ TEST(PipelineArm, RedundantArmExactAnswersAgreeBetweenSolvers) {
     reached_shoulder += b ? 1 : 0;
     disagree += a != b ? 1 : 0;
   }
-  // Measured on 20,000 poses: 18,841 and 18,839 reached, 94 % of the poses.
+  // Measured on 20,000 poses: 18,841 and 18,839 reached, 94 % of the poses. At least two
+  // disagreements are allowed: on the 150 poses of a reduced test scale, one random-restart
+  // search may miss a pose (seen under the sanitizers' build), while stopping at the first
+  // solution gives 3 disagreements there (50 of the 1,500 of the full scale).
   EXPECT_GT(reached_shoulder, poses * 9 / 10);
-  EXPECT_LE(disagree, poses / 200) << reached_numeric << " reached by numeric IK, "
-                                   << reached_shoulder << " by the shoulder solver";
+  EXPECT_LE(disagree, std::max(2, poses / 200)) << reached_numeric << " reached by numeric IK, "
+                                                << reached_shoulder << " by the shoulder solver";
 }
 
 TEST(PipelineArm, NoCollisionBuildsNoCollisionModel) {
