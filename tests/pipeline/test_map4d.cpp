@@ -446,7 +446,7 @@ TEST(Map4dBuild, SweptClosedFormDecidesTheEdgeOfA7DofArm) {
   EXPECT_GT(refined.removed, 0U);
   EXPECT_EQ(not_refined.map.cells, plain.map.cells);
   MapEvaluationOptions e;
-  e.samples = 3000;
+  e.samples = light ? 1000 : 3000;
   e.fk_samples = e.samples;
   e.threads = 2;
   const EvaluationResult a = pipeline::evaluate_accuracy(by_search, plain.map, e);
@@ -456,9 +456,10 @@ TEST(Map4dBuild, SweptClosedFormDecidesTheEdgeOfA7DofArm) {
       << a.uniform.false_positive << " and " << a.uniform.false_negative;
   EXPECT_GT(b.uniform.precision(), a.uniform.precision());
   // The price: the edge cells it removes (unreachable at their centre) still hold poses of real
-  // configurations. At these coarse cells the fk recall falls from 0.993 to 0.954 (measured);
-  // finer cells shrink the loss (the Panda at 0.06 m: 0.989 to 0.980, BENCHMARKS.md).
-  EXPECT_GE(b.forward_kinematics.recall(), a.forward_kinematics.recall() - 0.06);
+  // configurations. At these coarse cells the fk recall falls from 0.993 to 0.954 (measured;
+  // 0.991 to 0.934 at the reduced scale's 0.2 m); finer cells shrink the loss (the Panda at
+  // 0.06 m: 0.989 to 0.980, BENCHMARKS.md).
+  EXPECT_GE(b.forward_kinematics.recall(), a.forward_kinematics.recall() - (light ? 0.08 : 0.06));
   EXPECT_GE(b.forward_kinematics.precision(), a.forward_kinematics.precision() - 0.01);
 }
 
