@@ -210,20 +210,6 @@ double pose_error(const Pose& T, const Pose& target, detail::Vector6& e) noexcep
   return std::max(e.head<3>().norm(), std::abs(r.angle()));
 }
 
-/// Moves each joint value to its first 2 pi equivalent at or above its lower limit (revolute
-/// joints); false when that equivalent is above the upper limit.
-bool into_limits(const KinematicChain& chain, JointVector& q) noexcept {
-  const JointVector& lo = chain.lower_limits();
-  const JointVector& hi = chain.upper_limits();
-  for (Eigen::Index i = 0; i < q.size(); ++i) {
-    q[i] += kTwoPi * std::ceil((lo[i] - kAccept - q[i]) / kTwoPi);
-    if (q[i] > hi[i] + kAccept) {
-      return false;
-    }
-  }
-  return true;
-}
-
 class ShoulderWorkspace final : public IkWorkspace {
  public:
   explicit ShoulderWorkspace(const KinematicChain& chain) : kinematics(chain), q(7), J(6, 7) {}
@@ -268,7 +254,9 @@ class ShoulderSolver final : public IkSolver {
         for (Eigen::Index i = 0; i < 7; ++i) {
           ws.q[i] = ws.raw.q[s][static_cast<std::size_t>(i)];
         }
-        if (into_limits(chain_, ws.q) && accurate(T_base_tool, ws)) {
+        // (A configuration with no 2 pi equivalent within the limits costs no forward
+        // kinematics.)
+        if (count_equivalents(chain_, ws.q, kAccept) > 0 && accurate(T_base_tool, ws)) {
           append_solution(chain_, ws.q, result);
         }
       }
